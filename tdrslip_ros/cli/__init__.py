@@ -1,0 +1,67 @@
+"""The ``tdrslip`` command line: one entry point, one module per group of subcommands.
+
+Each module in ``_COMMAND_MODULES`` exposes ``register(subparsers)``, which adds its
+subcommands and sets ``func`` on each parser to a callable taking the parsed namespace and
+returning an exit code. Modules are imported when the parser is built; heavy imports
+(numba kernels, rclpy) happen inside the command functions so ``tdrslip --help`` is fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from tdrslip_core import __version__
+
+_COMMAND_MODULES = (
+    'tdrslip_ros.cli.model',
+    'tdrslip_ros.cli.damper',
+    'tdrslip_ros.cli.bag',
+)
+
+
+class CliError(Exception):
+    """A user error: printed as one line, exit status 2."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog='tdrslip',
+        description='TDR-SLIP template for legged running: model, analysis and hexapod experiments.',
+    )
+    parser.add_argument('--version', action='version', version=f'tdrslip {__version__}')
+    subparsers = parser.add_subparsers(dest='command', metavar='COMMAND')
+    for name in _COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:  # group not written yet
+                continue
+            raise
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, 'func', None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except CliError as exc:
+        print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
+        return 2
+    except ValueError as exc:
+        print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f'tdrslip {args.command}: interrupted', file=sys.stderr)
+        return 130
+
+
+if __name__ == '__main__':
+    sys.exit(main())

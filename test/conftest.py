@@ -1,0 +1,56 @@
+"""Shared fixtures.
+
+Every pytest run gets its own ROS_DOMAIN_ID and ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST,
+set before any test (and so inherited by every node subprocess), so parallel runs on one
+machine never see each other and nothing leaves the machine.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _pick_domain_id() -> int:
+    # 1..101 are safe domain ids for Fast DDS on Linux; mix pid and time so two runs
+    # started together differ.
+    import time
+
+    return 1 + (os.getpid() * 7919 + int(time.time() * 1000)) % 101
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    os.environ.setdefault('ROS_DOMAIN_ID', str(_pick_domain_id()))
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
+    prefix = sys.prefix
+    ament = os.environ.get('AMENT_PREFIX_PATH', '')
+    if prefix not in ament.split(os.pathsep):
+        os.environ['AMENT_PREFIX_PATH'] = os.pathsep.join(p for p in (prefix, ament) if p)
+    os.environ.setdefault('MPLBACKEND', 'Agg')
+
+
+@pytest.fixture(scope='session')
+def ros_domain() -> Iterator[int]:
+    """The ROS_DOMAIN_ID of this test run (isolated, loopback only)."""
+    yield int(os.environ['ROS_DOMAIN_ID'])
+
+
+@pytest.fixture
+def rclpy_context(ros_domain: int) -> Iterator[object]:
+    """A fresh rclpy context in the run's isolated domain, shut down after the test."""
+    import rclpy
+    from rclpy.context import Context
+
+    context = Context()
+    rclpy.init(context=context, domain_id=ros_domain)
+    try:
+        yield context
+    finally:
+        rclpy.try_shutdown(context=context)
