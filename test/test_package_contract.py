@@ -1,0 +1,196 @@
+"""The ament_python package contract that a ROS 2 workspace relies on.
+
+`colcon build` of a copy of the repository into a temporary workspace must install every
+console_scripts entry point as an executable under install/tdrslip_hexapod/lib/tdrslip_hexapod/,
+package.xml with the config and launch files under share/tdrslip_hexapod/, and the ament index
+marker. `ros2 run PKG EXE` (ros2cli, not installable here) resolves the package prefix through the
+ament index and runs <prefix>/lib/PKG/EXE; that lookup is emulated with ament_index_python.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+PACKAGE = 'tdrslip_hexapod'
+VENV_BIN = Path(sys.executable).parent
+SKIP_DIRS = {'.venv', 'build', 'install', 'log', '.git'}
+
+
+def _setup_keywords() -> dict[str, object]:
+    """The literal keyword arguments of the setup() call in setup.py (parsed, not executed)."""
+    tree = ast.parse((REPO / 'setup.py').read_text(), filename='setup.py')
+    names = {n.targets[0].id: n.value for n in tree.body
+             if isinstance(n, ast.Assign) and isinstance(n.targets[0], ast.Name)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and getattr(node.func, 'id', None) == 'setup':
+            out: dict[str, object] = {}
+            for kw in node.keywords:
+                value = names.get(kw.value.id, kw.value) if isinstance(kw.value, ast.Name) else kw.value
+                try:
+                    out[str(kw.arg)] = ast.literal_eval(value)
+                except ValueError:
+                    continue  # computed (find_packages, glob): not needed here
+            return out
+    raise AssertionError('setup.py has no setup(...) call')
+
+
+def _console_scripts() -> dict[str, str]:
+    entry_points = _setup_keywords()['entry_points']
+    assert isinstance(entry_points, dict)
+    scripts = {}
+    for line in entry_points['console_scripts']:
+        name, _, target = (part.strip() for part in line.partition('='))
+        scripts[name] = target
+    assert scripts, 'setup.py declares no console_scripts'
+    return scripts
+
+
+def _repo_files() -> list[Path]:
+    """Tracked and untracked-but-not-ignored files of the working tree (what a clone would hold)."""
+    out = subprocess.run(['git', 'ls-files', '-z', '--cached', '--others', '--exclude-standard'], cwd=REPO,
+                         check=True, capture_output=True).stdout.decode()
+    files = [Path(p) for p in out.split('\0') if p]
+    return [p for p in files if p.parts[0] not in SKIP_DIRS and (REPO / p).is_file()]
+
+
+def _source_data(pattern: str) -> set[str]:
+    return {str(p.relative_to(REPO)) for p in REPO.glob(pattern) if p.is_file()}
+
+
+@pytest.fixture(scope='module')
+def colcon_install(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Build the package with colcon in a fresh workspace; returns install/tdrslip_hexapod."""
+    ws = tmp_path_factory.mktemp('ws')
+    src = ws / 'src' / PACKAGE
+    for rel in _repo_files():
+        (src / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(REPO / rel, src / rel)
+    env = dict(os.environ)
+    env['PATH'] = os.pathsep.join((str(VENV_BIN), env.get('PATH', '')))
+    env['COLCON_HOME'] = str(ws / 'colcon_home')  # no user-level colcon defaults
+    cmd = [str(VENV_BIN / 'colcon'), '--log-base', str(ws / 'log'), 'build',
+           '--base-paths', str(ws / 'src'), '--build-base', str(ws / 'build'),
+           '--install-base', str(ws / 'install'), '--event-handlers', 'console_direct-']
+    result = subprocess.run(cmd, cwd=ws, env=env, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, f'colcon build failed:\n{result.stdout}\n{result.stderr}'
+    assert 'Summary: 1 package finished' in result.stdout, result.stdout
+    return ws / 'install' / PACKAGE
+
+
+def _site_packages(prefix: Path) -> Path:
+    found = sorted(prefix.glob('lib/python3*/site-packages'))
+    assert len(found) == 1, f'expected one site-packages under {prefix}, found {found}'
+    return found[0]
+
+
+@pytest.mark.slow
+def test_every_console_script_is_an_executable_in_lib_pkg(colcon_install: Path) -> None:
+    lib = colcon_install / 'lib' / PACKAGE
+    for name in _console_scripts():
+        exe = lib / name
+        assert exe.is_file(), f'{exe} missing: ros2 run {PACKAGE} {name} would fail'
+        assert os.access(exe, os.X_OK), f'{exe} is not executable'
+
+
+@pytest.mark.slow
+def test_share_holds_package_xml_config_and_launch_files(colcon_install: Path) -> None:
+    share = colcon_install / 'share' / PACKAGE
+    assert (share / 'package.xml').read_bytes() == (REPO / 'package.xml').read_bytes()
+    launch = _source_data('launch/*.launch.py')
+    config = _source_data('config/**/*.yaml')
+    assert launch, 'no launch files in launch/'
+    assert config, 'no params files in config/'
+    for rel in sorted(launch | config):
+        installed = share / rel
+        assert installed.is_file(), f'{rel} is not installed to share/{PACKAGE}/{rel} (setup.py data_files)'
+        assert installed.read_bytes() == (REPO / rel).read_bytes()
+
+
+@pytest.mark.slow
+def test_ament_index_marker_and_ros2_run_lookup(colcon_install: Path,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    from ament_index_python.packages import get_package_prefix
+
+    marker = colcon_install / 'share' / 'ament_index' / 'resource_index' / 'packages' / PACKAGE
+    assert marker.is_file()
+    # ros2 run: the package prefix comes from the ament index on AMENT_PREFIX_PATH ...
+    monkeypatch.setenv('AMENT_PREFIX_PATH', str(colcon_install))
+    prefix = Path(get_package_prefix(PACKAGE))
+    assert prefix == colcon_install
+    # ... and the executable is <prefix>/lib/<package>/<name>, run directly.
+    env = dict(os.environ)
+    env['PYTHONPATH'] = str(_site_packages(prefix))
+    result = subprocess.run([str(prefix / 'lib' / PACKAGE / 'tdrslip'), '--version'], cwd=prefix, env=env,
+                            capture_output=True, text=True, timeout=120)
+    from tdrslip_core import __version__
+
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == f'tdrslip {__version__}'
+    # The code that ran is the installed copy, not the source tree.
+    where = subprocess.run([sys.executable, '-c', 'import tdrslip_ros.cli; print(tdrslip_ros.cli.__file__)'],
+                           cwd=prefix, env=env, capture_output=True, text=True, timeout=120)
+    assert where.returncode == 0, where.stderr
+    assert Path(where.stdout.strip()).is_relative_to(prefix)
+
+
+@pytest.mark.slow
+def test_sourcing_install_setup_bash_exports_the_package(colcon_install: Path) -> None:
+    """The README's `source install/setup.bash` puts the package on AMENT_PREFIX_PATH and PYTHONPATH."""
+    install = colcon_install.parent
+    env = {k: v for k, v in os.environ.items() if k not in ('AMENT_PREFIX_PATH', 'PYTHONPATH')}
+    script = f'source {install / "setup.bash"} && printf "%s\\n%s\\n" "$AMENT_PREFIX_PATH" "$PYTHONPATH"'
+    result = subprocess.run(['bash', '-c', script], env=env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    ament, pythonpath = result.stdout.splitlines()[:2]
+    assert str(colcon_install) in ament.split(os.pathsep)
+    assert str(_site_packages(colcon_install)) in pythonpath.split(os.pathsep)
+
+
+def test_package_xml_is_format_3_ament_python() -> None:
+    from catkin_pkg.package import parse_package
+
+    pkg = parse_package(str(REPO / 'package.xml'))
+    assert pkg.package_format == 3
+    assert pkg.name == PACKAGE
+    assert pkg.get_build_type() == 'ament_python'
+    assert 'rclpy' in {d.name for d in pkg.exec_depends}
+    from tdrslip_core import __version__
+
+    assert pkg.version == _setup_keywords()['version'] == __version__
+
+
+@pytest.mark.parametrize('name', sorted(_console_scripts()))
+def test_entry_point_target_is_importable(name: str) -> None:
+    module_name, _, attr = _console_scripts()[name].partition(':')
+    module = importlib.import_module(module_name)
+    assert callable(getattr(module, attr)), f'{name}: {module_name}.{attr} is not callable'
+
+
+def test_launch_files_compile_and_start_only_existing_executables() -> None:
+    scripts = _console_scripts()
+    for path in sorted(REPO.glob('launch/*.launch.py')):
+        source = path.read_text()
+        compile(source, str(path), 'exec')  # valid Python; launch_ros itself is not installable here
+        tree = ast.parse(source, filename=str(path))
+        functions = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
+        assert 'generate_launch_description' in functions, path.name
+        assigned = {}
+        for node in tree.body:
+            if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name):
+                assigned[node.targets[0].id] = node.value
+        if path.name == 'experiment.launch.py':
+            assert 'NODE_EXECUTABLES' in assigned, f'{path.name} lists its nodes in NODE_EXECUTABLES'
+        if 'NODE_EXECUTABLES' in assigned:
+            executables = ast.literal_eval(assigned['NODE_EXECUTABLES'])
+            assert executables, f'{path.name}: NODE_EXECUTABLES is empty'
+            missing = sorted(set(executables) - set(scripts))
+            assert not missing, f'{path.name} starts {missing}, which are not console_scripts in setup.py'
