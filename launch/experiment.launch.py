@@ -24,7 +24,7 @@ def _nodes(context: LaunchContext) -> list[Node]:
     params_file = LaunchConfiguration('params_file').perform(context)
     parameters = [params_file] if params_file else []
     return [
-        Node(package=PACKAGE, executable=executable, name=executable, parameters=parameters, output='screen')
+        Node(package=PACKAGE, executable=executable, parameters=parameters, output='screen')
         for executable in NODE_EXECUTABLES
     ]
 
