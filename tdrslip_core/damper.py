@@ -25,13 +25,14 @@ import csv
 import itertools
 import math
 import os
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Final
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import curve_fit
+from scipy.optimize import OptimizeWarning, curve_fit
 
 FloatArray = NDArray[np.float64]
 
@@ -196,9 +197,18 @@ def damped_oscillation(t: ArrayLike, amplitude: float, decay_rate: float, damped
 
 def _model(tt: FloatArray, a: float, b: float, s: float, wd: float, c: float) -> FloatArray:
     # Linear in (a, b, c): theta = exp(-s t) (a cos wd t + b sin wd t) + c; no phase wrap-around.
-    env = np.exp(-s * tt)
+    env = np.exp(np.clip(-s * tt, -700.0, 700.0))
     out: FloatArray = env * (a * np.cos(wd * tt) + b * np.sin(wd * tt)) + c
     return out
+
+
+def _model_jac(tt: FloatArray, a: float, b: float, s: float, wd: float, c: float) -> FloatArray:
+    env = np.exp(np.clip(-s * tt, -700.0, 700.0))
+    cos, sin = np.cos(wd * tt), np.sin(wd * tt)
+    osc = a * cos + b * sin
+    jac: FloatArray = np.column_stack((env * cos, env * sin, -tt * env * osc,
+                                       tt * env * (b * cos - a * sin), np.ones_like(tt)))
+    return jac
 
 
 def _linear_part(tt: FloatArray, y: FloatArray, s: float, wd: float) -> tuple[FloatArray, float]:
@@ -210,49 +220,89 @@ def _linear_part(tt: FloatArray, y: FloatArray, s: float, wd: float) -> tuple[Fl
     return coef.astype(np.float64), float(resid @ resid)
 
 
+_GRID_SAMPLES: Final = 1500
+
+
 def _initial_guess(tt: FloatArray, y: FloatArray) -> tuple[float, float]:
-    """(s, w_d) to start the fit from: FFT peak, zero crossings and log-decrement, refined on a grid."""
+    """(s, w_d) to start the fit from: FFT peak, zero crossings and log-decrement, refined on a grid.
+
+    A heavily damped ring-down (Table II's 1M oil has a damping ratio of 0.75) is down in the
+    noise after a cycle, so the estimates use only the part of the record above the noise
+    floor, taken from the record's last fifth.
+    """
     n = tt.size
     span = float(tt[-1])
     dt = span / (n - 1)
+    w_min, w_nyquist = 2.0 * math.pi / span, math.pi / dt
     # Uniform resampling for the FFT (the record may be unevenly sampled).
     tu = np.linspace(0.0, span, n)
     yu = np.interp(tu, tt, y)
-    yc = yu - float(np.median(yu[-max(n // 5, 1):]))
-    spec = np.abs(np.fft.rfft(yc * np.hanning(n), n=8 * n))
-    freqs = 2.0 * math.pi * np.fft.rfftfreq(8 * n, d=dt)
-    spec[0] = 0.0
+    tail = yu[-max(n // 5, 2):]
+    yc = yu - float(np.median(tail))
+    noise = float(np.std(tail))
+    above = np.flatnonzero(np.abs(yc) > 5.0 * noise)
+    n_active = int(above[-1]) + 1 if above.size and above[-1] >= 8 else n
+    # FFT peak of the active part, no window (a decay is its own window), zero-padded.
+    m = max(8 * n_active, 4096)
+    spec = np.abs(np.fft.rfft(yc[:n_active], n=m))
+    freqs = 2.0 * math.pi * np.fft.rfftfreq(m, d=dt)
+    spec[freqs < w_min] = 0.0
     wd_candidates = [float(freqs[int(np.argmax(spec))])]
-    # Zero crossings of the centred signal (half a period apart).
-    signs = np.signbit(yc)
-    crossings = tu[1:][signs[1:] != signs[:-1]]
+    # Zero crossings with hysteresis (a crossing counts once the signal passes +-2 noise).
+    level = np.where(yc[:n_active] > 2.0 * noise, 1, np.where(yc[:n_active] < -2.0 * noise, -1, 0))
+    nonzero = np.flatnonzero(level)
+    switches = nonzero[1:][level[nonzero[1:]] != level[nonzero[:-1]]]
+    crossings = tu[switches]
     if crossings.size >= 2:
         wd_candidates.append(math.pi / float(np.median(np.diff(crossings))))
-    w_nyquist = math.pi / dt
-    wd_candidates = [w for w in wd_candidates if 0.0 < w < w_nyquist] or [2.0 * math.pi / span]
+    wd_candidates = [w for w in wd_candidates if w_min <= w < w_nyquist] or [w_min]
     # Log-decrement between successive extrema of |yc| (one per half period).
-    s_candidates = [0.0]
+    s_candidates: list[float] = []
     if crossings.size >= 2:
         extrema = [(float(tu[i0 + j]), float(abs(yc[i0 + j])))
-                   for i0, i1 in itertools.pairwise(np.searchsorted(tu, crossings)) if i1 > i0
+                   for i0, i1 in itertools.pairwise(switches) if i1 > i0
                    for j in [int(np.argmax(np.abs(yc[i0:i1])))]]
         if len(extrema) >= 2:
             (ta, pa), (tb, pb) = extrema[:2]
             if pa > 0.0 and pb > 0.0 and tb > ta:
                 s_candidates.append(math.log(pa / pb) / (tb - ta))
-    # Refine on a coarse (s, w_d) grid around the candidates, judged by the linear least squares.
-    best: tuple[float, float, float] = (math.inf, s_candidates[-1], wd_candidates[0])
-    for wd0 in wd_candidates:
-        for wd in wd0 * np.geomspace(0.5, 2.0, 15):
-            if not 0.0 < wd < w_nyquist:
-                continue
-            s_grid = np.concatenate((np.array(s_candidates), wd * np.array(
-                [-0.05, -0.01, 0.0, 0.01, 0.03, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.5])))
-            for s in s_grid:
-                _, rss = _linear_part(tt, y, float(s), float(wd))
-                if rss < best[0]:
-                    best = (rss, float(s), float(wd))
+    # Refine on (s, w_d) grids, around the candidates and over the whole band, judged by the
+    # residual of the linear least squares in the remaining parameters (variable projection).
+    # Long records are thinned for the grid only, keeping >= 8 samples per candidate period.
+    step = max(1, min(n // _GRID_SAMPLES, int(w_nyquist / (8.0 * max(wd_candidates)))))
+    tg, yg = tt[::step], y[::step]
+    zetas = np.array([-0.05, -0.01, 0.0, 0.01, 0.03, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5, 2.5])
+    wd_grid = np.concatenate([w * np.geomspace(0.5, 2.0, 15) for w in wd_candidates]
+                             + [np.geomspace(w_min, 0.5 * w_nyquist / step, 40)])
+    best: tuple[float, float, float] = (math.inf, 0.0, wd_candidates[0])
+    for wd in wd_grid:
+        if not 0.0 < wd < w_nyquist / step:
+            continue
+        s_values = np.concatenate((np.array(s_candidates), wd * zetas))
+        rss = _grid_rss(tg, yg, s_values, float(wd))
+        k = int(np.argmin(rss))
+        if rss[k] < best[0]:
+            best = (float(rss[k]), float(s_values[k]), float(wd))
     return best[1], best[2]
+
+
+def _grid_rss(tt: FloatArray, y: FloatArray, s_values: FloatArray, wd: float) -> FloatArray:
+    """Residual sum of squares of the linear fit in (a, b, c) for each s at one w_d (normal equations)."""
+    env = np.exp(np.clip(-np.outer(s_values, tt), -300.0, 300.0))
+    basis = np.stack((env * np.cos(wd * tt), env * np.sin(wd * tt), np.ones_like(env)), axis=-1)  # (S, n, 3)
+    basis /= np.maximum(np.linalg.norm(basis, axis=1, keepdims=True), 1e-300)  # scaling leaves the fit
+    basis_t = basis.transpose(0, 2, 1)
+    gram = basis_t @ basis
+    rhs = basis_t @ y  # (S, 3)
+    coef = (np.linalg.pinv(gram) @ rhs[:, :, None])[:, :, 0]
+    rss: FloatArray = float(y @ y) - np.sum(coef * rhs, axis=1)
+    return rss
+
+
+def _too_few_cycles(wd: float, span: float) -> str:
+    cycles = wd * span / (2.0 * math.pi)
+    return (f'record spans {cycles:.2f} oscillation cycles (w_d = {wd:.3g} rad/s over {span:.3g} s), '
+            f'fewer than {MIN_CYCLES} (too short, overdamped or not oscillating)')
 
 
 def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeVibrationFit:
@@ -285,7 +335,7 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
     tt = tt - t0
     span = float(tt[-1])
     sst = float(np.sum((y - y.mean()) ** 2))
-    if sst == 0.0:
+    if float(np.ptp(y)) <= 1e-12 * max(float(np.max(np.abs(y))), 1e-300):
         msg = 'angle is constant: no oscillation to fit'
         raise DamperError(msg)
 
@@ -293,14 +343,21 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
     (a0, b0, c0), _ = _linear_part(tt, y, s0, wd0)
     w_nyquist = math.pi * (tt.size - 1) / span
     try:
-        popt, pcov = curve_fit(
-            _model, tt, y, p0=[a0, b0, s0, wd0, c0],
-            bounds=([-np.inf, -np.inf, -np.inf, 0.0, -np.inf], [np.inf, np.inf, np.inf, w_nyquist, np.inf]),
-            x_scale='jac', max_nfev=2000,
-        )
+        # Non-decays may drive the optimiser through overflowing trial steps; they end in the checks below.
+        with np.errstate(all='ignore'), warnings.catch_warnings():
+            warnings.simplefilter('ignore', OptimizeWarning)
+            popt, pcov = curve_fit(
+                _model, tt, y, p0=[a0, b0, s0, wd0, c0],
+                bounds=([-np.inf, -np.inf, -np.inf, 0.0, -np.inf],
+                        [np.inf, np.inf, np.inf, w_nyquist, np.inf]),
+                jac=_model_jac, x_scale='jac', max_nfev=1000,
+            )
     except (RuntimeError, ValueError, FloatingPointError) as exc:
-        reason = str(exc).splitlines()[0]
-        msg = f'damped-oscillator fit did not converge ({reason}): not a free-vibration decay'
+        if wd0 * span / (2.0 * math.pi) < MIN_CYCLES:  # e.g. overdamped: w_d creeps to 0 without converging
+            msg = _too_few_cycles(wd0, span)
+        else:
+            reason = str(exc).splitlines()[0]
+            msg = f'damped-oscillator fit did not converge ({reason}): not a free-vibration decay'
         raise DamperError(msg) from None
     a, b, s, wd, c = (float(v) for v in popt)
     resid = y - _model(tt, a, b, s, wd, c)
@@ -320,9 +377,7 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
                f'{100.0 * math.expm1(-s * span):.3g} % over the record): not a free-vibration decay')
         raise DamperError(msg)
     if cycles < MIN_CYCLES:
-        msg = (f'record spans {cycles:.2f} oscillation cycles (w_d = {wd:.3g} rad/s over {span:.3g} s), '
-               f'fewer than {MIN_CYCLES} (too short, overdamped or not oscillating)')
-        raise DamperError(msg)
+        raise DamperError(_too_few_cycles(wd, span))
     total_decay = -math.expm1(-s * span)
     if s <= 3.0 * s_std or total_decay < MIN_TOTAL_DECAY:
         msg = (f'amplitude does not decay (decay rate {s:.3g} +/- {s_std:.2g} 1/s, '
