@@ -17,6 +17,7 @@ from tdrslip_core.damper import (
     TABLE_II,
     TABLE_II_K_T,
     DamperError,
+    OilRow,
     damped_oscillation,
     design_damping,
     dynamic_viscosity,
@@ -33,8 +34,8 @@ def _truncate(x: float, digits: int) -> float:
     return math.floor(x * 10 ** digits) / 10 ** digits
 
 
-def _c_over_k(row: object) -> float:
-    return 2.0 * row.decay_rate / row.natural_frequency ** 2  # type: ignore[attr-defined]
+def _c_over_k(row: OilRow) -> float:
+    return 2.0 * row.decay_rate / row.natural_frequency ** 2
 
 
 def _decay(oil: str, *, rate_hz: float, duration: float = 0.4, noise: float = 0.01, seed: int = 0,
