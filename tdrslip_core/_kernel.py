@@ -1,0 +1,380 @@
+"""Compiled stride evaluator: adaptive DOP853 over the stance, exact liftoff, analytic flight.
+
+One stride per state, many states per call (``stride_batch``, parallel over states). The
+stance is integrated with the 8th-order Dormand-Prince pair (Hairer's DOP853 tableau,
+taken from scipy so both integrators share one set of coefficients) with scipy's error
+norm; liftoff (Fy falls through zero) is located by re-taking the final step with a
+bracketing secant (Anderson-Bjoerck) on its length, so the liftoff state is as accurate
+as any other step. Flight is the closed form of eq. (9).
+
+Everything here is numba-compiled; the pure-Python equations live in ``dynamics``. This
+module is private: ``stride`` and ``return_map`` wrap it with named results.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numba import njit, prange
+from scipy.integrate._ivp import dop853_coefficients as _dop
+
+from tdrslip_core import dynamics as _dyn
+
+# The stage tableau: 12 stages, FSAL 13th evaluation for the error estimate.
+N_STAGES = int(_dop.N_STAGES)
+A = np.ascontiguousarray(_dop.A[:N_STAGES, :N_STAGES], dtype=np.float64)
+B = np.ascontiguousarray(_dop.B, dtype=np.float64)
+E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
+E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
+
+NSTATE = 6  # theta, phi, theta_dot, phi_dot, work of tau, damper dissipation
+
+# Status codes (names in tdrslip_core.stride.FAILURE_REASONS).
+OK = 0
+FAIL_NEGATIVE_FORCE_TD = 1
+FAIL_RIM_THROUGH_GROUND = 2
+FAIL_MASS_THROUGH_GROUND = 3
+FAIL_STANCE_TOO_LONG = 4
+FAIL_BACKWARD_LIFTOFF = 5
+FAIL_APEX_BELOW_TD = 6
+FAIL_SINGULAR = 7
+FAIL_NONFINITE = 8
+FAIL_BAD_TOUCHDOWN = 9
+
+# Output columns of a stride row.
+O_STATUS, O_V, O_ALPHA, O_T_STANCE, O_T_FLIGHT = 0, 1, 2, 3, 4
+O_TH, O_PH, O_THD, O_PHD = 5, 6, 7, 8
+O_X, O_Y, O_XD, O_YD = 9, 10, 11, 12
+O_WORK, O_DISS, O_DROP = 13, 14, 15
+O_X_TD, O_FRICTION, O_REVERSE, O_STEPS = 16, 17, 18, 19
+O_E_TD, O_E_LO, O_FY_TD = 20, 21, 22
+NOUT = 23
+
+# Params row: l, r, phi0, k, c, q_theta.
+P_L, P_R, P_PHI0, P_K, P_C, P_Q = 0, 1, 2, 3, 4, 5
+
+FRICTION_MIN_FY = 0.1  # friction demand |Fx|/Fy is reported where Fy >= 0.1 m g
+MAX_STEPS = 20000  # accepted + rejected steps per stance, then give up
+# Leg nearly straight: det J = -l r (sin phi + cos theta) close to 0.
+SINGULAR_TOL = 2e-2
+
+_acc = njit(cache=True, inline='always')(_dyn.accelerations)
+
+
+@njit(cache=True, inline='always')
+def _rhs(y: Any, p: Any, out: Any) -> None:
+    thdd, phdd, _, _ = _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])
+    out[0] = y[2]
+    out[1] = y[3]
+    out[2] = thdd
+    out[3] = phdd
+    out[4] = p[5] * y[2]          # dW/dt = Q_theta theta_dot
+    out[5] = p[4] * y[3] * y[3]   # dD/dt = c phi_dot^2
+
+
+@njit(cache=True)
+def _fy(y: Any, p: Any) -> float:
+    return _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])[3]
+
+
+@njit(cache=True)
+def _step(y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any, ytmp: Any) -> None:
+    """One DOP853 step from y (with f0 = f(y)); fills ynew, fnew = f(ynew) and stages K."""
+    n = NSTATE
+    for j in range(n):
+        K[0, j] = f0[j]
+    for s in range(1, N_STAGES):
+        for j in range(n):
+            acc = 0.0
+            for m in range(s):
+                acc += A[s, m] * K[m, j]
+            ytmp[j] = y[j] + h * acc
+        _rhs(ytmp, p, K[s])
+    for j in range(n):
+        acc = 0.0
+        for m in range(N_STAGES):
+            acc += B[m] * K[m, j]
+        ynew[j] = y[j] + h * acc
+    _rhs(ynew, p, fnew)
+    for j in range(n):
+        K[N_STAGES, j] = fnew[j]
+
+
+@njit(cache=True)
+def _error_norm(K: Any, h: float, y: Any, ynew: Any, rtol: float, atol: float) -> float:
+    """scipy's DOP853 error norm (5th- and 3rd-order estimates blended)."""
+    e5 = 0.0
+    e3 = 0.0
+    for j in range(NSTATE):
+        sc = atol + max(abs(y[j]), abs(ynew[j])) * rtol
+        a5 = 0.0
+        a3 = 0.0
+        for m in range(N_STAGES + 1):
+            a5 += E5[m] * K[m, j]
+            a3 += E3[m] * K[m, j]
+        e5 += (a5 / sc) ** 2
+        e3 += (a3 / sc) ** 2
+    if e5 == 0.0 and e3 == 0.0:
+        return 0.0
+    return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * NSTATE)
+
+
+@njit(cache=True)
+def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_max: float,
+                     t_samples: Any, samples: Any, out: Any) -> int:
+    """Integrate one stance from touchdown state y0 to liftoff.
+
+    Fills ``out`` (a stride row) with the liftoff state and stance statistics, and, when
+    ``t_samples`` is non-empty, ``samples[i] = (t, theta, phi, theta_dot, phi_dot, W, D)``
+    at those times (steps are shortened to land on them) followed by the liftoff state.
+    Returns the number of sample rows written.
+    """
+    n = NSTATE
+    K = np.empty((N_STAGES + 1, n))
+    y = y0.copy()
+    f = np.empty(n)
+    ynew = np.empty(n)
+    fnew = np.empty(n)
+    ytmp = np.empty(n)
+    yl = np.empty(n)
+    fl = np.empty(n)
+    _rhs(y, p, f)
+    l, r = p[P_L], p[P_R]
+
+    fy0 = _fy(y, p)
+    out[O_FY_TD] = fy0
+    if not fy0 > -1e-12:
+        out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
+        return 0
+    n_samp = t_samples.shape[0]
+    i_samp = 0
+    n_rec = 0
+    t = 0.0
+    h = 1e-3
+    fy_prev = fy0
+    thd_min = y[2]
+    thd_max = y[2]
+    friction = 0.0
+    steps = 0
+    rejects = 0
+    status = -1
+    while status < 0:
+        # Shorten the step to hit the next sample time.
+        h_try = h
+        hit_sample = False
+        if i_samp < n_samp:
+            if t_samples[i_samp] <= t:
+                samples[n_rec, 0] = t
+                for j in range(n):
+                    samples[n_rec, 1 + j] = y[j]
+                n_rec += 1
+                i_samp += 1
+                continue
+            if t + h_try >= t_samples[i_samp]:
+                h_try = t_samples[i_samp] - t
+                hit_sample = True
+        if (h_try < 1e-12 * (1.0 + t) and not hit_sample) or steps + rejects > MAX_STEPS:
+            status = FAIL_NONFINITE  # step size underflow or runaway step count
+            break
+        _step(y, f, h_try, p, K, ynew, fnew, ytmp)
+        err = _error_norm(K, h_try, y, ynew, rtol, atol)
+        if not math.isfinite(err):
+            rejects += 1
+            h = 0.2 * h_try
+            continue
+        if err > 1.0:
+            rejects += 1
+            h = h_try * max(0.2, 0.9 * err ** (-1.0 / 8.0))
+            continue
+        # Accepted.
+        steps += 1
+        if err == 0.0:
+            fac = 10.0
+        else:
+            fac = min(10.0, max(0.2, 0.9 * err ** (-1.0 / 8.0)))
+        h_next = h_try * fac
+        fy_new = _fy(ynew, p)
+        if fy_new <= 0.0 and (fy_prev > 0.0 or steps > 1):
+            if steps == 1 and fy_prev <= 1e-12:
+                # Started at Fy = 0 and went negative: the leg would pull on the ground.
+                status = FAIL_NEGATIVE_FORCE_TD
+                break
+            # Liftoff inside this step: find h* with Fy(step(y, h*)) = 0.
+            a_h = 0.0
+            fa = fy_prev
+            b_h = h_try
+            fb = fy_new
+            side = 0
+            m_h = b_h
+            for _ in range(80):
+                m_h = (a_h * fb - b_h * fa) / (fb - fa)
+                if not (a_h < m_h < b_h):
+                    m_h = 0.5 * (a_h + b_h)
+                _step(y, f, m_h, p, K, ytmp, fl, yl)
+                fm = _fy(ytmp, p)
+                if fm > 0.0:
+                    a_h = m_h
+                    fa = fm
+                    if side == 1:
+                        fb *= 0.5  # Illinois: keep the stale end from stalling the secant
+                    side = 1
+                else:
+                    b_h = m_h
+                    fb = fm
+                    if side == -1:
+                        fa *= 0.5
+                    side = -1
+                if b_h - a_h <= 1e-15 or abs(fm) < 1e-15:
+                    break
+            # Liftoff state: the last trial step (|Fy| at round-off level).
+            t = t + m_h
+            for j in range(n):
+                y[j] = ytmp[j]
+            status = OK
+        else:
+            t = t + h_try
+            for j in range(n):
+                y[j] = ynew[j]
+                f[j] = fnew[j]
+            fy_prev = fy_new
+            if hit_sample:
+                t = t_samples[i_samp]  # land exactly; h keeps the controller's value
+            else:
+                h = h_next
+        # Checks on the new state.
+        if y[2] < thd_min:
+            thd_min = y[2]
+        if y[2] > thd_max:
+            thd_max = y[2]
+        th = y[0]
+        ph = y[1]
+        _, _, fx, fyv = _acc(th, ph, y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])
+        if fyv >= FRICTION_MIN_FY:
+            dem = abs(fx) / fyv
+            if dem > friction:
+                friction = dem
+        if status == OK:
+            break
+        for j in range(n):
+            if not math.isfinite(y[j]):
+                status = FAIL_NONFINITE
+        if status >= 0:
+            break
+        if math.cos(ph - th) <= 0.0:
+            status = FAIL_RIM_THROUGH_GROUND
+            break
+        if r + r * math.sin(ph - th) + l * math.sin(th) <= 0.0:
+            status = FAIL_MASS_THROUGH_GROUND
+            break
+        if abs(math.sin(ph) + math.cos(th)) < SINGULAR_TOL:
+            status = FAIL_SINGULAR
+            break
+        if t > t_max:
+            status = FAIL_STANCE_TOO_LONG
+            break
+    out[O_STATUS] = status
+    out[O_T_STANCE] = t
+    out[O_TH] = y[0]
+    out[O_PH] = y[1]
+    out[O_THD] = y[2]
+    out[O_PHD] = y[3]
+    out[O_WORK] = y[4]
+    out[O_DISS] = y[5]
+    out[O_FRICTION] = friction
+    out[O_REVERSE] = 1.0 if (thd_min < 0.0 < thd_max) else 0.0
+    out[O_STEPS] = steps
+    if n_samp > 0:
+        samples[n_rec, 0] = t
+        for j in range(n):
+            samples[n_rec, 1 + j] = y[j]
+        n_rec += 1
+    return n_rec
+
+
+@njit(cache=True)
+def stride_one(p: Any, beta: float, v: float, alpha: float, rtol: float, atol: float,
+               t_max: float, t_samples: Any, samples: Any, out: Any) -> int:
+    """One stride from touchdown (beta, v, alpha) to the next touchdown; fills ``out``."""
+    for j in range(NOUT):
+        out[j] = math.nan
+    out[O_STATUS] = FAIL_BAD_TOUCHDOWN
+    l, r, phi0, k = p[P_L], p[P_R], p[P_PHI0], p[P_K]
+    if not (math.isfinite(v) and math.isfinite(alpha) and math.isfinite(beta)) or v < 0.0:
+        return 0
+    th = beta
+    ph = phi0
+    a11 = -r * (1.0 + math.sin(ph - th)) - l * math.sin(th)
+    a12 = r * (1.0 + math.sin(ph - th))
+    a21 = -r * math.cos(ph - th) + l * math.cos(th)
+    a22 = r * math.cos(ph - th)
+    det = a11 * a22 - a12 * a21
+    if abs(det) < 1e-12 or math.cos(ph - th) <= 0.0:
+        out[O_STATUS] = FAIL_SINGULAR if abs(det) < 1e-12 else FAIL_RIM_THROUGH_GROUND
+        return 0
+    xd = v * math.cos(alpha)
+    yd = -v * math.sin(alpha)
+    y0 = np.empty(NSTATE)
+    y0[0] = th
+    y0[1] = ph
+    y0[2] = (a22 * xd - a12 * yd) / det
+    y0[3] = (-a21 * xd + a11 * yd) / det
+    y0[4] = 0.0
+    y0[5] = 0.0
+    y_td = r + r * math.sin(ph - th) + l * math.sin(th)
+    x_td = -r * math.cos(ph - th) + l * math.cos(th)
+    out[O_X_TD] = x_td
+    out[O_E_TD] = 0.5 * v * v + y_td
+    n_rec = integrate_stance(p, beta, y0, rtol, atol, t_max, t_samples, samples, out)
+    # Liftoff kinematics.
+    th = out[O_TH]
+    ph = out[O_PH]
+    thd = out[O_THD]
+    phd = out[O_PHD]
+    u = ph - th
+    x = r * (ph - phi0 - th + beta) - r * math.cos(u) + l * math.cos(th)
+    y = r + r * math.sin(u) + l * math.sin(th)
+    xdl = r * (1.0 + math.sin(u)) * (phd - thd) - l * math.sin(th) * thd
+    ydl = r * math.cos(u) * (phd - thd) + l * math.cos(th) * thd
+    out[O_X] = x
+    out[O_Y] = y
+    out[O_XD] = xdl
+    out[O_YD] = ydl
+    spring = 0.5 * k * (ph - phi0) ** 2
+    out[O_DROP] = spring
+    out[O_E_LO] = 0.5 * (xdl * xdl + ydl * ydl) + y + spring
+    if out[O_STATUS] != OK:
+        return n_rec
+    # Eq. (11): forward motion at liftoff.
+    if not xdl > 0.0:
+        out[O_STATUS] = FAIL_BACKWARD_LIFTOFF
+        return n_rec
+    # Eq. (9), (10), (12): ballistic flight to the touchdown height, descending.
+    disc = ydl * ydl + 2.0 * (y - y_td)
+    if disc <= 0.0:
+        out[O_STATUS] = FAIL_APEX_BELOW_TD
+        return n_rec
+    tf = ydl + math.sqrt(disc)
+    if not tf > 0.0:
+        out[O_STATUS] = FAIL_APEX_BELOW_TD
+        return n_rec
+    yd_td = ydl - tf
+    out[O_T_FLIGHT] = tf
+    out[O_V] = math.sqrt(xdl * xdl + yd_td * yd_td)
+    out[O_ALPHA] = math.atan2(-yd_td, xdl)
+    out[O_STATUS] = OK
+    return n_rec
+
+
+@njit(cache=True, parallel=True)
+def stride_batch(params: Any, beta: Any, v: Any, alpha: Any, rtol: float, atol: float,
+                 t_max: float) -> Any:
+    """Strides for N states; params (N, 6), beta/v/alpha (N,). Returns (N, NOUT)."""
+    n = v.shape[0]
+    out = np.empty((n, NOUT))
+    for i in prange(n):
+        t_s = np.empty(0)
+        s = np.empty((1, NSTATE + 1))
+        stride_one(params[i], beta[i], v[i], alpha[i], rtol, atol, t_max, t_s, s, out[i])
+    return out
