@@ -1,0 +1,36 @@
+# The hexapod robot: one place for its parameters (URDF generation, the simulator's
+# spring-damper legs and hip motors, and the mapping to dimensionless TDR-SLIP parameters).
+# Standard ROS 2 params format: every node can load it with --params-file; without ROS use
+# hexapod_sim_node.robot_model.load_robot_config(path).
+#
+# Frames: body x forward, y left, z up; the body origin is its centre of mass.
+# Leg (paper Table I, Fig. 7): hip motor joint -> upper beam of length leg_l -> passive
+# revolute joint (torsional spring k_t, damper c_t of the chosen `damper` setting) -> half-circular
+# rim of radius leg_r. The passive joint lies on the rim circle; the line joint->rim centre makes
+# the angle phi with the beam (joint->hip), phi = phi0 at rest. Standing with the beam vertical the
+# hip is at l0 = leg_l + leg_r (1 - cos phi0) = 0.146 m (Table I "leg length").
+/**:
+  ros__parameters:
+    robot:
+      mass: 2.9                       # kg, whole robot (body + 6 legs); not given in the paper
+      body_size: [0.5, 0.2, 0.05]     # m, box (length x, width y, height z); box inertia
+      hip_x: [0.2, 0.0, -0.2]         # m, hip positions along x for legs 1 (front), 2, 3 (rear)
+      hip_y: 0.125                    # m, |y| of the hips (legs just outside the body)
+      leg_l: 0.111                    # m, hip to passive joint (upper beam)
+      leg_r: 0.070                    # m, rim radius (Table I)
+      leg_width: 0.030                # m, rim width (Table I)
+      leg_bar_width: 0.018            # m, beam width (Table I)
+      phi0_deg: 60.0                  # deg, rest angle of the passive joint (Table I "damper position")
+      leg_mass: 0.26                  # kg per leg (Table I)
+      rim_mass: 0.18                  # kg of leg_mass in the rim (thin half ring, I_joint = 2 m r^2);
+                                      # gives k_t / I = (63 rad/s)^2 as Table II's free vibration
+      k_t: 7.0                        # N m/rad, torsional spring per leg
+      damper: '1M'                    # leg setting, one of damper_settings
+      damper_settings: ['none', '200k', '500k', '1M']
+      damper_c_t: [0.0, 0.069, 0.1036, 0.1674]   # N m s/rad per leg (Table II measured c_t)
+      hip_kp: 30.0                    # N m/rad, hip PD
+      hip_kd: 0.5                     # N m s/rad
+      hip_torque_limit: 6.0           # N m, stall torque of a hip motor
+      hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there)
+      friction: 0.9                   # rim lateral friction (pybullet multiplies it by the ground's)
+      rolling_friction: 0.0           # rim rolling friction (m)

@@ -1,0 +1,150 @@
+"""Hip command windows sampled at the simulator's own time (no ROS, no pybullet).
+
+The gait node sends windows of hip set points stamped in sim time; the simulator samples
+them at every physics step (cubic Hermite between points for position and velocity, linear
+for the feedforward torque), so the motion does not depend on when messages are delivered.
+A newer window replaces the stored points from its first point's time on. Where no window
+covers the current time the hips hold where they were with a limited torque; if that lasts
+`timeout_s` the commander reports a timeout.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+N_HIPS = 6
+
+
+class TrajectoryError(ValueError):
+    """A command window is unusable; the message says why."""
+
+
+@dataclass(frozen=True)
+class HipSetpoint:
+    """What the hip controllers track at one instant (arrays of 6, order of robot_model.HIP_JOINTS)."""
+
+    position: np.ndarray
+    velocity: np.ndarray
+    effort: np.ndarray
+    torque_limit: float | None  # None: the motors' own limits
+    covered: bool
+
+
+class HipTrajectory:
+    """Stored hip set points (absolute sim times), sampled by cubic Hermite interpolation."""
+
+    def __init__(self) -> None:
+        self._t = np.empty(0)
+        self._q = np.empty((0, N_HIPS))
+        self._v = np.empty((0, N_HIPS))
+        self._e = np.empty((0, N_HIPS))
+        self._i = 0
+
+    def __len__(self) -> int:
+        return len(self._t)
+
+    @property
+    def end_time(self) -> float:
+        return float(self._t[-1]) if len(self._t) else -math.inf
+
+    def insert(self, t: np.ndarray, q: np.ndarray, v: np.ndarray | None = None,
+               e: np.ndarray | None = None) -> None:
+        """Add a window: times (n,) and positions, velocities, efforts (n, 6); replaces from t[0] on."""
+        t = np.asarray(t, dtype=float)
+        q = np.asarray(q, dtype=float)
+        n = len(t)
+        if n == 0:
+            raise TrajectoryError('the window has no points')
+        if q.shape != (n, N_HIPS):
+            raise TrajectoryError(f'positions must be {n} x {N_HIPS}, got shape {q.shape}')
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
+            raise TrajectoryError('point times (header.stamp + time_from_start) must strictly increase')
+        if not np.all(np.isfinite(q)):
+            raise TrajectoryError('positions must be finite')
+        if v is None:
+            v = np.gradient(q, t, axis=0) if n > 1 else np.zeros_like(q)
+        v = np.asarray(v, dtype=float)
+        e = np.zeros_like(q) if e is None else np.asarray(e, dtype=float)
+        for name, a in (('velocities', v), ('effort', e)):
+            if a.shape != (n, N_HIPS):
+                raise TrajectoryError(f'{name} must be empty or {n} x {N_HIPS}, got shape {a.shape}')
+            if not np.all(np.isfinite(a)):
+                raise TrajectoryError(f'{name} must be finite')
+        keep = self._t < t[0]
+        self._t = np.concatenate([self._t[keep], t])
+        self._q = np.concatenate([self._q[keep], q])
+        self._v = np.concatenate([self._v[keep], v])
+        self._e = np.concatenate([self._e[keep], e])
+        self._i = 0
+
+    def covers(self, t: float) -> bool:
+        return len(self._t) > 0 and self._t[0] <= t <= self._t[-1]
+
+    def sample(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """Position, velocity and effort at time t, or None where no window covers t."""
+        ts = self._t
+        n = len(ts)
+        if n == 0 or t < ts[0] or t > ts[-1]:
+            return None
+        if n == 1:
+            return self._q[0].copy(), self._v[0].copy(), self._e[0].copy()
+        i = self._i
+        if not (ts[i] <= t <= ts[i + 1] if i + 1 < n else False):
+            i = int(np.searchsorted(ts, t, side='right')) - 1
+            i = min(max(i, 0), n - 2)
+            self._i = i
+        h = float(ts[i + 1] - ts[i])
+        s = (t - float(ts[i])) / h
+        s2 = s * s
+        s3 = s2 * s
+        q0, q1, v0, v1 = self._q[i], self._q[i + 1], self._v[i], self._v[i + 1]
+        q = (2 * s3 - 3 * s2 + 1) * q0 + ((s3 - 2 * s2 + s) * h) * v0 + (3 * s2 - 2 * s3) * q1 \
+            + ((s3 - s2) * h) * v1
+        v = ((6 * s2 - 6 * s) / h) * (q0 - q1) + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
+        e = (1.0 - s) * self._e[i] + s * self._e[i + 1]
+        return q, v, e
+
+    def prune(self, t: float) -> None:
+        """Forget points no longer needed at times >= t (keeps the one at or before t)."""
+        k = int(np.searchsorted(self._t, t, side='right')) - 1
+        if k > 0:
+            self._t, self._q, self._v, self._e = self._t[k:], self._q[k:], self._v[k:], self._e[k:]
+            self._i = 0
+
+
+class HipCommander:
+    """Turns stored windows into set points; holds position with a limited torque when uncovered."""
+
+    def __init__(self, initial_positions: np.ndarray, *, timeout_s: float, hold_torque_limit: float,
+                 require_commands: bool = True) -> None:
+        self.trajectory = HipTrajectory()
+        self.timeout_s = timeout_s
+        self.hold_torque_limit = hold_torque_limit
+        self.require_commands = require_commands
+        self._hold = np.asarray(initial_positions, dtype=float).copy()
+        self._zeros = np.zeros(N_HIPS)
+        self._uncovered_since: float | None = 0.0
+        self._steps = 0
+
+    def setpoint(self, t: float, measured_positions: np.ndarray) -> HipSetpoint:
+        sample = self.trajectory.sample(t)
+        if sample is not None:
+            self._uncovered_since = None
+            self._steps += 1
+            if self._steps % 1000 == 0:
+                self.trajectory.prune(t)
+            return HipSetpoint(sample[0], sample[1], sample[2], None, True)
+        if self._uncovered_since is None:
+            self._uncovered_since = t
+            self._hold = np.asarray(measured_positions, dtype=float).copy()
+        return HipSetpoint(self._hold, self._zeros, self._zeros, self.hold_torque_limit, False)
+
+    def uncovered_for(self, t: float) -> float:
+        """Sim time since a window last covered the current time (0 while covered)."""
+        return 0.0 if self._uncovered_since is None else t - self._uncovered_since
+
+    def timed_out(self, t: float) -> bool:
+        return self.require_commands and self.uncovered_for(t) >= self.timeout_s
