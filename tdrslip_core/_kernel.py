@@ -60,10 +60,10 @@ MAX_STEPS = 20000  # accepted + rejected steps per stance, then give up
 # Leg nearly straight: det J = -l r (sin phi + cos theta) close to 0.
 SINGULAR_TOL = 2e-2
 
-_acc = njit(cache=True, inline='always')(_dyn.accelerations)
+_acc = njit(cache=True, inline='always', error_model='numpy')(_dyn.accelerations)
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline='always', error_model='numpy')
 def _rhs(y: Any, p: Any, out: Any) -> None:
     thdd, phdd, _, _ = _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])
     out[0] = y[2]
@@ -74,12 +74,12 @@ def _rhs(y: Any, p: Any, out: Any) -> None:
     out[5] = p[4] * y[3] * y[3]   # dD/dt = c phi_dot^2
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _fy(y: Any, p: Any) -> float:
     return _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])[3]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _step(y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any, ytmp: Any) -> None:
     """One DOP853 step from y (with f0 = f(y)); fills ynew, fnew = f(ynew) and stages K."""
     n = NSTATE
@@ -102,7 +102,7 @@ def _step(y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any, ytmp:
         K[N_STAGES, j] = fnew[j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _error_norm(K: Any, h: float, y: Any, ynew: Any, rtol: float, atol: float) -> float:
     """scipy's DOP853 error norm (5th- and 3rd-order estimates blended)."""
     e5 = 0.0
@@ -121,7 +121,57 @@ def _error_norm(K: Any, h: float, y: Any, ynew: Any, rtol: float, atol: float) -
     return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * NSTATE)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
+def _hermite_fy(y: Any, f: Any, ynew: Any, fnew: Any, h: float, s: float, p: Any, tmp: Any) -> float:
+    """Fy on the cubic Hermite interpolant of a step at s in [0, h]."""
+    x = s / h
+    h00 = (1.0 + 2.0 * x) * (1.0 - x) ** 2
+    h10 = x * (1.0 - x) ** 2
+    h01 = x * x * (3.0 - 2.0 * x)
+    h11 = x * x * (x - 1.0)
+    for j in range(4):
+        tmp[j] = h00 * y[j] + h10 * h * f[j] + h01 * ynew[j] + h11 * h * fnew[j]
+    return _fy(tmp, p)
+
+
+@njit(cache=True, error_model='numpy')
+def _hermite_root(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb: float, p: Any,
+                  tmp: Any) -> tuple[float, float]:
+    """Root of Fy on the step's Hermite interpolant (Illinois) and the slope there."""
+    a = 0.0
+    b = h
+    side = 0
+    m = 0.5 * h
+    for _ in range(100):
+        m = (a * fb - b * fa) / (fb - fa)
+        if not (a < m < b):
+            m = 0.5 * (a + b)
+        fm = _hermite_fy(y, f, ynew, fnew, h, m, p, tmp)
+        if fm > 0.0:
+            a = m
+            fa = fm
+            if side == 1:
+                fb *= 0.5
+            side = 1
+        else:
+            b = m
+            fb = fm
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        if abs(fm) < 1e-15 or b - a <= 1e-16 * h:
+            break
+    ds = 1e-6 * h
+    lo = max(m - ds, 0.0)
+    hi = min(m + ds, h)
+    slope = (_hermite_fy(y, f, ynew, fnew, h, hi, p, tmp)
+             - _hermite_fy(y, f, ynew, fnew, h, lo, p, tmp)) / (hi - lo)
+    if not slope < 0.0:
+        slope = (fb - fa) / h if fb != fa else -1.0
+    return m, slope
+
+
+@njit(cache=True, error_model='numpy')
 def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_max: float,
                      t_samples: Any, samples: Any, out: Any) -> int:
     """Integrate one stance from touchdown state y0 to liftoff.
@@ -152,7 +202,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
     i_samp = 0
     n_rec = 0
     t = 0.0
-    h = 1e-3
+    h = 2e-2  # typical accepted step at rtol 1e-12; the controller adapts at once
     fy_prev = fy0
     thd_min = y[2]
     thd_max = y[2]
@@ -201,33 +251,25 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
                 # Started at Fy = 0 and went negative: the leg would pull on the ground.
                 status = FAIL_NEGATIVE_FORCE_TD
                 break
-            # Liftoff inside this step: find h* with Fy(step(y, h*)) = 0.
+            # Liftoff inside this step: find h* with Fy(step(y, h*)) = 0. A cubic Hermite
+            # interpolant of the step gives the first guess and the slope; each iterate is
+            # then a full DOP853 step of that length (Newton with a fixed approximate slope,
+            # safeguarded by the bracket [a_h, b_h]).
             a_h = 0.0
-            fa = fy_prev
             b_h = h_try
-            fb = fy_new
-            side = 0
-            m_h = b_h
-            for _ in range(80):
-                m_h = (a_h * fb - b_h * fa) / (fb - fa)
+            m_h, slope = _hermite_root(y, f, ynew, fnew, h_try, fy_prev, fy_new, p, ytmp)
+            for _ in range(60):
                 if not (a_h < m_h < b_h):
                     m_h = 0.5 * (a_h + b_h)
                 _step(y, f, m_h, p, K, ytmp, fl, yl)
                 fm = _fy(ytmp, p)
                 if fm > 0.0:
                     a_h = m_h
-                    fa = fm
-                    if side == 1:
-                        fb *= 0.5  # Illinois: keep the stale end from stalling the secant
-                    side = 1
                 else:
                     b_h = m_h
-                    fb = fm
-                    if side == -1:
-                        fa *= 0.5
-                    side = -1
-                if b_h - a_h <= 1e-15 or abs(fm) < 1e-15:
+                if abs(fm) < 1e-14 or b_h - a_h <= 1e-15:
                     break
+                m_h = m_h - fm / slope
             # Liftoff state: the last trial step (|Fy| at round-off level).
             t = t + m_h
             for j in range(n):
@@ -293,7 +335,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
     return n_rec
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def stride_one(p: Any, beta: float, v: float, alpha: float, rtol: float, atol: float,
                t_max: float, t_samples: Any, samples: Any, out: Any) -> int:
     """One stride from touchdown (beta, v, alpha) to the next touchdown; fills ``out``."""
@@ -367,7 +409,7 @@ def stride_one(p: Any, beta: float, v: float, alpha: float, rtol: float, atol: f
     return n_rec
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, error_model='numpy')
 def stride_batch(params: Any, beta: Any, v: Any, alpha: Any, rtol: float, atol: float,
                  t_max: float) -> Any:
     """Strides for N states; params (N, 6), beta/v/alpha (N,). Returns (N, NOUT)."""

@@ -214,6 +214,45 @@ def _sign_change_roots(x: FloatArray, f: FloatArray, ok: NDArray[np.bool_]) -> l
     return roots
 
 
+def _feasibility_edges(params: ModelParams, beta: float, vs: FloatArray, als: FloatArray,
+                       ok: NDArray[np.bool_], *, rtol: float, atol: float, iters: int = 20
+                       ) -> list[list[tuple[float, float]]]:
+    """Per alpha row, points (v, v' - v) just inside each edge of the feasible v interval.
+
+    Fixed points often sit close to where strides start failing (e.g. the apex no longer
+    reaches the touchdown height); a grid alone would miss a sign change between a failed
+    and a feasible sample. Each edge is bisected (batched over all edges) to ~1e-9 of v.
+    """
+    lo_list: list[float] = []
+    hi_list: list[float] = []
+    row_of: list[int] = []
+    for i in range(als.size):
+        for j in range(vs.size - 1):
+            if ok[i, j] != ok[i, j + 1]:
+                lo_list.append(float(vs[j]))
+                hi_list.append(float(vs[j + 1]))
+                row_of.append(i)
+    edges: list[list[tuple[float, float]]] = [[] for _ in range(als.size)]
+    if not row_of:
+        return edges
+    lo = np.array(lo_list)
+    hi = np.array(hi_list)
+    a = als[np.array(row_of)]
+    ok_lo = np.array([ok[i, int(np.searchsorted(vs, v))] for i, v in zip(row_of, lo, strict=True)])
+    for _ in range(iters):
+        mid = 0.5 * (lo + hi)
+        m = evaluate_map(params, beta, mid, a, rtol=rtol, atol=atol)
+        same_as_lo = m.ok == ok_lo
+        lo = np.where(same_as_lo, mid, lo)
+        hi = np.where(same_as_lo, hi, mid)
+    inside = np.where(ok_lo, lo, hi)
+    m = evaluate_map(params, beta, inside, a, rtol=rtol, atol=atol)
+    for k, i in enumerate(row_of):
+        if m.ok[k]:
+            edges[i].append((float(inside[k]), float(m.v[k] - inside[k])))
+    return edges
+
+
 def two_step_seeds(params: ModelParams, beta: float, grid: SearchGrid, *,
                    rtol: float = 1e-10, atol: float = 1e-12) -> list[tuple[float, float]]:
     """Seeds (v, alpha) for one landing angle by the paper's two-step procedure (Fig. 3b)."""
@@ -222,8 +261,23 @@ def two_step_seeds(params: ModelParams, beta: float, grid: SearchGrid, *,
     aa, vv = np.meshgrid(als, vs, indexing='ij')
     m = evaluate_map(params, beta, vv, aa, rtol=rtol, atol=atol)
     fv = m.v - vv
+    edges = _feasibility_edges(params, beta, vs, als, m.ok, rtol=rtol, atol=atol)
     # Step 1 (Fig. 3 b.1): the speed map's fixed points for each touchdown angle.
-    curve: list[list[float]] = [_sign_change_roots(vs, fv[i], m.ok[i]) for i in range(als.size)]
+    curve: list[list[float]] = []
+    for i in range(als.size):
+        pts = [(float(vs[j]), float(fv[i, j])) for j in range(vs.size) if m.ok[i, j]] + edges[i]
+        pts.sort()
+        # Only neighbours that are both feasible with no failed grid point between them.
+        xs = np.array([q[0] for q in pts])
+        fs = np.array([q[1] for q in pts])
+        okk = np.ones(xs.size, dtype=bool)
+        roots = []
+        for j in range(xs.size - 1):
+            between = (vs > xs[j]) & (vs < xs[j + 1])
+            if np.any(between):
+                continue
+            roots.extend(_sign_change_roots(xs[j:j + 2], fs[j:j + 2], okk[j:j + 2]))
+        curve.append(roots)
     pts_a = [als[i] for i in range(als.size) for _ in curve[i]]
     pts_v = [vstar for i in range(als.size) for vstar in curve[i]]
     if not pts_v:

@@ -58,6 +58,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into head and the like
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print(f'tdrslip {args.command}: interrupted', file=sys.stderr)
         return 130
