@@ -21,7 +21,7 @@ import numpy as np
 
 from tdrslip_core.params import ModelParams
 from tdrslip_core.return_map import evaluate_map
-from tdrslip_core.stride import simulate_stride
+from tdrslip_core.stride import DEFAULT_ATOL, DEFAULT_RTOL, simulate_stride
 
 
 def main() -> None:
@@ -49,7 +49,7 @@ def main() -> None:
             times.append(time.perf_counter() - t0)
         return res, float(np.median(times))
 
-    fast, t_fast = timed(1e-12, 1e-14)      # the project's default tolerances
+    fast, t_fast = timed(DEFAULT_RTOL, DEFAULT_ATOL)  # the project's default tolerances
     fast10, t_fast10 = timed(1e-10, 1e-12)  # the baseline's tolerances
 
     t0 = time.perf_counter()
@@ -65,7 +65,7 @@ def main() -> None:
     print(f'states: {n}; threads: numba {os.environ.get("NUMBA_NUM_THREADS", "default")}, '
           f'cores {os.cpu_count()}')
     print(f'(a)  scipy solve_ivp DOP853 loop, rtol 1e-10    : {n / t_ref:9.0f} evaluations/s')
-    for label, res, t in (('(b)  compiled batch, rtol 1e-12 (default)', fast, t_fast),
+    for label, res, t in ((f'(b)  compiled batch, rtol {DEFAULT_RTOL:.0e} (default)', fast, t_fast),
                           ('(b2) compiled batch, rtol 1e-10 (matched)', fast10, t_fast10)):
         both = ref_ok & res.ok  # type: ignore[attr-defined]
         dv = np.abs(res.v[both] - ref_v[both])  # type: ignore[attr-defined]

@@ -40,8 +40,8 @@ FAILURE_REASONS: dict[int, tuple[str, str]] = {
 }
 REASON_CODES = {name: code for code, (name, _) in FAILURE_REASONS.items()}
 
-DEFAULT_RTOL = 1e-12
-DEFAULT_ATOL = 1e-14
+DEFAULT_RTOL = 1e-11
+DEFAULT_ATOL = 1e-13
 DEFAULT_T_MAX = 5.0
 
 
