@@ -29,6 +29,7 @@ setup(
         'console_scripts': [
             'tdrslip = tdrslip_ros.cli:main',
             'recorder_node = tdrslip_ros.recorder_node:main',
+            'hexapod_sim_node = hexapod_sim_node.node:main',
         ],
     },
 )

@@ -39,7 +39,6 @@ hexapod_sim:
     odom_rate: 250.0
     wrench_rate: 1000.0
     diagnostics_rate: 1.0
-    publish_tf: false               # body pose on /tf at odom_rate
     # Faults: each ends the run with a reason on /diagnostics.
     fall_tilt_deg: 60.0             # body roll or pitch beyond this: fell over
     command_timeout_s: 0.5          # s of sim time without a command covering the current time

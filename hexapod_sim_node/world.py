@@ -88,7 +88,6 @@ class SimConfig:
     odom_rate: float
     wrench_rate: float
     diagnostics_rate: float
-    publish_tf: bool
     fall_tilt_deg: float
     command_timeout_s: float
     require_commands: bool
@@ -374,13 +373,15 @@ class World:
         w = self.hip_velocity
         tau = r.hip_kp * (q_ref - self.hip_position) + r.hip_kd * (v_ref - w) + ff
         t_max = r.hip_torque_limit
-        hi = t_max * np.clip(1.0 - w / r.hip_speed_limit, 0.0, 1.0)
-        lo = -t_max * np.clip(1.0 + w / r.hip_speed_limit, 0.0, 1.0)
+        u = w * (1.0 / r.hip_speed_limit)
+        # np.minimum / np.maximum: np.clip's overhead on 6 numbers is several microseconds.
+        hi = t_max * np.minimum(np.maximum(1.0 - u, 0.0), 1.0)
+        lo = -t_max * np.minimum(np.maximum(1.0 + u, 0.0), 1.0)
         if self._hip_torque_limit is not None:
             lim = self._hip_torque_limit
             hi = np.minimum(hi, lim)
             lo = np.maximum(lo, -lim)
-        return np.clip(tau, lo, hi)
+        return np.minimum(np.maximum(tau, lo), hi)
 
     def _knee_torques(self) -> np.ndarray:
         k = np.where(self.rim_in_contact, self.robot_cfg.k_t, self._k_free)
@@ -474,6 +475,10 @@ class World:
             out[:, :3] += s.plate_force_noise * z[:, :3]
             out[:, 3:] += s.plate_moment_noise * z[:, 3:]
         return out
+
+    def rotation_matrix(self) -> np.ndarray:
+        """Body-to-world rotation (3, 3)."""
+        return np.array(pb.getMatrixFromQuaternion(self.base_orientation)).reshape(3, 3)
 
     def roll_pitch(self) -> tuple[float, float]:
         roll, pitch, _ = pb.getEulerFromQuaternion(self.base_orientation)

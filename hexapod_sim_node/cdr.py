@@ -1,0 +1,102 @@
+"""Pre-serialized (CDR) messages that the sim loop updates in place and publishes as bytes.
+
+Publishing a Python message from rclpy converts it field by field (~11 us for a WrenchStamped
+here); publishing ready CDR bytes costs ~4 us. Each template is laid out once (little-endian
+CDR, XCDR1 as Fast DDS writes for ROS 2: primitives aligned to their size from the start of the
+payload, after the 4-byte encapsulation header); the loop then writes the stamp and the numeric
+fields through numpy views. test_sim_cdr.py checks every template against rclpy's own
+serialize_message.
+"""
+
+from __future__ import annotations
+
+import struct
+
+import numpy as np
+
+_ENCAPSULATION = b'\x00\x01\x00\x00'  # CDR, little endian
+_STAMP = struct.Struct('<iI')
+
+
+class CdrTemplate:
+    """A message's CDR bytes with writable views on its float64 fields."""
+
+    def __init__(self) -> None:
+        self.buf = bytearray(_ENCAPSULATION)
+        self._views: list[tuple[int, int]] = []
+
+    # building
+    def _align(self, n: int) -> None:
+        self.buf += b'\x00' * ((-(len(self.buf) - 4)) % n)
+
+    def stamp(self) -> CdrTemplate:
+        assert len(self.buf) == 4, 'the stamp must come first'
+        self.buf += _STAMP.pack(0, 0)
+        return self
+
+    def u32(self, value: int) -> CdrTemplate:
+        self._align(4)
+        self.buf += struct.pack('<I', value)
+        return self
+
+    def string(self, text: str) -> CdrTemplate:
+        data = text.encode() + b'\x00'
+        self.u32(len(data))
+        self.buf += data
+        return self
+
+    def strings(self, texts: list[str]) -> CdrTemplate:
+        self.u32(len(texts))
+        for text in texts:
+            self.string(text)
+        return self
+
+    def doubles(self, n: int, sequence: bool = False) -> CdrTemplate:
+        """n float64 (a fixed array, or a sequence with its length when `sequence`); adds a view."""
+        if sequence:
+            self.u32(n)
+        self._align(8)
+        self._views.append((len(self.buf), n))
+        self.buf += b'\x00' * (8 * n)
+        return self
+
+    def finish(self) -> list[np.ndarray]:
+        """Writable float64 views, in the order the doubles blocks were added."""
+        return [np.frombuffer(self.buf, dtype='<f8', count=n, offset=off) for off, n in self._views]
+
+    # updating
+    def set_stamp(self, ns: int) -> None:
+        _STAMP.pack_into(self.buf, 4, ns // 1_000_000_000, ns % 1_000_000_000)
+
+    def data(self) -> bytes:
+        return bytes(self.buf)
+
+
+def clock_template() -> CdrTemplate:
+    """rosgraph_msgs/Clock: builtin_interfaces/Time clock."""
+    t = CdrTemplate().stamp()
+    t.finish()
+    return t
+
+
+def wrench_stamped_template(frame_id: str) -> tuple[CdrTemplate, np.ndarray]:
+    """geometry_msgs/WrenchStamped; the view holds force x, y, z then torque x, y, z."""
+    t = CdrTemplate().stamp().string(frame_id).doubles(6)
+    return t, t.finish()[0]
+
+
+def joint_state_template(names: list[str]) -> tuple[CdrTemplate, np.ndarray, np.ndarray, np.ndarray]:
+    """sensor_msgs/JointState with empty frame_id; views: position, velocity, effort."""
+    n = len(names)
+    t = CdrTemplate().stamp().string('').strings(names)
+    t.doubles(n, sequence=True).doubles(n, sequence=True).doubles(n, sequence=True)
+    pos, vel, eff = t.finish()
+    return t, pos, vel, eff
+
+
+def odometry_template(frame_id: str, child_frame_id: str) -> tuple[CdrTemplate, np.ndarray, np.ndarray]:
+    """nav_msgs/Odometry, zero covariances; views: pose (x y z qx qy qz qw), twist (linear, angular)."""
+    t = CdrTemplate().stamp().string(frame_id).string(child_frame_id)
+    t.doubles(7).doubles(36).doubles(6).doubles(36)
+    pose, _, twist, _ = t.finish()
+    return t, pose, twist

@@ -1,0 +1,366 @@
+"""hexapod_sim: the pybullet hexapod as a ROS 2 node that owns sim time.
+
+Run: ``hexapod_sim_node --ros-args --params-file config/robot.yaml --params-file config/sim.yaml``
+(both files are also the defaults: every parameter of config/robot.yaml (``robot.*``) and of
+config/sim.yaml is declared read-only with its value there; bad values stop the node at start-up
+with a one-line error naming the parameter, exit code 2).
+
+The node is a thin loop around `world.World` and `trajectory.HipCommander`: it steps the physics
+as fast as it can (or at ``real_time_factor`` x wall time), publishes what is due at each step
+straight from the loop, and processes incoming messages every ``spin_period_steps`` steps.
+
+Command contract (for the tripod gait node)
+-------------------------------------------
+Subscribes ``/hip_trajectory`` (trajectory_msgs/JointTrajectory, RELIABLE, KEEP_LAST 10):
+- ``joint_names``: the six hips 'L1_hip', 'L2_hip', 'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip', any order.
+- ``header.stamp``: the sim time at which ``time_from_start`` = 0; point times
+  (stamp + time_from_start) must strictly increase.
+- ``points[i].positions``: hip angles (rad), continuous (unwrapped, do not wrap to +-pi), of the
+  beam relative to the body about the body's +y (left) axis: 0 = beam straight down, positive =
+  turning the way that rolls the robot forward (the rim's contact point moves backwards). For a
+  level body the TDR-SLIP angle is theta = pi/2 - q, so forward running (theta decreasing) is q
+  increasing.
+- ``velocities`` (rad/s): empty (then estimated from the positions) or 6 per point.
+- ``effort``: feedforward torque (N m, positive along +q), empty (zero) or 6 per point.
+The simulator samples the stored points at its own time every physics step (cubic Hermite for
+position and velocity, linear for effort), so the motion does not depend on DDS delivery timing
+as long as a window arrives before its first point's time. A newer window replaces the stored
+points from its first point's time on. When the stored points end, the simulator waits up to
+``command_wait_wall_s`` of wall time for a window covering the current time (lockstep with a
+gait node that keeps one window ahead) and then continues without: the hips hold where they are
+with at most ``hold_torque_limit``; after ``command_timeout_s`` of sim time without a covering
+window the run ends with a 'command timeout' fault. At t = 0 the simulator waits up to
+``wait_for_first_command_s`` (wall) for the first window, publishing /clock at 0.
+With ``require_commands: false`` there is no waiting and no timeout (hips hold their initial
+angles: a standing robot). Hips track with PD + feedforward within the motor's torque-speed
+envelope (robot.hip_*). Rejected windows are logged with the reason and counted in /diagnostics.
+
+Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
+- ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, depth 10).
+- ``/joint_states`` sensor_msgs/JointState, ``joint_state_rate``: the 6 hips then the 6 passive
+  joints 'L1_knee', ... (angle psi = phi - phi0, 0 at the spring's rest); position, velocity,
+  effort (hips: motor torque; knees: spring-damper torque).
+- ``/odom`` nav_msgs/Odometry, ``odom_rate`` (250 Hz, like the paper's cameras): frame 'odom',
+  child 'base_link' (the body's centre of mass); twist in the child frame.
+- ``/<plate name>/wrench`` geometry_msgs/WrenchStamped, ``wrench_rate`` (1 kHz), frame = plate
+  name: force the plate exerts on what touches it (standing: +z = weight) and moment about the
+  plate origin (centre of its top surface), plate frame parallel to the world's. Centre of
+  pressure: x = -M_y / F_z, y = M_x / F_z. Seeded noise from ``plate_*_noise``.
+- ``/robot_description`` std_msgs/String (RELIABLE + TRANSIENT_LOCAL, depth 1): the URDF.
+- ``/diagnostics`` diagnostic_msgs/DiagnosticArray (RELIABLE + TRANSIENT_LOCAL, depth 10), status
+  'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
+  'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
+  ERROR): 'fell over: ...', 'non-finite physics state', 'command timeout', 'left the runway ...'.
+Sensor topics are RELIABLE, KEEP_LAST 100. No /tf (tf2_msgs is not among the dependencies).
+Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
+fault, 2 for bad parameters.
+Deterministic: the same parameters (seed included) and commands give the same messages.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import Any
+
+import numpy as np
+import rclpy
+import rclpy.duration
+import rclpy.exceptions
+import yaml
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import WrenchStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from trajectory_msgs.msg import JointTrajectory
+
+from hexapod_sim_node.cdr import (
+    clock_template,
+    joint_state_template,
+    odometry_template,
+    wrench_stamped_template,
+)
+from hexapod_sim_node.robot_model import (
+    HIP_JOINTS,
+    KNEE_JOINTS,
+    ConfigError,
+    RobotConfig,
+    default_config_dir,
+    robot_config_from_params,
+)
+from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
+from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_from_params
+
+EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
+FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
+_SENSOR_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
+_LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+_DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
+_COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _default_params() -> tuple[dict[str, Any], dict[str, Any]]:
+    """Defaults: the `robot:` section of config/robot.yaml and the parameters of config/sim.yaml."""
+    directory = default_config_dir()
+    robot_doc = yaml.safe_load((directory / 'robot.yaml').read_text())
+    sim_doc = yaml.safe_load((directory / 'sim.yaml').read_text())
+    return robot_doc['/**']['ros__parameters']['robot'], sim_doc[SIM_NODE_NAME]['ros__parameters']
+
+
+def _stamp(ns: int) -> Time:
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+class HexapodSimNode(Node):
+    """The simulator node; `run()` steps the world until the duration or a fault ends the run."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(SIM_NODE_NAME, **kwargs)
+        self._started = False
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        robot_defaults, sim_defaults = _default_params()
+        descriptor = ParameterDescriptor(read_only=True, dynamic_typing=True)
+        robot_params = {k: self.declare_parameter(f'robot.{k}', v, descriptor).value
+                        for k, v in robot_defaults.items()}
+        sim_params = {k: self.declare_parameter(k, v, descriptor).value for k, v in sim_defaults.items()}
+        self.robot_cfg: RobotConfig = robot_config_from_params(robot_params, 'parameter')
+        self.sim_cfg: SimConfig = sim_config_from_params(sim_params, 'parameter')
+        self._started = True
+        s = self.sim_cfg
+        self.world = World(self.robot_cfg, s)
+        self.commander = HipCommander(np.array(s.initial_hip_positions), timeout_s=s.command_timeout_s,
+                                      hold_torque_limit=s.hold_torque_limit,
+                                      require_commands=s.require_commands)
+        self._step_ns = round(s.physics_step_s * 1e9)
+        self._div = {name: s.decimation(name) for name in
+                     ('clock_rate', 'joint_state_rate', 'odom_rate', 'wrench_rate', 'diagnostics_rate')}
+        self.received_commands = 0
+        self.rejected_commands = 0
+        self.end_reason = ''
+        self.wall_elapsed = 0.0
+
+        self.pub_clock = self.create_publisher(Clock, '/clock', 10)
+        self.pub_joints = self.create_publisher(JointState, '/joint_states', _SENSOR_QOS)
+        self.pub_odom = self.create_publisher(Odometry, '/odom', _SENSOR_QOS)
+        self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', _SENSOR_QOS)
+                           for p in self.world.plates]
+        self.pub_description = self.create_publisher(String, '/robot_description', _LATCHED_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', _DIAG_QOS)
+        self.pub_description.publish(String(data=self.world.urdf))
+
+        # Pre-serialized messages, updated in place and published as CDR bytes (see cdr.py).
+        self._cdr_clock = clock_template()
+        joints = joint_state_template([*HIP_JOINTS, *KNEE_JOINTS])
+        self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
+        self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
+        self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
+        self._command_sub = self.create_subscription(JointTrajectory, '/hip_trajectory', self._on_trajectory,
+                                                     _COMMAND_QOS)
+        self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
+
+    # ------------------------------------------------------------------ parameters and commands
+
+    def _on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        if self._started:
+            return SetParametersResult(successful=False, reason='hexapod_sim parameters are read-only')
+        return SetParametersResult(successful=True)
+
+    def _on_trajectory(self, msg: JointTrajectory) -> None:
+        try:
+            self._insert(msg)
+            self.received_commands += 1
+        except TrajectoryError as exc:
+            self.rejected_commands += 1
+            self.get_logger().warning(f'/hip_trajectory rejected: {exc}')
+
+    def _insert(self, msg: JointTrajectory) -> None:
+        names = list(msg.joint_names)
+        if sorted(names) != sorted(HIP_JOINTS):
+            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}')
+        n = len(msg.points)
+        if n == 0:
+            raise TrajectoryError('the window has no points')
+        cols = [self._hip_order[name] for name in names]
+        t0 = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        t = np.empty(n)
+        q = np.empty((n, 6))
+        v = np.empty((n, 6)) if len(msg.points[0].velocities) else None
+        e = np.empty((n, 6)) if len(msg.points[0].effort) else None
+        for i, p in enumerate(msg.points):
+            t[i] = (t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec) * 1e-9
+            if len(p.positions) != 6:
+                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6')
+            q[i, cols] = p.positions
+            for name, arr, values in (('velocities', v, p.velocities), ('effort', e, p.effort)):
+                if arr is None:
+                    if len(values):
+                        raise TrajectoryError(f'point {i}: {name} must be empty in all points or 6 in all')
+                elif len(values) != 6:
+                    raise TrajectoryError(f'point {i} has {len(values)} {name}, expected 6 (as point 0)')
+                else:
+                    arr[i, cols] = values
+        self.commander.trajectory.insert(t, q, v, e)
+
+    # ------------------------------------------------------------------ publishing
+
+    def _publish(self, steps: int) -> None:
+        ns = steps * self._step_ns
+        div = self._div
+        w = self.world
+        if steps % div['clock_rate'] == 0:
+            self._cdr_clock.set_stamp(ns)
+            self.pub_clock.publish(self._cdr_clock.data())
+        if steps % div['wrench_rate'] == 0:
+            wrenches = w.plate_wrenches()
+            for pub, (cdr, view), row in zip(self.pub_plates, self._cdr_wrench, wrenches, strict=True):
+                cdr.set_stamp(ns)
+                view[:] = row
+                pub.publish(cdr.data())
+        if steps % div['joint_state_rate'] == 0:
+            cdr = self._cdr_joints
+            cdr.set_stamp(ns)
+            self._v_pos[:6], self._v_pos[6:] = w.hip_position, w.knee_position
+            self._v_vel[:6], self._v_vel[6:] = w.hip_velocity, w.knee_velocity
+            self._v_eff[:6], self._v_eff[6:] = w.hip_effort, w.knee_effort
+            self.pub_joints.publish(cdr.data())
+        if steps % div['odom_rate'] == 0:
+            cdr = self._cdr_odom
+            cdr.set_stamp(ns)
+            self._v_pose[:3], self._v_pose[3:] = w.base_position, w.base_orientation
+            # pybullet gives world-frame velocities; Odometry's twist is in the child (body) frame.
+            rot = w.rotation_matrix()
+            self._v_twist[:3] = rot.T @ np.asarray(w.base_linear_velocity)
+            self._v_twist[3:] = rot.T @ np.asarray(w.base_angular_velocity)
+            self.pub_odom.publish(cdr.data())
+        if steps % div['diagnostics_rate'] == 0:
+            self._publish_diagnostics(DiagnosticStatus.OK, 'running', steps)
+
+    def _take_commands(self) -> None:
+        """Take queued /hip_trajectory messages directly (an executor's wait costs ~0.1-0.5 ms)."""
+        sub = self._command_sub
+        while True:
+            with sub.handle:
+                taken = sub.handle.take_message(sub.msg_type, sub.raw)
+            if taken is None:
+                return
+            self._on_trajectory(taken[0])
+
+    def _publish_diagnostics(self, level: bytes, message: str, steps: int, end_reason: str = '') -> None:
+        wall = self.wall_elapsed
+        sim_t = steps * self._step_ns * 1e-9
+        status = DiagnosticStatus(level=level, name='hexapod_sim', message=message, hardware_id='hexapod_sim')
+        values = {'sim_time_s': f'{sim_t:.6f}', 'steps': str(steps),
+                  'real_time_factor': f'{sim_t / wall:.3f}' if wall > 0 else 'nan',
+                  'commands_received': str(self.received_commands),
+                  'commands_rejected': str(self.rejected_commands),
+                  'uncovered_s': f'{self.commander.uncovered_for(self.world.time):.6f}',
+                  'seed': str(self.sim_cfg.seed), 'damper': self.robot_cfg.damper}
+        if end_reason:
+            values['end_reason'] = end_reason
+        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = _stamp(steps * self._step_ns)
+        self.pub_diag.publish(msg)
+
+    # ------------------------------------------------------------------ the loop
+
+    def _wait_for_window(self, executor: SingleThreadedExecutor, timeout: float) -> None:
+        """Spin until a window covers the current sim time or `timeout` s of wall time pass."""
+        deadline = time.monotonic() + timeout
+        last_clock = 0.0
+        t = self.world.time
+        while not self.commander.trajectory.covers(t) and time.monotonic() < deadline:
+            if time.monotonic() - last_clock > 0.1:
+                self._cdr_clock.set_stamp(self.world.steps * self._step_ns)
+                self.pub_clock.publish(self._cdr_clock.data())
+                last_clock = time.monotonic()
+            executor.spin_once(timeout_sec=0.02)
+
+    def run(self, executor: SingleThreadedExecutor) -> int:
+        s, w, cmd = self.sim_cfg, self.world, self.commander
+        spin_every = s.spin_period_steps
+        end_steps = round(s.duration_s / s.physics_step_s) if s.duration_s > 0 else -1
+        wall0 = time.monotonic()
+        self._publish(0)
+        if s.require_commands and s.wait_for_first_command_s > 0:
+            self._wait_for_window(executor, s.wait_for_first_command_s)
+        wall0 = time.monotonic()
+        reason = ''
+        while True:
+            steps = w.steps
+            if steps % spin_every == 0:
+                self._take_commands()
+            if steps % 100 == 0:
+                executor.spin_once(timeout_sec=0.0)  # parameter services and anything else
+            t = w.time
+            if (s.require_commands and s.command_wait_wall_s > 0 and self.received_commands
+                    and not cmd.trajectory.covers(t) and cmd.uncovered_for(t) == 0.0):
+                self._wait_for_window(executor, s.command_wait_wall_s)
+            sp = cmd.setpoint(t, w.hip_position)
+            w.set_hip_targets(sp.position, sp.velocity, sp.effort, sp.torque_limit)
+            w.step()
+            steps = w.steps
+            self.wall_elapsed = time.monotonic() - wall0
+            self._publish(steps)
+            reason = (w.fault() or '') if steps % FAULT_CHECK_STEPS == 0 or steps == end_steps else ''
+            if not reason and cmd.timed_out(w.time):
+                reason = f'command timeout: no command covered the last {s.command_timeout_s:g} s'
+            if reason or steps == end_steps:
+                break
+            if s.real_time_factor > 0.0:
+                ahead = w.time / s.real_time_factor - (time.monotonic() - wall0)
+                if ahead > 0.002:
+                    time.sleep(ahead)
+        self.wall_elapsed = time.monotonic() - wall0
+        self.end_reason = reason or 'duration reached'
+        level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
+        self._publish_diagnostics(level, f'run ended: {self.end_reason}', w.steps, self.end_reason)
+        rtf = w.time / self.wall_elapsed if self.wall_elapsed > 0 else float('nan')
+        self.get_logger().info(f'run ended at t = {w.time:.3f} s: {self.end_reason} '
+                               f'(real-time factor {rtf:.2f})')
+        for pub in (self.pub_diag, self.pub_joints, self.pub_odom, *self.pub_plates):
+            pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
+        return EXIT_FAULT if reason else EXIT_OK
+
+    def destroy_node(self) -> None:
+        self.world.close()
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    node = None
+    code = EXIT_OK
+    try:
+        try:
+            node = HexapodSimNode()
+        except ConfigError as exc:
+            print(f'hexapod_sim: {exc}', file=sys.stderr)
+            return EXIT_BAD_PARAMS
+        except rclpy.exceptions.InvalidParameterTypeException as exc:
+            print(f'hexapod_sim: {exc}', file=sys.stderr)
+            return EXIT_BAD_PARAMS
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        code = node.run(executor)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,192 @@
+"""hexapod_sim_node as a real process over Fast DDS: rates, commands, faults, bad parameters."""
+
+from __future__ import annotations
+
+import struct
+import subprocess
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+EXE = Path(sys.executable).parent / 'hexapod_sim_node'
+REPO = Path(__file__).resolve().parent.parent
+RATES = {'/clock': 1000, '/joint_states': 500, '/odom': 250,
+         '/force_plate_1/wrench': 1000, '/force_plate_2/wrench': 1000}
+
+
+def _params_file(tmp_path: Path, **overrides: object) -> Path:
+    doc = yaml.safe_load((REPO / 'config' / 'sim.yaml').read_text())
+    doc['hexapod_sim']['ros__parameters'].update(overrides)
+    path = tmp_path / 'sim.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def _start(params: Path, *extra: str) -> subprocess.Popen[str]:
+    cmd = [str(EXE), '--ros-args', '--params-file', str(REPO / 'config' / 'robot.yaml'),
+           '--params-file', str(params), *extra]
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+class Listener:
+    """Real rclpy subscribers on every simulator topic (raw CDR for the fast ones)."""
+
+    def __init__(self, context: object) -> None:
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from geometry_msgs.msg import WrenchStamped
+        from nav_msgs.msg import Odometry
+        from rclpy.experimental import EventsExecutor
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import JointState
+        from std_msgs.msg import String
+        from trajectory_msgs.msg import JointTrajectory
+
+        self.node = rclpy.create_node('sim_test_listener', context=context)
+        self.executor = EventsExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.stamps: dict[str, list[int]] = defaultdict(list)
+        self.raw: dict[str, list[bytes]] = defaultdict(list)
+        self.diagnostics: list[DiagnosticArray] = []
+        self.description: list[str] = []
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+        latched = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        types = {'/clock': Clock, '/joint_states': JointState, '/odom': Odometry,
+                 '/force_plate_1/wrench': WrenchStamped, '/force_plate_2/wrench': WrenchStamped}
+        for topic, msg_type in types.items():
+            self.node.create_subscription(msg_type, topic, self._raw_cb(topic), qos, raw=True)
+        self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diagnostics.append, latched)
+        self.node.create_subscription(String, '/robot_description', lambda m: self.description.append(m.data),
+                                      latched)
+        self.pub = self.node.create_publisher(JointTrajectory, '/hip_trajectory',
+                                              QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+
+    def _raw_cb(self, topic: str):
+        def cb(data: bytes) -> None:
+            sec, nsec = struct.unpack_from('<iI', data, 4)
+            self.stamps[topic].append(sec * 1_000_000_000 + nsec)
+            if topic in ('/odom', '/joint_states'):
+                self.raw[topic].append(data)
+        return cb
+
+    def spin_while(self, proc: subprocess.Popen[str], timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while proc.poll() is None and time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.05)
+        end = time.monotonic() + 1.0
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def wait_for_subscriber(self, timeout: float = 30.0) -> None:
+        deadline = time.monotonic() + timeout
+        while self.pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.05)
+        assert self.pub.get_subscription_count() > 0, 'the simulator never subscribed /hip_trajectory'
+
+    def final_status(self) -> dict[str, str]:
+        finals = [s for a in self.diagnostics for s in a.status
+                  if any(v.key == 'end_reason' for v in s.values)]
+        assert finals, 'no final diagnostics status received'
+        return {'level': finals[-1].level, **{v.key: v.value for v in finals[-1].values}}
+
+    def close(self) -> None:
+        self.node.destroy_node()
+
+
+def _trajectory(names: list[str], t: np.ndarray, q: np.ndarray):
+    from builtin_interfaces.msg import Duration
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    msg = JointTrajectory()
+    msg.joint_names = names
+    for ti, qi in zip(t, q, strict=True):
+        ns = round(ti * 1e9)
+        msg.points.append(JointTrajectoryPoint(positions=[float(v) for v in qi],
+                                               time_from_start=Duration(sec=ns // 10**9, nanosec=ns % 10**9)))
+    return msg
+
+
+def test_node_publishes_at_its_rates_and_the_gait_moves_it_forward(rclpy_context, tmp_path):
+    from hexapod_sim_node.open_loop import tripod_trajectory
+    from hexapod_sim_node.robot_model import HIP_JOINTS
+
+    t = np.arange(0.0, 3.01, 0.01)
+    q, q0 = tripod_trajectory(t)
+    params = _params_file(tmp_path, duration_s=2.5, real_time_factor=1.0,
+                          initial_hip_positions=[float(v) for v in q0], wait_for_first_command_s=30.0,
+                          command_timeout_s=0.2)
+    listener = Listener(rclpy_context)
+    proc = _start(params)
+    try:
+        listener.wait_for_subscriber()
+        listener.pub.publish(_trajectory(['L1_hip', 'X_hip', 'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip'], t, q))
+        # Columns in another order than HIP_JOINTS: the simulator maps them by name.
+        order = [5, 4, 3, 2, 1, 0]
+        listener.pub.publish(_trajectory([HIP_JOINTS[i] for i in order], t, q[:, order]))
+        listener.spin_while(proc, timeout=120.0)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        listener.close()
+    assert proc.returncode == 0, err
+    status = listener.final_status()
+    assert status['end_reason'] == 'duration reached'
+    assert status['commands_received'] == '1' and status['commands_rejected'] == '1'
+    assert 'rejected' in err and 'X_hip' in err
+    # Rates from the header stamps over one second of sim time, [1.0, 2.0).
+    for topic, rate in RATES.items():
+        stamps = np.array(listener.stamps[topic])
+        n = np.count_nonzero((stamps >= 1_000_000_000) & (stamps < 2_000_000_000))
+        assert n == pytest.approx(rate, rel=0.01), topic
+    assert listener.description and '<joint name="L1_knee" type="continuous">' in listener.description[0]
+
+    from nav_msgs.msg import Odometry
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+
+    odom = [deserialize_message(d, Odometry) for d in listener.raw['/odom']]
+    assert odom[-1].pose.pose.position.x - odom[0].pose.pose.position.x > 0.2
+    joints = deserialize_message(listener.raw['/joint_states'][-1], JointState)
+    assert len(joints.name) == 12 and len(joints.position) == 12
+    # The hips followed the commanded gait (sampled at the sim's own time).
+    i_l1 = list(joints.name).index('L1_hip')
+    stamp = joints.header.stamp.sec + joints.header.stamp.nanosec * 1e-9
+    assert joints.position[i_l1] == pytest.approx(np.interp(stamp, t, q[:, 0]), abs=0.15)
+
+
+def test_without_commands_the_run_ends_with_a_command_timeout(rclpy_context, tmp_path):
+    # The simulator waits 3 s (wall) for a first command - time for discovery - then runs without.
+    params = _params_file(tmp_path, duration_s=5.0, wait_for_first_command_s=3.0, command_timeout_s=0.3)
+    listener = Listener(rclpy_context)
+    proc = _start(params)
+    try:
+        listener.wait_for_subscriber()
+        listener.spin_while(proc, timeout=60.0)
+        proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        listener.close()
+    assert proc.returncode == 3
+    status = listener.final_status()
+    assert status['end_reason'].startswith('command timeout')
+    assert status['level'] == b'\x02'  # ERROR
+    assert float(status['sim_time_s']) == pytest.approx(0.3, abs=0.011)
+
+
+def test_bad_parameter_is_a_one_line_error():
+    proc = subprocess.run([str(EXE), '--ros-args', '-p', 'robot.damper:=2M'], capture_output=True, text=True,
+                          timeout=60)
+    assert proc.returncode == 2
+    lines = [line for line in proc.stderr.splitlines() if 'hexapod_sim:' in line]
+    assert len(lines) == 1 and 'robot.damper' in lines[0]
