@@ -39,6 +39,9 @@ hexapod_sim:
     odom_rate: 250.0
     wrench_rate: 1000.0
     diagnostics_rate: 1.0
+    # Sensor topics (/joint_states, /odom, plate wrenches) RELIABLE so recordings are complete;
+    # false: BEST_EFFORT, ~30 % less CPU in the simulator (acknowledgements) but may drop under load.
+    reliable_sensors: true
     # Faults: each ends the run with a reason on /diagnostics.
     fall_tilt_deg: 60.0             # body roll or pitch beyond this: fell over
     command_timeout_s: 0.5          # s of sim time without a command covering the current time

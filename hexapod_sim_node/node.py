@@ -51,7 +51,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
   ERROR): 'fell over: ...', 'non-finite physics state', 'command timeout', 'left the runway ...'.
-Sensor topics are RELIABLE, KEEP_LAST 100. No /tf (tf2_msgs is not among the dependencies).
+Sensor topics are KEEP_LAST 100, RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
+No /tf (tf2_msgs is not among the dependencies).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
 Deterministic: the same parameters (seed included) and commands give the same messages.
@@ -101,7 +102,6 @@ from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_f
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
-_SENSOR_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
 _LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 _DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
@@ -148,11 +148,15 @@ class HexapodSimNode(Node):
         self.rejected_commands = 0
         self.end_reason = ''
         self.wall_elapsed = 0.0
+        self._cpu0 = time.process_time()
 
+        sensor_qos = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                                reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
+                                else ReliabilityPolicy.BEST_EFFORT)
         self.pub_clock = self.create_publisher(Clock, '/clock', 10)
-        self.pub_joints = self.create_publisher(JointState, '/joint_states', _SENSOR_QOS)
-        self.pub_odom = self.create_publisher(Odometry, '/odom', _SENSOR_QOS)
-        self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', _SENSOR_QOS)
+        self.pub_joints = self.create_publisher(JointState, '/joint_states', sensor_qos)
+        self.pub_odom = self.create_publisher(Odometry, '/odom', sensor_qos)
+        self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', sensor_qos)
                            for p in self.world.plates]
         self.pub_description = self.create_publisher(String, '/robot_description', _LATCHED_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', _DIAG_QOS)
@@ -261,6 +265,7 @@ class HexapodSimNode(Node):
         status = DiagnosticStatus(level=level, name='hexapod_sim', message=message, hardware_id='hexapod_sim')
         values = {'sim_time_s': f'{sim_t:.6f}', 'steps': str(steps),
                   'real_time_factor': f'{sim_t / wall:.3f}' if wall > 0 else 'nan',
+                  'process_cpu_s': f'{time.process_time() - self._cpu0:.3f}',
                   'commands_received': str(self.received_commands),
                   'commands_rejected': str(self.rejected_commands),
                   'uncovered_s': f'{self.commander.uncovered_for(self.world.time):.6f}',
@@ -295,6 +300,7 @@ class HexapodSimNode(Node):
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
         wall0 = time.monotonic()
+        self._cpu0 = time.process_time()
         reason = ''
         while True:
             steps = w.steps

@@ -23,8 +23,10 @@ Masses: body = mass - 6 leg_mass, a box of body_size (box inertia); the hip moto
 the body. Per leg: the rim (rim_mass) is a thin half ring of width leg_width, inertia about the
 passive joint 2 rim_mass r^2 (1.76e-3 kg m^2 for 0.18 kg, so k_t / I = (63 rad/s)^2 as in the
 free vibration of Table II); the beam (leg_mass - rim_mass) is a bar of leg_bar_width x 10 mm x l.
-The rim's collision shape is the convex hull of a thin "D" mesh (a half disk with a 128-segment
-arc), so its rolling surface is circular to within r (1 - cos(pi / 256)) ~ 5 um.
+The rim's collision shape is the convex hull of a thin "D" mesh (a half disk with a 48-segment
+arc), so its rolling surface is circular to within r (1 - cos(pi / 96)) ~ 37 um (pybullet's 1 mm
+collision margin rounds the facet corners; the effective radius is r + 1 mm). More segments cost
+contact time: 128 segments make a standing step ~35 % slower.
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ HIP_JOINTS: tuple[str, ...] = tuple(f'{leg}_hip' for leg in LEG_NAMES)
 KNEE_JOINTS: tuple[str, ...] = tuple(f'{leg}_knee' for leg in LEG_NAMES)
 BASE_LINK = 'base_link'
 BEAM_THICKNESS = 0.010  # m, beam size along y (not in the paper)
-RIM_SEGMENTS = 128
+RIM_SEGMENTS = 48  # facets: circular to r (1 - cos(pi / 96)) ~ 37 um; contact cost grows with vertices
 
 
 class ConfigError(ValueError):

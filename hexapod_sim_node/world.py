@@ -88,6 +88,7 @@ class SimConfig:
     odom_rate: float
     wrench_rate: float
     diagnostics_rate: float
+    reliable_sensors: bool
     fall_tilt_deg: float
     command_timeout_s: float
     require_commands: bool

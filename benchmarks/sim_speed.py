@@ -1,0 +1,180 @@
+"""Real-time factor of the hexapod simulator: physics alone vs the full node with publishing.
+
+Both in one run on the same machine (shared and noisy, so the ratio is what to compare):
+1. baseline: `World` + `HipCommander` stepping the open-loop tripod gait, no ROS;
+2. the `hexapod_sim_node` process at full speed with the same gait sent as one /hip_trajectory
+   window, every topic received by raw subscribers in this process (a recorder's load), and
+   optionally (--record) the project's recorder_node writing a bag as well.
+The node's real-time factor is the one it reports in its final /diagnostics status (wall time from
+the first command to the end); CPU-time factors (sim time / process CPU time, the node's DDS
+threads included) are printed too, since the wall-clock figures depend on other load.
+Goal: >= 3x real time at a 1 kHz physics step.
+
+    .venv/bin/python benchmarks/sim_speed.py [--duration 5] [--record]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+from hexapod_sim_node.open_loop import tripod_trajectory  # noqa: E402
+from hexapod_sim_node.robot_model import HIP_JOINTS, load_robot_config  # noqa: E402
+from hexapod_sim_node.trajectory import HipCommander  # noqa: E402
+from hexapod_sim_node.world import World, load_sim_config  # noqa: E402
+
+
+def physics_alone(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray
+                  ) -> tuple[float, float, float]:
+    sim = dataclasses.replace(load_sim_config(), initial_hip_positions=tuple(q0))
+    with World(load_robot_config(), sim) as world:
+        cmd = HipCommander(q0, timeout_s=sim.command_timeout_s, hold_torque_limit=sim.hold_torque_limit)
+        cmd.trajectory.insert(t, q)
+        n = round(duration / sim.physics_step_s)
+        wall0 = time.perf_counter()
+        cpu0 = time.process_time()
+        for _ in range(n):
+            sp = cmd.setpoint(world.time, world.hip_position)
+            world.set_hip_targets(sp.position, sp.velocity, sp.effort, sp.torque_limit)
+            world.step()
+            world.plate_wrenches()
+        wall = time.perf_counter() - wall0
+        cpu = time.process_time() - cpu0
+        return world.time / wall, world.time / cpu, world.base_position[0]
+
+
+def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
+              record: bool, reliable: bool) -> dict[str, object]:
+    import rclpy
+    from builtin_interfaces.msg import Duration
+    from diagnostic_msgs.msg import DiagnosticArray
+    from geometry_msgs.msg import WrenchStamped
+    from nav_msgs.msg import Odometry
+    from rclpy.experimental import EventsExecutor
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    tmp = Path(tempfile.mkdtemp(prefix='sim_speed_'))
+    doc = yaml.safe_load((REPO / 'config' / 'sim.yaml').read_text())
+    doc['hexapod_sim']['ros__parameters'].update(duration_s=duration, real_time_factor=0.0,
+                                                 initial_hip_positions=[float(v) for v in q0],
+                                                 wait_for_first_command_s=60.0, reliable_sensors=reliable)
+    (tmp / 'sim.yaml').write_text(yaml.safe_dump(doc))
+    rclpy.init()
+    node = rclpy.create_node('sim_speed_listener')
+    executor = EventsExecutor()
+    executor.add_node(node)
+    counts: Counter[str] = Counter()
+    qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE if reliable
+                     else ReliabilityPolicy.BEST_EFFORT)
+    topics = {'/clock': Clock, '/joint_states': JointState, '/odom': Odometry,
+              '/force_plate_1/wrench': WrenchStamped, '/force_plate_2/wrench': WrenchStamped}
+    for topic, msg_type in topics.items():
+        def cb(data: bytes, topic: str = topic) -> None:
+            struct.unpack_from('<iI', data, 4)
+            counts[topic] += 1
+        node.create_subscription(msg_type, topic, cb, qos, raw=True)
+    finals: list[dict[str, str]] = []
+
+    def on_diag(msg: DiagnosticArray) -> None:
+        for s in msg.status:
+            values = {v.key: v.value for v in s.values}
+            if 'end_reason' in values:
+                finals.append(values)
+    node.create_subscription(DiagnosticArray, '/diagnostics', on_diag,
+                             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                                        durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    pub = node.create_publisher(JointTrajectory, '/hip_trajectory', 10)
+    exe = Path(sys.executable).parent / 'hexapod_sim_node'
+    sim = subprocess.Popen([str(exe), '--ros-args', '--params-file', str(REPO / 'config' / 'robot.yaml'),
+                            '--params-file', str(tmp / 'sim.yaml')],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    recorder = None
+    recorder_exe = Path(sys.executable).parent / 'recorder_node'
+    if record and recorder_exe.exists():
+        recorder = subprocess.Popen([str(recorder_exe), '--ros-args', '-p', f'output:={tmp / "bag"}'],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(3.0)
+    try:
+        deadline = time.monotonic() + 60
+        while pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        msg = JointTrajectory()
+        msg.joint_names = list(HIP_JOINTS)
+        for ti, qi in zip(t, q, strict=True):
+            ns = round(ti * 1e9)
+            stamp = Duration(sec=ns // 10**9, nanosec=ns % 10**9)
+            msg.points.append(JointTrajectoryPoint(positions=[float(v) for v in qi], time_from_start=stamp))
+        pub.publish(msg)
+        while sim.poll() is None and time.monotonic() < deadline + 600:
+            executor.spin_once(timeout_sec=0.05)
+        end = time.monotonic() + 1.0
+        while time.monotonic() < end:
+            executor.spin_once(timeout_sec=0.05)
+    finally:
+        if sim.poll() is None:
+            sim.kill()
+        if recorder is not None:
+            recorder.send_signal(subprocess.signal.SIGINT)
+            recorder.wait(timeout=30)
+        node.destroy_node()
+        rclpy.try_shutdown()
+        shutil.rmtree(tmp, ignore_errors=True)
+    if not finals:
+        err = sim.stderr.read() if sim.stderr else ''
+        raise SystemExit(f'the simulator ended without a final status: {err}')
+    rates = {'/clock': 1000, '/joint_states': 500, '/odom': 250,
+             '/force_plate_1/wrench': 1000, '/force_plate_2/wrench': 1000}
+    expected = {k: round(v * duration) + 1 for k, v in rates.items()}
+    final = finals[-1]
+    return {'rtf': float(final['real_time_factor']), 'end_reason': final['end_reason'],
+            'cpu_rtf': float(final['sim_time_s']) / float(final['process_cpu_s']),
+            'received': dict(counts), 'expected': expected}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--duration', type=float, default=5.0, help='sim seconds per measurement')
+    parser.add_argument('--record', action='store_true', help='also run recorder_node (if installed)')
+    parser.add_argument('--best-effort', action='store_true', help='sensor topics BEST_EFFORT')
+    args = parser.parse_args()
+    t = np.arange(0.0, args.duration + 0.51, 0.01)
+    q, q0 = tripod_trajectory(t)
+    rtf_physics, cpu_rtf_physics, x_end = physics_alone(args.duration, t, q, q0)
+    node = full_node(args.duration, t, q, q0, args.record, not args.best_effort)
+    rtf_node = float(node['rtf'])  # type: ignore[arg-type]
+    cpu_rtf_node = float(node['cpu_rtf'])  # type: ignore[arg-type]
+    received, expected = node['received'], node['expected']
+    print(f'physics alone (baseline): {rtf_physics:.2f}x real time at a 1 kHz step, '
+          f'{cpu_rtf_physics:.2f}x per CPU second (gait moved the body {x_end:.2f} m in {args.duration:g} s)')
+    print(f'full node with publishing{" and recording" if args.record else ""}: {rtf_node:.2f}x real time, '
+          f'{cpu_rtf_node:.2f}x per CPU second of the node process (end: {node["end_reason"]})')
+    for topic, n in expected.items():  # type: ignore[union-attr]
+        print(f'  {topic}: received {received.get(topic, 0)} of {n}')  # type: ignore[union-attr]
+    print(f'ratio node / physics alone: {rtf_node / rtf_physics:.3f} (wall), '
+          f'{cpu_rtf_node / cpu_rtf_physics:.3f} (CPU time; less sensitive to other load on the machine)')
+    print(f'goal >= 3x real time for the node: {"met" if rtf_node >= 3.0 else "NOT met"}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
