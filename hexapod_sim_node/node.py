@@ -295,10 +295,9 @@ class HexapodSimNode(Node):
         s, w, cmd = self.sim_cfg, self.world, self.commander
         spin_every = s.spin_period_steps
         end_steps = round(s.duration_s / s.physics_step_s) if s.duration_s > 0 else -1
-        wall0 = time.monotonic()
-        self._publish(0)
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
+        self._publish(0)  # the initial state, after the wait so that waiting subscribers get it
         wall0 = time.monotonic()
         self._cpu0 = time.process_time()
         reason = ''

@@ -38,6 +38,8 @@ def _start(params: Path, *extra: str) -> subprocess.Popen[str]:
 class Listener:
     """Real rclpy subscribers on every simulator topic (raw CDR for the fast ones)."""
 
+    count = 0
+
     def __init__(self, context: object) -> None:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
@@ -50,7 +52,8 @@ class Listener:
         from std_msgs.msg import String
         from trajectory_msgs.msg import JointTrajectory
 
-        self.node = rclpy.create_node('sim_test_listener', context=context)
+        Listener.count += 1
+        self.node = rclpy.create_node(f'sim_test_listener_{Listener.count}', context=context)
         self.executor = EventsExecutor(context=context)
         self.executor.add_node(self.node)
         self.stamps: dict[str, list[int]] = defaultdict(list)
@@ -74,8 +77,7 @@ class Listener:
         def cb(data: bytes) -> None:
             sec, nsec = struct.unpack_from('<iI', data, 4)
             self.stamps[topic].append(sec * 1_000_000_000 + nsec)
-            if topic in ('/odom', '/joint_states'):
-                self.raw[topic].append(data)
+            self.raw[topic].append(data)
         return cb
 
     def spin_while(self, proc: subprocess.Popen[str], timeout: float) -> None:
@@ -190,3 +192,38 @@ def test_bad_parameter_is_a_one_line_error():
     assert proc.returncode == 2
     lines = [line for line in proc.stderr.splitlines() if 'hexapod_sim:' in line]
     assert len(lines) == 1 and 'robot.damper' in lines[0]
+
+
+def _standing_run(rclpy_context, tmp_path: Path, seed: int) -> dict[str, list[bytes]]:
+    from hexapod_sim_node.robot_model import HIP_JOINTS
+
+    params = _params_file(tmp_path, duration_s=0.5, real_time_factor=2.0, seed=seed, initial_x=2.3,
+                          initial_position_noise=0.005, initial_angle_noise_deg=0.5,
+                          ground_friction_noise=0.1, plate_force_noise=0.2, plate_moment_noise=0.01,
+                          wait_for_first_command_s=30.0)
+    listener = Listener(rclpy_context)
+    proc = _start(params)
+    try:
+        listener.wait_for_subscriber()
+        t = np.array([0.0, 1.0])
+        listener.pub.publish(_trajectory(list(HIP_JOINTS), t, np.zeros((2, 6))))
+        listener.spin_while(proc, timeout=60.0)
+        proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        listener.close()
+    assert proc.returncode == 0
+    return {k: v for k, v in listener.raw.items() if k != '/clock'}
+
+
+def test_same_seed_gives_the_same_messages(rclpy_context, tmp_path):
+    a = _standing_run(rclpy_context, tmp_path, seed=7)
+    b = _standing_run(rclpy_context, tmp_path, seed=7)
+    c = _standing_run(rclpy_context, tmp_path, seed=8)
+    assert set(a) == set(RATES) - {'/clock'}
+    for topic in a:
+        # 0.5 s at the topic's rate, from the initial state at t = 0 on.
+        assert len(a[topic]) == round(0.5 * RATES[topic]) + 1, topic
+        assert a[topic] == b[topic], topic
+    assert a['/force_plate_1/wrench'] != c['/force_plate_1/wrench']
