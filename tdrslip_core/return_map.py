@@ -43,6 +43,10 @@ UNSTABLE = 'unstable'
 STABILITY_TOL = 1e-6
 #: Required fixed-point residual max|P(x*) - x*|.
 FIXED_POINT_TOL = 1e-9
+#: Seeding only needs signs and rough roots: the grid is integrated at looser tolerances;
+#: Newton refines at the default (tight) ones.
+SEED_RTOL = 1e-8
+SEED_ATOL = 1e-10
 
 
 @dataclass(frozen=True)
@@ -215,7 +219,7 @@ def _sign_change_roots(x: FloatArray, f: FloatArray, ok: NDArray[np.bool_]) -> l
 
 
 def _feasibility_edges(params: ModelParams, beta: float, vs: FloatArray, als: FloatArray,
-                       ok: NDArray[np.bool_], *, rtol: float, atol: float, iters: int = 20
+                       ok: NDArray[np.bool_], *, rtol: float, atol: float, iters: int = 10
                        ) -> list[list[tuple[float, float]]]:
     """Per alpha row, points (v, v' - v) just inside each edge of the feasible v interval.
 
@@ -254,7 +258,7 @@ def _feasibility_edges(params: ModelParams, beta: float, vs: FloatArray, als: Fl
 
 
 def two_step_seeds(params: ModelParams, beta: float, grid: SearchGrid, *,
-                   rtol: float = 1e-10, atol: float = 1e-12) -> list[tuple[float, float]]:
+                   rtol: float = SEED_RTOL, atol: float = SEED_ATOL) -> list[tuple[float, float]]:
     """Seeds (v, alpha) for one landing angle by the paper's two-step procedure (Fig. 3b)."""
     vs = grid.v_values()
     als = grid.alpha_values()
@@ -309,7 +313,7 @@ def two_step_seeds(params: ModelParams, beta: float, grid: SearchGrid, *,
 
 
 def alpha_seeds(params: ModelParams, beta: float, v: float, grid: SearchGrid, *,
-                rtol: float = 1e-10, atol: float = 1e-12) -> list[tuple[float, float]]:
+                rtol: float = SEED_RTOL, atol: float = SEED_ATOL) -> list[tuple[float, float]]:
     """Seeds for a conservative model at fixed touchdown speed v: roots of alpha' - alpha."""
     als = grid.alpha_values()
     m = evaluate_map(params, beta, v, als, rtol=rtol, atol=atol)

@@ -17,6 +17,9 @@ from tdrslip_core import __version__
 
 _COMMAND_MODULES = (
     'tdrslip_ros.cli.model',
+    'tdrslip_ros.cli.atlas',
+    'tdrslip_ros.cli.plan',
+    'tdrslip_ros.cli.report',
     'tdrslip_ros.cli.damper',
     'tdrslip_ros.cli.bag',
 )

@@ -1,0 +1,373 @@
+"""Planner support: the most robust stable fixed point for a requested forward speed.
+
+Given the dimensional robot, a requested average forward speed (m/s) and a damper setting,
+``plan_running`` returns the stable fixed point with the largest stability margin
+1 - max|lambda| whose average forward speed matches the request to 1e-6 relative, or a
+named reason and the feasible speed range for that damper.
+
+How: the candidates are the fixed points of the robot's model (its k~ and c~, every torque
+of the torque list) over landing angles. With an atlas they come from the atlas row of the
+nearest damping, carried to the robot's damping by Newton continuation; without one they
+are searched afresh. Along each branch of fixed points (consecutive landing angles) the
+average speed is interpolated to bracket the request, and Newton's method on
+(v, alpha, beta) solves P(v, alpha | beta) = (v, alpha) together with v_avg = v_request.
+
+R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
+there the touchdown speed is the free variable and robustness is judged on the eigenvalue
+that is not the energy eigenvalue 1.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tdrslip_core.atlas import Atlas, AtlasPoint
+from tdrslip_core.damper import resolve_damper
+from tdrslip_core.params import ModelParams, RobotParams
+from tdrslip_core.return_map import (
+    ASYMPTOTICALLY_STABLE,
+    MARGINALLY_STABLE,
+    FixedPoint,
+    SearchGrid,
+    evaluate_map,
+    find_fixed_points,
+    fixed_point_at,
+    newton_refine,
+)
+
+SPEED_RTOL = 1e-6
+DEFAULT_TAUS = tuple(round(0.1 * i, 10) for i in range(1, 11))
+DEFAULT_BETAS = tuple(math.radians(b) for b in range(60, 90))
+DEFAULT_RSLIP_V = tuple(round(0.6 + 0.2 * i, 10) for i in range(13))
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The planner's answer. ``ok`` False: ``reason`` names why and nothing else is meaningful
+    except ``feasible_speed_mps`` (overall span, None when no stable running exists for the
+    damper) and ``feasible_intervals_mps`` (the speed intervals between neighbouring stable
+    fixed points on the search grid, merged)."""
+
+    ok: bool
+    reason: str
+    message: str
+    speed_mps: float
+    damper: str
+    robot: RobotParams
+    feasible_speed_mps: tuple[float, float] | None
+    fixed_point: FixedPoint | None = field(default=None, repr=False)
+    feasible_intervals_mps: tuple[tuple[float, float], ...] = ()
+
+    @property
+    def model(self) -> ModelParams | None:
+        return None if self.fixed_point is None else self.fixed_point.params
+
+    @property
+    def average_speed_mps(self) -> float:
+        return math.nan if self.fixed_point is None else \
+            self.fixed_point.average_speed * self.robot.speed_scale
+
+    @property
+    def period_s(self) -> float:
+        return math.nan if self.fixed_point is None else self.fixed_point.period * self.robot.time_scale
+
+    @property
+    def stance_s(self) -> float:
+        return math.nan if self.fixed_point is None else \
+            self.fixed_point.stride.stance_time * self.robot.time_scale
+
+    @property
+    def flight_s(self) -> float:
+        return math.nan if self.fixed_point is None else \
+            self.fixed_point.stride.flight_time * self.robot.time_scale
+
+
+@dataclass(frozen=True)
+class _Candidate:
+    params: ModelParams
+    beta: float
+    v: float
+    alpha: float
+    speed: float  # dimensionless average forward speed
+    stable: bool
+
+
+def _avg_speed_rows(rows: np.ndarray) -> np.ndarray:
+    from tdrslip_core import _kernel as K
+
+    length = rows[..., K.O_X] - rows[..., K.O_X_TD] + rows[..., K.O_XD] * rows[..., K.O_T_FLIGHT]
+    return np.asarray(length / (rows[..., K.O_T_STANCE] + rows[..., K.O_T_FLIGHT]))
+
+
+def _is_stable(stability: str, conservative: bool) -> bool:
+    return stability == ASYMPTOTICALLY_STABLE or (conservative and stability == MARGINALLY_STABLE)
+
+
+def robustness(fp: FixedPoint) -> float:
+    """Stability margin 1 - max|lambda|; for a conservative model, of the non-energy eigenvalue."""
+    mags = sorted((abs(e) for e in fp.eigenvalues), key=lambda m: abs(m - 1.0))
+    if fp.params.is_conservative:
+        return 1.0 - mags[-1]  # the eigenvalue farthest from the energy eigenvalue 1
+    return 1.0 - max(mags)
+
+
+def _continue_in_c(model: ModelParams, pt: AtlasPoint, c_target: float) -> tuple[float, float] | None:
+    """Newton continuation of an atlas fixed point from its c to ``c_target`` at fixed beta, tau."""
+    steps = max(1, math.ceil(abs(c_target - pt.c) / 0.05))
+    v, a = pt.v, pt.alpha
+    for i in range(1, steps + 1):
+        c = pt.c + (c_target - pt.c) * i / steps
+        res = newton_refine(model.replace(c=c), pt.beta, v, a)
+        if res is None:
+            return None
+        v, a = res[0], res[1]
+    return v, a
+
+
+def _candidates(model_c: ModelParams, taus: Sequence[float], betas: Sequence[float],
+                atlas: Atlas | None, rslip_v: Sequence[float]) -> list[_Candidate]:
+    """Fixed points of the robot's model over torques x landing angles (or R-SLIP speeds)."""
+    conservative = model_c.c == 0.0 and all(t == 0.0 for t in taus)
+    out: list[_Candidate] = []
+    if conservative:
+        model = model_c.replace(tau=0.0)
+        pts: list[tuple[float, float, float]] = []
+        usable = atlas is not None and math.isclose(atlas.spec.k, model.k, rel_tol=1e-9) \
+            and atlas.select(kind='rslip')
+        if usable and atlas is not None:
+            pts = [(p.beta, p.v, p.alpha) for p in atlas.select(kind='rslip')]
+        else:
+            fps = find_fixed_points(model, betas, v_values=rslip_v)
+            pts = [(fp.beta, fp.v, fp.alpha) for fp in fps]
+        for beta, v, a in pts:
+            out.append(_Candidate(model, beta, v, a, math.nan, False))
+        return _with_speeds(_dedupe(out))
+    for tau in taus:
+        model = model_c.replace(tau=tau)
+        seeds: list[tuple[float, float, float]] = []
+        if atlas is not None and math.isclose(atlas.spec.k, model.k, rel_tol=1e-9):
+            tdr = [p for p in atlas.select(kind='tdr') if p.tau == tau]
+            if tdr:
+                c_near = min({p.c for p in tdr}, key=lambda c: abs(c - model.c))
+                for p in tdr:
+                    if p.c != c_near:
+                        continue
+                    got = _continue_in_c(model, p, model.c)
+                    if got is not None:
+                        seeds.append((p.beta, got[0], got[1]))
+        else:
+            fps = find_fixed_points(model, betas)
+            seeds = [(fp.beta, fp.v, fp.alpha) for fp in fps]
+        out.extend(_Candidate(model, b, v, a, math.nan, False) for b, v, a in seeds)
+    return _with_speeds(_dedupe(out))
+
+
+def _with_speeds(cands: list[_Candidate]) -> list[_Candidate]:
+    if not cands:
+        return []
+    m = evaluate_map([c.params for c in cands], np.array([c.beta for c in cands]),
+                     np.array([c.v for c in cands]), np.array([c.alpha for c in cands]))
+    speeds = _avg_speed_rows(m.rows)
+    out = []
+    for c, s, ok in zip(cands, speeds, m.ok, strict=True):
+        if ok:
+            fp = fixed_point_at(c.params, c.beta, c.v, c.alpha)
+            out.append(_Candidate(c.params, c.beta, c.v, c.alpha, float(s),
+                                  _is_stable(fp.stability, c.params.is_conservative)))
+    return out
+
+
+def _dedupe(cands: list[_Candidate]) -> list[_Candidate]:
+    out: list[_Candidate] = []
+    for c in cands:
+        if not any(c.params == o.params and abs(c.beta - o.beta) < 1e-9 and abs(c.v - o.v) < 1e-6
+                   and abs(c.alpha - o.alpha) < 1e-6 for o in out):
+            out.append(c)
+    return out
+
+
+def feasible_intervals(cands: list[_Candidate], conservative: bool) -> list[tuple[float, float]]:
+    """Speed intervals (dimensionless) spanned by neighbouring stable fixed points, merged."""
+    spans = sorted((min(a.speed, b.speed), max(a.speed, b.speed))
+                   for a, b, _ in _pairs_with_free(cands, conservative) if a.stable and b.stable)
+    spans += [(c.speed, c.speed) for c in cands if c.stable]
+    spans.sort()
+    merged: list[tuple[float, float]] = []
+    for lo, hi in spans:
+        if merged and lo <= merged[-1][1]:
+            merged[-1] = (merged[-1][0], max(merged[-1][1], hi))
+        else:
+            merged.append((lo, hi))
+    return merged
+
+
+def _solve_speed(params: ModelParams, beta: float, v: float, alpha: float, target: float, *,
+                 free: str, max_iter: int = 30) -> tuple[ModelParams, float, float, float] | None:
+    """Newton for a fixed point running at ``target`` average speed.
+
+    Unknowns: (v, alpha) plus the free parameter ``free``: 'beta' or 'tau' (TDR-SLIP, three
+    equations P - x = 0, v_avg = target), or for R-SLIP (v' = v identically) alpha plus 'v' or
+    'beta' (two equations alpha' = alpha, v_avg = target). Returns (params, beta, v, alpha).
+    """
+    conservative = params.is_conservative
+    names = {'beta': ['v', 'alpha', 'beta'], 'tau': ['v', 'alpha', 'tau']} if not conservative else \
+        {'v': ['v', 'alpha'], 'beta': ['alpha', 'beta']}
+    if free not in names:
+        msg = f'free = {free!r} is not one of {sorted(names)}'
+        raise ValueError(msg)
+    unknowns = names[free]
+    state = {'v': v, 'alpha': alpha, 'beta': beta, 'tau': params.tau}
+    x = np.array([state[u] for u in unknowns])
+    n = x.size
+    h = 1e-6
+    for _ in range(max_iter):
+        cols = [x.copy()]
+        for j in range(n):
+            for sgn in (1.0, -1.0):
+                y = x.copy()
+                y[j] += sgn * h
+                cols.append(y)
+        st = [dict(state, **dict(zip(unknowns, c, strict=True))) for c in cols]
+        if any(d['v'] <= 0 or not 0 < d['alpha'] < math.pi / 2 or not 0 < d['beta'] < math.pi
+               or d['tau'] < 0 for d in st):
+            return None
+        models = [params.replace(tau=d['tau']) for d in st] if free == 'tau' else params
+        m = evaluate_map(models, np.array([d['beta'] for d in st]), np.array([d['v'] for d in st]),
+                         np.array([d['alpha'] for d in st]))
+        if not m.ok.all():
+            return None
+        spd = _avg_speed_rows(m.rows)
+        vv = np.array([d['v'] for d in st])
+        aa = np.array([d['alpha'] for d in st])
+        rows = ([m.alpha - aa] if conservative else [m.v - vv, m.alpha - aa]) + [spd - target]
+        res = np.array(rows)
+        r0 = res[:, 0]
+        if np.max(np.abs(r0[:-1])) < 1e-10 and abs(r0[-1]) < 1e-9 * max(1.0, target):
+            d = st[0]
+            return (params.replace(tau=d['tau']) if free == 'tau' else params,
+                    d['beta'], d['v'], d['alpha'])
+        jac = np.empty((n, n))
+        for j in range(n):
+            jac[:, j] = (res[:, 1 + 2 * j] - res[:, 2 + 2 * j]) / (2 * h)
+        try:
+            dx = np.linalg.solve(jac, -r0)
+        except np.linalg.LinAlgError:
+            return None
+        if not np.all(np.isfinite(dx)):
+            return None
+        x = x + min(1.0, 0.2 / max(float(np.max(np.abs(dx))), 1e-300)) * dx
+    return None
+
+
+def _pairs_with_free(cands: list[_Candidate], conservative: bool
+                     ) -> list[tuple[_Candidate, _Candidate, str]]:
+    """Neighbouring fixed points and the parameter that varies between them."""
+    def neighbours(group_key: Any, coord: Any, free: str) -> list[tuple[_Candidate, _Candidate, str]]:
+        groups: dict[float, list[_Candidate]] = {}
+        for c in cands:
+            groups.setdefault(round(group_key(c), 9), []).append(c)
+        out: list[tuple[_Candidate, _Candidate, str]] = []
+        for members in groups.values():
+            by_level: dict[float, list[_Candidate]] = {}
+            for c in members:
+                by_level.setdefault(round(coord(c), 9), []).append(c)
+            levels = sorted(by_level)
+            for lo, hi in itertools.pairwise(levels):
+                out.extend((a, b, free) for a in by_level[lo] for b in by_level[hi]
+                           if abs(a.alpha - b.alpha) < 0.2)
+        return out
+
+    if conservative:
+        return (neighbours(lambda c: c.beta, lambda c: c.v, 'v')
+                + neighbours(lambda c: c.v, lambda c: c.beta, 'beta'))
+    return (neighbours(lambda c: c.params.tau, lambda c: c.beta, 'beta')
+            + neighbours(lambda c: c.beta, lambda c: c.params.tau, 'tau'))
+
+
+def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
+                 atlas: Atlas | None = None, taus: Sequence[float] | None = None,
+                 betas: Sequence[float] | None = None) -> Plan:
+    """The most robust stable fixed point running at ``speed_mps`` with ``damper``.
+
+    ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
+    c_t and the planned torque. Raises ValueError only for malformed input (NaN, negative
+    speed, unknown damper); an infeasible request returns ``ok=False`` with a reason.
+    """
+    if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
+        msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
+        raise ValueError(msg)
+    c_t = resolve_damper(damper)
+    label = damper if isinstance(damper, str) else f'{float(damper):g}'
+    base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.r, phi0=robot.phi0, k_t=robot.k_t,
+                       c_t=c_t, tau=0.0, legs_in_stance=robot.legs_in_stance, g=robot.g)
+    model_c = base.to_model()
+    conservative = model_c.c == 0.0
+    if atlas is not None:
+        tau_list: Sequence[float] = taus or atlas.spec.tau_values
+        beta_list: Sequence[float] = betas or atlas.spec.beta_values
+        v_list: Sequence[float] = atlas.spec.rslip_v_values
+    else:
+        tau_list = taus or DEFAULT_TAUS
+        beta_list = betas or DEFAULT_BETAS
+        v_list = DEFAULT_RSLIP_V
+    if conservative:
+        tau_list = (0.0,)
+    target = speed_mps / base.speed_scale
+    cands = _candidates(model_c, tau_list, beta_list, atlas, v_list)
+    stable = [c for c in cands if c.stable]
+    intervals = [(lo * base.speed_scale, hi * base.speed_scale)
+                 for lo, hi in feasible_intervals(cands, conservative)]
+    feasible = (intervals[0][0], intervals[-1][1]) if intervals else None
+    if not stable:
+        return Plan(False, 'no_stable_fixed_point',
+                    f'no stable fixed point for damper {label} (c~ = {model_c.c:.4g}) over the '
+                    f'searched torques and landing angles', speed_mps, label, base, None)
+    best: FixedPoint | None = None
+    best_r = -math.inf
+    for a, b, free in _pairs_with_free(cands, conservative):
+        if not (a.stable or b.stable):
+            continue
+        if (a.speed - target) * (b.speed - target) > 0.0:
+            continue
+        w = 0.0 if b.speed == a.speed else (target - a.speed) / (b.speed - a.speed)
+        seed_params = a.params.replace(tau=a.params.tau + w * (b.params.tau - a.params.tau))
+        sol = _solve_speed(seed_params, a.beta + w * (b.beta - a.beta), a.v + w * (b.v - a.v),
+                           a.alpha + w * (b.alpha - a.alpha), target, free=free)
+        if sol is None:
+            continue
+        fp = fixed_point_at(sol[0], sol[1], sol[2], sol[3])
+        if not _is_stable(fp.stability, conservative):
+            continue
+        if abs(fp.average_speed - target) > SPEED_RTOL * target:
+            continue
+        r = robustness(fp)
+        if r > best_r:
+            best, best_r = fp, r
+    if best is None:
+        assert feasible is not None
+        spans = ', '.join(f'{lo:.3f}-{hi:.3f}' for lo, hi in intervals)
+        return Plan(False, 'speed_out_of_range',
+                    f'no stable fixed point runs at {speed_mps:g} m/s with damper {label}; stable '
+                    f'running found at {spans} m/s', speed_mps, label, base, feasible,
+                    feasible_intervals_mps=tuple(intervals))
+    robot_used = RobotParams.from_model(best.params, mass=base.mass, l0=base.l0,
+                                        legs_in_stance=base.legs_in_stance, g=base.g)
+    full = fixed_point_at(best.params, best.beta, best.v, best.alpha)
+    from tdrslip_core.stride import simulate_stride
+
+    stride = simulate_stride(best.params, best.beta, best.v, best.alpha, samples=201)
+    full = FixedPoint(params=full.params, beta=full.beta, v=full.v, alpha=full.alpha,
+                      residual=full.residual, eigenvalues=full.eigenvalues,
+                      stability=full.stability, stride=stride)
+    return Plan(True, 'ok', f'{full.stability} fixed point at {speed_mps:g} m/s', speed_mps, label,
+                robot_used, feasible, full, feasible_intervals_mps=tuple(intervals))
+
+
+def default_grid() -> SearchGrid:
+    return SearchGrid()

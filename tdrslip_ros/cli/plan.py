@@ -1,0 +1,116 @@
+"""``tdrslip plan``: the most robust stable fixed point for a speed and a damper setting."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from tdrslip_ros.cli import CliError
+
+DEFAULT_ROBOT = Path('config/robot.yaml')
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser(
+        'plan', help='plan running at a forward speed with a damper setting',
+        description='Most robust stable fixed point (largest 1 - max|eig|) whose average forward '
+                    'speed matches the request to 1e-6 relative.')
+    p.add_argument('--speed', type=float, required=True, help='average forward speed, m/s')
+    p.add_argument('--damper', default='1M', help="none | 200k | 500k | 1M | a c_t value in N m s/rad")
+    p.add_argument('--atlas', type=Path, default=None, help='atlas file (default: search afresh)')
+    p.add_argument('--robot', type=Path, default=None,
+                   help=f'robot params file (default {DEFAULT_ROBOT} if present, else Table I defaults)')
+    p.add_argument('--json', action='store_true')
+    p.set_defaults(func=cmd_plan)
+
+
+def load_robot(path: Path | None) -> Any:
+    """RobotParams from a config/robot.yaml-style params file (ROS 2 format, key robot.*)."""
+    import yaml
+
+    from tdrslip_core.params import RobotParams
+
+    if path is None:
+        if not DEFAULT_ROBOT.exists():
+            return RobotParams()
+        path = DEFAULT_ROBOT
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        msg = f'--robot: cannot read {path}: {exc.strerror}'
+        raise CliError(msg) from None
+    except yaml.YAMLError as exc:
+        msg = f'--robot: {path} is not valid YAML ({exc})'
+        raise CliError(msg) from None
+    try:
+        robot = next(iter(doc.values()))['ros__parameters']['robot']
+        r, l = float(robot['leg_r']), float(robot['leg_l'])
+        phi0 = math.radians(float(robot['phi0_deg']))
+        return RobotParams(mass=float(robot['mass']), l0=l + r * (1 - math.cos(phi0)), r=r, phi0=phi0,
+                           k_t=float(robot['k_t']), c_t=0.0, tau=0.0)
+    except (AttributeError, KeyError, TypeError, StopIteration, ValueError) as exc:
+        msg = f'--robot: {path} has no usable robot.* parameters ({exc})'
+        raise CliError(msg) from None
+
+
+def plan_json(plan: Any) -> dict[str, Any]:
+    rb = plan.robot
+    d: dict[str, Any] = {
+        'ok': plan.ok, 'reason': plan.reason, 'message': plan.message,
+        'speed_mps': plan.speed_mps, 'damper': plan.damper,
+        'feasible_speed_mps': list(plan.feasible_speed_mps) if plan.feasible_speed_mps else None,
+        'feasible_intervals_mps': [list(iv) for iv in plan.feasible_intervals_mps],
+        'robot': {'mass': rb.mass, 'l0': rb.l0, 'r': rb.r, 'phi0_deg': math.degrees(rb.phi0),
+                  'k_t': rb.k_t, 'c_t': rb.c_t, 'tau_per_leg': rb.tau, 'legs_in_stance': rb.legs_in_stance,
+                  'g': rb.g},
+    }
+    fp = plan.fixed_point
+    if fp is not None:
+        d.update({
+            'beta_deg': math.degrees(fp.beta), 'v': fp.v, 'alpha_deg': math.degrees(fp.alpha),
+            'v_mps': fp.v * rb.speed_scale,
+            'tau': fp.params.tau, 'k': fp.params.k, 'c': fp.params.c,
+            'average_speed_mps': plan.average_speed_mps,
+            'eigenvalues': [[e.real, e.imag] for e in fp.eigenvalues], 'stability': fp.stability,
+            'stability_margin': fp.stability_margin, 'residual': fp.residual,
+            'period_s': plan.period_s, 'stance_s': plan.stance_s, 'flight_s': plan.flight_s,
+            'duty_factor': fp.duty_factor, 'flight_fraction': fp.flight_fraction,
+            'peak_friction': fp.peak_friction, 'reverse_rotation': fp.reverse_rotation,
+        })
+    else:
+        for key in ('beta_deg', 'v', 'alpha_deg', 'tau', 'average_speed_mps', 'eigenvalues', 'stability',
+                    'period_s', 'flight_fraction'):
+            d[key] = None
+    return d
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    from tdrslip_core.atlas import Atlas, AtlasError
+    from tdrslip_core.planner import plan_running
+
+    robot = load_robot(args.robot)
+    atlas = None
+    if args.atlas is not None:
+        try:
+            atlas = Atlas.load(args.atlas)
+        except AtlasError as exc:
+            raise CliError(f'--atlas: {exc}') from None
+    plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
+    if args.json:
+        print(json.dumps(plan_json(plan)))
+        return 0 if plan.ok else 1
+    if not plan.ok:
+        print(f'no plan: {plan.reason}: {plan.message}')
+        return 1
+    d = plan_json(plan)
+    for key in ('damper', 'beta_deg', 'v', 'v_mps', 'alpha_deg', 'tau', 'average_speed_mps', 'stability',
+                'stability_margin', 'period_s', 'stance_s', 'flight_s', 'duty_factor', 'flight_fraction',
+                'peak_friction'):
+        val = d[key]
+        print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
+    print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
+    print(f'{"c_t per leg":<18} {plan.robot.c_t:.4g} N m s/rad')
+    return 0
