@@ -11,7 +11,7 @@ covers the current time the hips hold where they were with a limited torque; if 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -22,8 +22,7 @@ class TrajectoryError(ValueError):
     """A command window is unusable; the message says why."""
 
 
-@dataclass(frozen=True)
-class HipSetpoint:
+class HipSetpoint(NamedTuple):
     """What the hip controllers track at one instant (arrays of 6, order of robot_model.HIP_JOINTS)."""
 
     position: np.ndarray

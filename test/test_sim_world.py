@@ -185,3 +185,24 @@ def test_hip_motor_saturates_at_its_speed_limit(robot, sim):
         speed = world.hip_velocity
     assert np.all(speed < robot.hip_speed_limit)
     assert np.all(speed > 0.8 * robot.hip_speed_limit)
+
+
+def test_faults_name_their_reason(robot, sim):
+    import pybullet as pb
+
+    with World(robot, sim) as world:
+        world.step()
+        assert world.fault() is None
+        c = world.client
+        pos = world.base_position
+        pb.resetBasePositionAndOrientation(world.robot, pos, pb.getQuaternionFromEuler([1.2, 0.0, 0.0]),
+                                           physicsClientId=c)
+        world.step()
+        assert world.fault().startswith('fell over: roll')
+        pb.resetBasePositionAndOrientation(world.robot, [pos[0], 0.0, 0.02], [0, 0, 0, 1], physicsClientId=c)
+        world.step()
+        assert world.fault() == 'fell over: the body touched the ground'
+        pb.resetBasePositionAndOrientation(world.robot, [sim.runway_start_x - 0.5, 0.0, 0.3], [0, 0, 0, 1],
+                                           physicsClientId=c)
+        world.step()
+        assert world.fault().startswith('left the runway')
