@@ -46,7 +46,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   name: force the plate exerts on what touches it (standing: +z = weight) and moment about the
   plate origin (centre of its top surface), plate frame parallel to the world's. Centre of
   pressure: x = -M_y / F_z, y = M_x / F_z. Seeded noise from ``plate_*_noise``.
-- ``/robot_description`` std_msgs/String (RELIABLE + TRANSIENT_LOCAL, depth 1): the URDF.
+- ``/robot_description`` std_msgs/String (RELIABLE + TRANSIENT_LOCAL, depth 1): the URDF; the
+  rim mesh is a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<content hash>/.
 - ``/diagnostics`` diagnostic_msgs/DiagnosticArray (RELIABLE + TRANSIENT_LOCAL, depth 10), status
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level

@@ -31,7 +31,9 @@ contact time: 128 segments make a standing step ~35 % slower.
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -254,13 +256,27 @@ def generate_urdf(cfg: RobotConfig, rim_mesh_uri: str) -> str:
     return ''.join(parts)
 
 
-def write_robot_files(cfg: RobotConfig, directory: Path) -> Path:
-    """Write rim.obj and hexapod.urdf (mesh referenced by absolute path) into `directory`."""
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f'.{path.name}.{os.getpid()}.tmp')
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def robot_files_dir(cfg: RobotConfig) -> Path:
+    """A cache directory named by the content of the rim mesh (so recorded URDFs keep working)."""
+    base = Path(os.environ.get('XDG_CACHE_HOME') or Path.home() / '.cache') / 'tdrslip_hexapod'
+    digest = hashlib.sha1(rim_mesh_obj(cfg).encode()).hexdigest()[:12]
+    return base / f'rim-{digest}'
+
+
+def write_robot_files(cfg: RobotConfig, directory: Path | None = None) -> Path:
+    """Write rim.obj and hexapod.urdf (mesh as a file:// URI) into `directory` (default: the cache)."""
+    directory = robot_files_dir(cfg) if directory is None else directory
     directory.mkdir(parents=True, exist_ok=True)
     mesh = directory / 'rim.obj'
-    mesh.write_text(rim_mesh_obj(cfg))
-    urdf = directory / 'hexapod.urdf'
-    urdf.write_text(generate_urdf(cfg, str(mesh.resolve())))
+    _write_atomic(mesh, rim_mesh_obj(cfg))
+    urdf = directory / f'hexapod-{cfg.damper}.urdf'
+    _write_atomic(urdf, generate_urdf(cfg, 'file://' + str(mesh.resolve())))
     return urdf
 
 

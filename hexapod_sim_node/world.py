@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import tempfile
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
@@ -222,8 +221,7 @@ class World:
         self.ground_friction = sim.ground_friction * max(
             0.0, 1.0 + sim.ground_friction_noise * float(self._rng_friction.standard_normal()))
         self._build_runway()
-        self._tmp = tempfile.TemporaryDirectory(prefix='hexapod_sim_')
-        self.urdf_path = write_robot_files(robot, Path(self._tmp.name))
+        self.urdf_path = write_robot_files(robot)
         self.urdf = self.urdf_path.read_text()
         self.robot = -1
         self.rim_inertia = rim_inertia_about_joint(robot)
@@ -339,7 +337,6 @@ class World:
         if self.client >= 0:
             pb.disconnect(self.client)
             self.client = -1
-        self._tmp.cleanup()
 
     def __enter__(self) -> World:
         return self
