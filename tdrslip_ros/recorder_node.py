@@ -1,0 +1,250 @@
+"""recorder_node: records ROS 2 topics into a rosbag2 bag (metadata.yaml + MCAP storage).
+
+Subscribes with ``raw=True`` so the CDR bytes go straight to the writer
+(:class:`tdrslip_core.bags.BagWriter`), and matches each topic's publishers' QoS the way
+rosbag2 does: transient local + reliable if every publisher is transient local (so a latched
+message published before the recorder started is still recorded), best effort as soon as one
+publisher is best effort. The publishers' offered QoS profiles are stored in the bag, so latched
+topics replay latched. Log times come from the node clock: with ``use_sim_time:=true`` they
+are simulation times.
+
+Parameters (all read-only; bad values stop the node at start-up with a one-line error):
+  topics              string[]  topics to record; empty = every topic of the graph, re-discovered
+                                every ``discovery_period_s`` so late publishers are caught
+  exclude             string[]  topics never recorded when ``topics`` is empty
+  output              string    bag directory, must not exist; '' = results/bags/<timestamp>
+  discovery_period_s  double    how often the graph is searched for new topics
+  chunk_size          int       MCAP chunk size in bytes (uncompressed records)
+  flush_period_s      double    close the open chunk at least this often; 0 = only when full
+  compression         string    chunk compression: none, lz4 or zstd
+  queue_depth         int       subscription queue depth (KEEP_LAST)
+
+Stopping: SIGINT and SIGTERM close the bag cleanly (MCAP summary and footer, metadata.yaml,
+exit code 0). A SIGKILL cannot be caught: the MCAP file is left without summary or footer
+and without metadata.yaml, and the open chunk is lost - it lives only in memory until it is
+closed. Closed chunks are written unbuffered at once, so the loss is bounded by one chunk: at
+most ``chunk_size`` bytes of message records (about chunk_size / (CDR size + 31 B) messages)
+and at most ``flush_period_s`` seconds of data, whichever is less, plus whatever was still
+queued in the middleware. ``tdrslip bag salvage DIR`` turns such a file into a valid bag
+holding every message of every closed chunk.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+import time
+from pathlib import Path
+
+import rclpy
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
+
+DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
+
+
+def _offered(profile: QoSProfile) -> OfferedQos:
+    """A publisher's QoS (from get_publishers_info_by_topic) in rosbag2's vocabulary."""
+    return OfferedQos(
+        reliability=profile.reliability.name.lower(),
+        durability=profile.durability.name.lower(),
+        history=profile.history.name.lower(),
+        depth=int(profile.depth),
+        deadline_ns=int(profile.deadline.nanoseconds),
+        lifespan_ns=int(profile.lifespan.nanoseconds),
+        liveliness=profile.liveliness.name.lower(),
+        liveliness_lease_duration_ns=int(profile.liveliness_lease_duration.nanoseconds),
+    )
+
+
+def subscription_qos(offered: list[QoSProfile], depth: int) -> QoSProfile:
+    """The subscription QoS that matches every publisher (rosbag2's adaptation rule)."""
+    reliable = bool(offered) and all(q.reliability == ReliabilityPolicy.RELIABLE for q in offered)
+    latched = bool(offered) and all(q.durability == DurabilityPolicy.TRANSIENT_LOCAL for q in offered)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
+
+
+def _message_class(msgtype: str) -> type:
+    pkg, kind, name = msgtype.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)  # type: ignore[no-any-return]
+
+
+def _topic_name(name: str) -> str:
+    return name if name.startswith('/') else '/' + name
+
+
+class RecorderNode(Node):
+    """Subscribes to the requested topics as they appear and writes every message to a bag."""
+
+    def __init__(self) -> None:
+        super().__init__('recorder')
+        self.add_on_set_parameters_callback(self._validate)
+        ro = {'read_only': True}
+        self.declare_parameter('topics', Parameter.Type.STRING_ARRAY, ParameterDescriptor(
+            description='topics to record; empty = every topic, re-discovered periodically', **ro))
+        self.declare_parameter('exclude', DEFAULT_EXCLUDE, ParameterDescriptor(
+            description='topics not recorded when topics is empty', **ro))
+        self.declare_parameter('output', '', ParameterDescriptor(
+            description="bag directory (must not exist); '' = results/bags/<timestamp>", **ro))
+        self.declare_parameter('discovery_period_s', 1.0, ParameterDescriptor(
+            description='period of the search for new topics and publishers [s]',
+            floating_point_range=[FloatingPointRange(from_value=0.05, to_value=60.0)], **ro))
+        self.declare_parameter('chunk_size', 1 << 20, ParameterDescriptor(
+            description='MCAP chunk size [bytes]; a SIGKILL loses at most the open chunk',
+            integer_range=[IntegerRange(from_value=1024, to_value=1 << 30)], **ro))
+        self.declare_parameter('flush_period_s', 1.0, ParameterDescriptor(
+            description='close the open chunk at least this often [s]; 0 = only when full',
+            floating_point_range=[FloatingPointRange(from_value=0.0, to_value=3600.0)], **ro))
+        self.declare_parameter('compression', 'zstd', ParameterDescriptor(
+            description=f'chunk compression: {", ".join(COMPRESSIONS)}', **ro))
+        self.declare_parameter('queue_depth', 1000, ParameterDescriptor(
+            description='subscription queue depth (KEEP_LAST)',
+            integer_range=[IntegerRange(from_value=1, to_value=1_000_000)], **ro))
+
+        try:
+            topics = list(self.get_parameter('topics').value)
+        except rclpy.exceptions.ParameterUninitializedException:
+            topics = []
+        self._topics = {_topic_name(t) for t in topics}
+        self._exclude = {_topic_name(t) for t in self.get_parameter('exclude').value}
+        self._depth = int(self.get_parameter('queue_depth').value)
+        output = str(self.get_parameter('output').value)
+        if not output:
+            output = os.path.join('results', 'bags', time.strftime('%Y%m%d-%H%M%S'))
+        self._search_paths = [Path(p) for p in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+        self._writer = BagWriter(
+            output,
+            chunk_size=int(self.get_parameter('chunk_size').value),
+            compression=str(self.get_parameter('compression').value),
+        )
+        try:
+            self._start()
+        except BaseException:
+            self._writer.close()
+            raise
+
+    def _start(self) -> None:
+        self._recording: dict[str, object] = {}
+        self._skipped: set[str] = set()
+        self._clock = self.get_clock()
+        self.create_timer(float(self.get_parameter('discovery_period_s').value), self._discover)
+        flush_period = float(self.get_parameter('flush_period_s').value)
+        if flush_period > 0:
+            self.create_timer(flush_period, self._writer.flush)
+        what = ', '.join(sorted(self._topics)) if self._topics else 'every topic'
+        self.get_logger().info(f'recording {what} into {self._writer.path}')
+        self._discover()
+
+    @property
+    def path(self) -> Path:
+        return self._writer.path
+
+    def _validate(self, params: list[Parameter]) -> SetParametersResult:
+        for param in params:
+            reason = self._check(param)
+            if reason:
+                return SetParametersResult(successful=False, reason=f'parameter {param.name!r}: {reason}')
+        return SetParametersResult(successful=True)
+
+    @staticmethod
+    def _check(param: Parameter) -> str:
+        value = param.value
+        if param.name == 'output' and value and Path(value).exists():
+            return f'{value} exists already (a bag is never written into an existing path)'
+        if param.name == 'compression' and value not in COMPRESSIONS:
+            return f'{value!r} is not one of {", ".join(COMPRESSIONS)}'
+        if param.name in ('topics', 'exclude') and value is not None:
+            for name in value:
+                if not name or any(c.isspace() for c in name):
+                    return f'{name!r} is not a topic name'
+        return ''
+
+    def _discover(self) -> None:
+        """Subscribe to every wanted topic that has publishers and no subscription yet."""
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._recording or topic in self._skipped:
+                continue
+            if self._topics:
+                if topic not in self._topics:
+                    continue
+            elif topic in self._exclude or any(part.startswith('_') for part in topic.split('/')):
+                continue
+            publishers = self.get_publishers_info_by_topic(topic)
+            if not publishers:
+                continue
+            self._subscribe(topic, types[0], publishers)
+
+    def _subscribe(self, topic: str, msgtype: str, publishers: list) -> None:  # type: ignore[type-arg]
+        try:
+            msg_class = _message_class(msgtype)
+            msgdef, rihs01 = message_definition(msgtype, self._search_paths)
+        except (ImportError, AttributeError, ValueError, BagError) as exc:
+            self.get_logger().warning(f'not recording {topic} [{msgtype}]: {exc}')
+            self._skipped.add(topic)
+            return
+        offered = [p.qos_profile for p in publishers]
+        type_hash = str(publishers[0].topic_type_hash) or rihs01
+        spec = TopicSpec(topic, msgtype, msgdef, type_hash, tuple(_offered(q) for q in offered))
+        channel = self._writer.add_topic(spec)
+        qos = subscription_qos(offered, self._depth)
+        write = self._writer.write
+        clock = self._clock
+
+        def on_message(data: bytes) -> None:
+            write(channel, clock.now().nanoseconds, data)
+
+        self._recording[topic] = self.create_subscription(msg_class, topic, on_message, qos, raw=True)
+        self.get_logger().info(
+            f'recording {topic} [{msgtype}] {qos.reliability.name.lower()} {qos.durability.name.lower()}'
+        )
+
+    def close(self) -> None:
+        """Close the bag (summary, footer, metadata.yaml). Idempotent."""
+        self._writer.close()
+        counts = self._writer.counts
+        print(
+            f'recorder: wrote {sum(counts.values())} messages on {len(counts)} topics to {self._writer.path}',
+            file=sys.stderr,
+        )
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    node: RecorderNode | None = None
+    status = 0
+    try:
+        node = RecorderNode()
+        # rclpy.experimental.EventsExecutor would be ~3x faster, but in this rclpy (7.1.x) it
+        # busy-waits, never fires timers and ignores SIGINT; the default executor is used.
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (rclpy.exceptions.ParameterException, BagError, ValueError) as exc:
+        print(f'recorder_node: error: {exc}', file=sys.stderr)
+        status = 2
+    finally:
+        if node is not None:
+            node.close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return status
+
+
+if __name__ == '__main__':
+    sys.exit(main())
