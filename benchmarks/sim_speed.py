@@ -135,7 +135,12 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
             sim.kill()
         if recorder is not None:
             recorder.send_signal(subprocess.signal.SIGINT)
-            recorder.wait(timeout=30)
+            try:
+                recorder.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                print('note: recorder_node did not exit within 30 s of SIGINT; killed')
+                recorder.kill()
+                recorder.wait()
         node.destroy_node()
         rclpy.try_shutdown()
         shutil.rmtree(tmp, ignore_errors=True)
