@@ -4,7 +4,8 @@
 hexapod_sim:
   ros__parameters:
     physics_step_s: 0.001           # s, fixed pybullet step
-    solver_iterations: 20           # pybullet constraint solver iterations per step
+    solver_iterations: 20           # pybullet solver iterations per step (10-50 cost the same here:
+                                    # collision detection of the 6 rims dominates a step)
     gravity: 9.81                   # m/s^2, along -z
     seed: 0                         # one seed for every disturbance and sensor noise below
     duration_s: 10.0                # s of sim time, then the run ends (0: no limit)
