@@ -2,9 +2,10 @@
 
 No ROS here; `World` is driven step by step (by the node, the tests or the benchmark).
 
-- Runway: a static compound of box tiles with their top at z = 0 (each tile optionally raised
-  by seeded ground-height noise) and the force plates set flush into it (top at z = 0, their own
-  bodies, so their contacts can be summed separately).
+- Runway: a static triangle mesh of flat tiles at z = 0 (each tile optionally raised by seeded
+  ground-height noise) with the force plates set flush into it (flat meshes at z = 0, their own
+  bodies, so their contacts can be summed separately). Meshes, not boxes: a rim rolling from one
+  box onto the next catches the next box's side face and trips.
 - Passive joints: torque -k_t psi - c_t psi' applied every step (pybullet's joint motors are
   disabled). pybullet integrates semi-implicitly (symplectic Euler); with explicit torques a free
   rim (inertia I about the joint) would decay per step by 1 - h c_t / I instead of exp(-h c_t / I),
