@@ -30,6 +30,7 @@ setup(
             'tdrslip = tdrslip_ros.cli:main',
             'recorder_node = tdrslip_ros.recorder_node:main',
             'hexapod_sim_node = hexapod_sim_node.node:main',
+            'tripod_gait_node = tdrslip_ros.tripod_gait_node:main',
         ],
     },
 )

@@ -1,0 +1,216 @@
+"""The planner's latched plan messages: build them (planner_node) and parse them (tripod_gait_node).
+
+Three topics, all RELIABLE + TRANSIENT_LOCAL, depth 1 (``PLAN_QOS``):
+
+- ``/plan/trajectory`` trajectory_msgs/JointTrajectory, frame_id 'tdrslip_model', joint_names
+  ['theta', 'phi']: one model stance from touchdown (time_from_start 0) to liftoff (= stance
+  time), positions [theta, phi] (rad), velocities [theta_dot, phi_dot] (rad/s), effort
+  [tau_tripod] (N m, the model's hip torque, a whole tripod; > 0 does positive work).
+- ``/plan/summary`` diagnostic_msgs/DiagnosticStatus name 'tdrslip_plan', KeyValue strings:
+  from the plan 'plan_id', 'period_s', 'stance_s', 'flight_s', 'beta_deg', 'tau_per_leg_nm',
+  'tau_tripod_nm', 'duty_factor', 'flight_fraction', 'trajectory_points', 'trajectory_crc32';
+  from the planner (``extra``, at least REQUIRED_EXTRA) 'speed_mps' (requested),
+  'average_speed_mps', 'stability', and anything else it wants to report. Floats are written
+  with repr(), so they parse back exactly.
+- ``/plan/prediction`` std_msgs/Float64MultiArray: dim[0] label PREDICTION_LABEL size 5, dim[1]
+  label 'sample' size N, data row-major (5 x N) over one stride (stance then flight).
+
+A trajectory and a summary belong together when the summary's 'trajectory_crc32' is the CRC-32
+of the trajectory as received (times in ns, positions, velocities, effort); ``parse_plan``
+raises PlanMismatchError otherwise (a consumer that sees one of a new pair first waits for
+the other).
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from collections.abc import Mapping
+
+import numpy as np
+from builtin_interfaces.msg import Duration, Time
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from tdrslip_core.gait import TRIPOD_LEGS, ModelPlan, StridePrediction
+
+TRAJECTORY_TOPIC = '/plan/trajectory'
+SUMMARY_TOPIC = '/plan/summary'
+PREDICTION_TOPIC = '/plan/prediction'
+PLAN_FRAME = 'tdrslip_model'
+SUMMARY_NAME = 'tdrslip_plan'
+JOINT_NAMES = ('theta', 'phi')
+PREDICTION_LABEL = 'channel:' + ','.join(StridePrediction.CHANNELS)
+#: Keys the planner must pass in ``extra``.
+REQUIRED_EXTRA = ('speed_mps', 'average_speed_mps', 'stability')
+PLAN_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class PlanMessageError(ValueError):
+    """A plan message is malformed; the message says which field."""
+
+
+class PlanMismatchError(PlanMessageError):
+    """The trajectory and the summary are not of the same plan."""
+
+
+def _duration(seconds: float) -> Duration:
+    ns = round(seconds * 1e9)
+    return Duration(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def _trajectory_arrays(traj: JointTrajectory) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """time_from_start (int64 ns), positions (n, 2), velocities (n, 2), effort (n,) of a trajectory."""
+    n = len(traj.points)
+    if n < 2:
+        msg = f'{TRAJECTORY_TOPIC}: needs at least 2 points, got {n}'
+        raise PlanMessageError(msg)
+    ns = np.empty(n, dtype=np.int64)
+    pos = np.empty((n, 2))
+    vel = np.empty((n, 2))
+    eff = np.empty(n)
+    for i, p in enumerate(traj.points):
+        if len(p.positions) != 2 or len(p.velocities) != 2 or len(p.effort) != 1:
+            msg = (f'{TRAJECTORY_TOPIC}: point {i} needs 2 positions, 2 velocities and 1 effort, got '
+                   f'{len(p.positions)}, {len(p.velocities)}, {len(p.effort)}')
+            raise PlanMessageError(msg)
+        ns[i] = p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
+        pos[i] = p.positions
+        vel[i] = p.velocities
+        eff[i] = p.effort[0]
+    return ns, pos, vel, eff
+
+
+def trajectory_crc32(traj: JointTrajectory) -> int:
+    """CRC-32 of a trajectory's content (what pairs it with its summary)."""
+    ns, pos, vel, eff = _trajectory_arrays(traj)
+    return zlib.crc32(ns.tobytes() + pos.tobytes() + vel.tobytes() + eff.tobytes())
+
+
+def make_plan_messages(plan: ModelPlan, prediction: StridePrediction, extra: Mapping[str, str], *,
+                       stamp: Time | None = None, message: str = ''
+                       ) -> tuple[JointTrajectory, DiagnosticStatus, Float64MultiArray]:
+    """The three plan messages of ``plan`` (see the module docstring).
+
+    plan, prediction: e.g. from ``tdrslip_core.gait.plan_from_fixed_point``.
+    extra: further summary key-values (strings), at least REQUIRED_EXTRA; a key the plan already
+    provides is an error. stamp: header stamp of the trajectory (default zero); message: the
+    status message (default: a one-line description of the plan).
+    """
+    missing = [k for k in REQUIRED_EXTRA if k not in extra]
+    if missing:
+        msg = f'extra summary values lack {", ".join(missing)}'
+        raise ValueError(msg)
+    traj = JointTrajectory(joint_names=list(JOINT_NAMES))
+    traj.header.frame_id = PLAN_FRAME
+    if stamp is not None:
+        traj.header.stamp = stamp
+    tau = plan.tau_tripod
+    for i in range(plan.t.size):
+        traj.points.append(JointTrajectoryPoint(
+            positions=[float(plan.theta[i]), float(plan.phi[i])],
+            velocities=[float(plan.theta_dot[i]), float(plan.phi_dot[i])],
+            effort=[tau], time_from_start=_duration(float(plan.t[i]))))
+    values = {
+        'plan_id': str(plan.plan_id),
+        'period_s': repr(plan.period_s),
+        'stance_s': repr(plan.stance_s),
+        'flight_s': repr(plan.flight_s),
+        'beta_deg': repr(math.degrees(plan.beta)),
+        'tau_per_leg_nm': repr(plan.tau_per_leg),
+        'tau_tripod_nm': repr(tau),
+        'duty_factor': repr(plan.duty_factor),
+        'flight_fraction': repr(plan.flight_fraction),
+        'trajectory_points': str(plan.t.size),
+        'trajectory_crc32': str(trajectory_crc32(traj)),
+    }
+    clash = sorted(set(values) & set(extra))
+    if clash:
+        msg = f'extra summary values must not redefine {", ".join(clash)}'
+        raise ValueError(msg)
+    values.update({str(k): str(v) for k, v in extra.items()})
+    text = message or (f'plan {plan.plan_id}: beta {math.degrees(plan.beta):.2f} deg, period '
+                       f'{plan.period_s * 1e3:.1f} ms, duty factor {plan.duty_factor:.3f}')
+    summary = DiagnosticStatus(level=DiagnosticStatus.OK, name=SUMMARY_NAME, message=text,
+                               hardware_id=PLAN_FRAME,
+                               values=[KeyValue(key=k, value=v) for k, v in values.items()])
+    data = prediction.as_array()
+    pred = Float64MultiArray()
+    pred.layout.dim = [MultiArrayDimension(label=PREDICTION_LABEL, size=data.shape[0],
+                                           stride=data.size),
+                       MultiArrayDimension(label='sample', size=data.shape[1], stride=data.shape[1])]
+    pred.data = data.ravel().tolist()
+    return traj, summary, pred
+
+
+def summary_values(summary: DiagnosticStatus) -> dict[str, str]:
+    """The key-values of a plan summary as a dict."""
+    return {kv.key: kv.value for kv in summary.values}
+
+
+def _number(values: Mapping[str, str], key: str) -> float:
+    if key not in values:
+        msg = f"{SUMMARY_TOPIC}: missing value '{key}'"
+        raise PlanMessageError(msg)
+    try:
+        return float(values[key])
+    except ValueError:
+        msg = f"{SUMMARY_TOPIC}: value '{key}' = {values[key]!r} is not a number"
+        raise PlanMessageError(msg) from None
+
+
+def parse_plan(traj: JointTrajectory, summary: DiagnosticStatus) -> ModelPlan:
+    """The ModelPlan of a trajectory and its summary; PlanMessageError names what is wrong."""
+    if summary.name != SUMMARY_NAME:
+        msg = f"{SUMMARY_TOPIC}: status name {summary.name!r} is not '{SUMMARY_NAME}'"
+        raise PlanMessageError(msg)
+    if tuple(traj.joint_names) != JOINT_NAMES:
+        msg = f'{TRAJECTORY_TOPIC}: joint_names {list(traj.joint_names)} are not {list(JOINT_NAMES)}'
+        raise PlanMessageError(msg)
+    if traj.header.frame_id != PLAN_FRAME:
+        msg = f"{TRAJECTORY_TOPIC}: frame_id {traj.header.frame_id!r} is not '{PLAN_FRAME}'"
+        raise PlanMessageError(msg)
+    values = summary_values(summary)
+    crc = trajectory_crc32(traj)
+    if values.get('trajectory_crc32') != str(crc):
+        msg = (f"{SUMMARY_TOPIC}: trajectory_crc32 {values.get('trajectory_crc32')!r} does not match "
+               f'the trajectory ({crc}): not the same plan')
+        raise PlanMismatchError(msg)
+    ns, pos, vel, eff = _trajectory_arrays(traj)
+    try:
+        plan_id = int(values.get('plan_id', ''))
+    except ValueError:
+        msg = f"{SUMMARY_TOPIC}: value 'plan_id' = {values.get('plan_id')!r} is not an integer"
+        raise PlanMessageError(msg) from None
+    tau_leg = _number(values, 'tau_per_leg_nm')
+    if not np.allclose(eff, eff[0], rtol=0.0, atol=1e-12) or not math.isclose(
+            float(eff[0]), TRIPOD_LEGS * tau_leg, rel_tol=1e-9, abs_tol=1e-12):
+        msg = (f'{TRAJECTORY_TOPIC}: effort is not the constant {TRIPOD_LEGS} x tau_per_leg_nm = '
+               f'{TRIPOD_LEGS * tau_leg!r} N m')
+        raise PlanMessageError(msg)
+    try:
+        return ModelPlan(plan_id=plan_id, t=ns * 1e-9, theta=pos[:, 0], theta_dot=vel[:, 0], phi=pos[:, 1],
+                         phi_dot=vel[:, 1], stance_s=_number(values, 'stance_s'),
+                         flight_s=_number(values, 'flight_s'),
+                         beta=math.radians(_number(values, 'beta_deg')), tau_per_leg=tau_leg)
+    except ValueError as exc:
+        msg = f'plan {plan_id}: {exc}'
+        raise PlanMessageError(msg) from None
+
+
+def parse_prediction(msg: Float64MultiArray) -> StridePrediction:
+    """The StridePrediction of a /plan/prediction message."""
+    dims = msg.layout.dim
+    if len(dims) != 2 or dims[0].label != PREDICTION_LABEL or dims[0].size != 5:
+        text = f"{PREDICTION_TOPIC}: layout must be dim[0] '{PREDICTION_LABEL}' (5) and dim[1] 'sample'"
+        raise PlanMessageError(text)
+    n = dims[1].size
+    data = np.asarray(msg.data, dtype=np.float64)
+    if data.size != 5 * n:
+        text = f'{PREDICTION_TOPIC}: {data.size} values for 5 x {n}'
+        raise PlanMessageError(text)
+    rows = data.reshape(5, n)
+    return StridePrediction(t=rows[0], vx=rows[1], vz=rows[2], fx=rows[3], fz=rows[4])
