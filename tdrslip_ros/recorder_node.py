@@ -44,6 +44,7 @@ from rcl_interfaces.msg import (
     ParameterDescriptor,
     SetParametersResult,
 )
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -143,10 +144,13 @@ class RecorderNode(Node):
         self._recording: dict[str, object] = {}
         self._skipped: set[str] = set()
         self._clock = self.get_clock()
-        self.create_timer(float(self.get_parameter('discovery_period_s').value), self._discover)
+        # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
+        # started /clock must not stop them.
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(float(self.get_parameter('discovery_period_s').value), self._discover, clock=wall)
         flush_period = float(self.get_parameter('flush_period_s').value)
         if flush_period > 0:
-            self.create_timer(flush_period, self._writer.flush)
+            self.create_timer(flush_period, self._writer.flush, clock=wall)
         what = ', '.join(sorted(self._topics)) if self._topics else 'every topic'
         self.get_logger().info(f'recording {what} into {self._writer.path}')
         self._discover()
@@ -236,7 +240,8 @@ def main(args: list[str] | None = None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (rclpy.exceptions.ParameterException, BagError, ValueError) as exc:
-        print(f'recorder_node: error: {exc}', file=sys.stderr)
+        text = str(exc).split('Reason: ', 1)[-1]  # rclpy's prefix says nothing the reason does not
+        print(f'recorder_node: error: {text}', file=sys.stderr)
         status = 2
     finally:
         if node is not None:
