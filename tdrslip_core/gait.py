@@ -516,9 +516,12 @@ class TripodGait:
         t = np.atleast_1d(np.asarray(t, dtype=np.float64))
         w, _ = self.schedule_time(t)
         k = self._latest_stride(w, x)
-        e_of_k = self._epoch_index(k)
-        lo = np.array([self._td(self._epochs[i], int(kk)) + self._epochs[i].plan.stance_s
-                       for kk, i in zip(k, e_of_k, strict=True)])
+        e = self._epoch_index(k)
+        W0 = np.array([ep.w0 for ep in self._epochs])
+        K0 = np.array([ep.k0 for ep in self._epochs], dtype=np.int64)
+        T = np.array([ep.plan.period_s for ep in self._epochs])
+        TS = np.array([ep.plan.stance_s for ep in self._epochs])
+        lo = W0[e] + (k - K0[e]) * T[e] + TS[e]
         return np.asarray((w <= lo) & (t >= self._start), dtype=np.bool_)
 
     def phase(self, t: float) -> Phase:

@@ -37,7 +37,8 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   start a window is sent; ramp_s (0.5): start-up ramp from standing (all q = 0) to running;
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
-The gait node assumes the robot stands with all hips at q = 0 until the gait starts.
+The gait node assumes the robot stands with all hips at q = 0 until the gait starts, and serves
+one run per process (sim time is expected to start at 0 and only move forward).
 """
 
 from __future__ import annotations
