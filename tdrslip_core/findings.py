@@ -358,8 +358,8 @@ def finding_iv(atlas: Atlas) -> Finding:
     rho_hi = rho[-1] if not math.isnan(rho[-1]) else 0.0
     rho_lo = rho[0] if not math.isnan(rho[0]) else 0.0
     a_holds = rho_hi > 0.0 and rho_hi > rho_lo
-    tm = [t if not math.isnan(t) else -math.inf for t in tau_max]
-    b_holds = trend(tm) == 'increasing' and math.isfinite(tm[-1])
+    tm = [t if not math.isnan(t) else -1.0 for t in tau_max]  # no stable point: below any torque
+    b_holds = trend(tm) == 'increasing' and tm[-1] >= 0.0
     tau_edge = max(max(rows[c][0]) for c in cs)
     counts_txt = '; '.join(f'c {c:g}: {" ".join(map(str, rows[c][1]))}' for c in cs)
     ev = (f'Stable count per torque ({_seq(rows[cs[-1]][0], 1)}): {counts_txt}. Spearman rho(tau, count) '
