@@ -361,8 +361,11 @@ def finding_iv(atlas: Atlas) -> Finding:
     tm = [t if not math.isnan(t) else -1.0 for t in tau_max]  # no stable point: below any torque
     b_holds = trend(tm) == 'increasing' and tm[-1] >= 0.0
     tau_edge = max(max(rows[c][0]) for c in cs)
-    counts_txt = '; '.join(f'c {c:g}: {" ".join(map(str, rows[c][1]))}' for c in cs)
-    ev = (f'Stable count per torque ({_seq(rows[cs[-1]][0], 1)}): {counts_txt}. Spearman rho(tau, count) '
+    same_taus = all(rows[c][0] == rows[cs[0]][0] for c in cs)
+    counts_txt = '; '.join(f'c {c:g}: {" ".join(map(str, rows[c][1]))}'
+                           + ('' if same_taus else f' (tau {_seq(rows[c][0], 1)})') for c in cs)
+    head = f' ({_seq(rows[cs[0]][0], 1)})' if same_taus else ''
+    ev = (f'Stable count per torque{head}: {counts_txt}. Spearman rho(tau, count) '
           f'per c: {_seq(rho)}; torque with most stable points: {_seq(peak_tau, 1)}; count-weighted mean '
           f'torque: {_seq(mean_tau)}; largest torque with a stable point: {_seq(tau_max, 1)}.')
     if any(t == tau_edge for t in tau_max):
