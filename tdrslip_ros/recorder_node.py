@@ -36,6 +36,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import rclpy
 from rcl_interfaces.msg import (
@@ -53,6 +54,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
+DRAIN_MAX = 256  # messages taken per callback before other topics get their turn
 
 
 def _offered(profile: QoSProfile) -> OfferedQos:
@@ -209,11 +211,23 @@ class RecorderNode(Node):
         qos = subscription_qos(offered, self._depth)
         write = self._writer.write
         clock = self._clock
+        taken_by: list[Any] = []
 
         def on_message(data: bytes) -> None:
             write(channel, clock.now().nanoseconds, data)
+            # Drain what else is queued here, without a trip through the executor per message
+            # (its wait-set rebuild and coroutine wrapping cost ~3x the write).
+            handle = taken_by[0].handle
+            with handle:
+                for _ in range(DRAIN_MAX):
+                    taken = handle.take_message(msg_class, True)
+                    if taken is None:
+                        break
+                    write(channel, clock.now().nanoseconds, taken[0])
 
-        self._recording[topic] = self.create_subscription(msg_class, topic, on_message, qos, raw=True)
+        subscription = self.create_subscription(msg_class, topic, on_message, qos, raw=True)
+        taken_by.append(subscription)
+        self._recording[topic] = subscription
         self.get_logger().info(
             f'recording {topic} [{msgtype}] {qos.reliability.name.lower()} {qos.durability.name.lower()}'
         )

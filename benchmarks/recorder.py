@@ -1,0 +1,217 @@
+"""Recorder throughput: the highest publish rate recorded with zero drops, against the experiment's rate.
+
+Two parts, both printed with a RATIO:
+1. Writers, in this process: already-serialized JointState CDR (12 joints) into
+   tdrslip_core.bags.BagWriter (mcap's Writer) and into rosbags' Writer (the baseline).
+2. End to end, in separate processes: one recorder_node subprocess records everything; for each
+   step of a rate ramp a publisher subprocess publishes JointState (12 joints) and WrenchStamped
+   (half each, reliable, depth 10, the usual `create_publisher(T, topic, 10)`) at R msg/s for a few
+   seconds on fresh topics; the bag is read back and the step's drops are published - recorded.
+   The ramp stops at the first step with drops or when the publisher cannot reach its rate.
+   Baseline: the experiment's load, /joint_states 500 Hz + /odom 250 Hz + 2 x WrenchStamped
+   1 kHz + /clock 1 kHz = 3.75k msg/s of sim time, times a real-time factor of ~3 = 11.25k msg/s.
+
+Run: .venv/bin/python benchmarks/recorder.py [--rates 1000,2000,...] [--step-s 3]
+(about 1-2 minutes; the machine is shared and noisy, so read the numbers as +-20 %).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+EXPERIMENT_RATE = (500 + 250 + 2 * 1000 + 1000) * 3.0  # msg/s of wall time at real-time factor 3
+N_JOINTS = 12
+
+
+def _joint_state_cdr(i: int) -> bytes:
+    from rclpy.serialization import serialize_message
+    from sensor_msgs.msg import JointState
+
+    msg = JointState()
+    msg.header.frame_id = 'base_link'
+    msg.header.stamp.sec = i
+    msg.name = [f'leg{k // 2}_{"hip" if k % 2 == 0 else "passive"}' for k in range(N_JOINTS)]
+    msg.position = [0.1 * i + k for k in range(N_JOINTS)]
+    msg.velocity = [0.2 * k for k in range(N_JOINTS)]
+    msg.effort = [0.3 * k for k in range(N_JOINTS)]
+    return bytes(serialize_message(msg))
+
+
+def _wrench_cdr(i: int) -> bytes:
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.serialization import serialize_message
+
+    msg = WrenchStamped()
+    msg.header.frame_id = 'plate'
+    msg.header.stamp.sec = i
+    msg.wrench.force.z = 100.0 + i
+    return bytes(serialize_message(msg))
+
+
+def bench_writers(n: int = 30_000) -> tuple[float, float]:
+    """msg/s of BagWriter (mcap) and of rosbags' Writer for raw CDR bytes."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_typestore
+
+    from tdrslip_core.bags import BagWriter, TopicSpec, message_definition
+
+    pool = [_joint_state_cdr(i) for i in range(100)]
+    msgdef, rihs01 = message_definition('sensor_msgs/msg/JointState')
+    with tempfile.TemporaryDirectory() as tmp:
+        t = time.perf_counter()
+        with BagWriter(Path(tmp, 'mcap')) as writer:
+            ch = writer.add_topic(TopicSpec('/joint_states', 'sensor_msgs/msg/JointState', msgdef, rihs01))
+            for i in range(n):
+                writer.write(ch, i, pool[i % 100])
+        mcap_rate = n / (time.perf_counter() - t)
+        t = time.perf_counter()
+        with Writer(Path(tmp, 'rosbags'), version=9, storage_plugin=StoragePlugin.MCAP) as rwriter:
+            conn = rwriter.add_connection('/joint_states', 'sensor_msgs/msg/JointState',
+                                          typestore=get_typestore(Stores.ROS2_JAZZY))
+            for i in range(n):
+                rwriter.write(conn, i, pool[i % 100])
+        rosbags_rate = n / (time.perf_counter() - t)
+    return mcap_rate, rosbags_rate
+
+
+def publisher(prefix: str, rate: float, duration: float) -> None:
+    """Child process: publish at `rate` msg/s for `duration` s, print what was sent as JSON."""
+    import rclpy
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.duration import Duration
+    from sensor_msgs.msg import JointState
+
+    rclpy.init()
+    node = rclpy.create_node('bench_publisher')
+    pubs = [node.create_publisher(JointState, f'{prefix}/joint_states', 10),
+            node.create_publisher(WrenchStamped, f'{prefix}/wrench', 10)]
+    pools = [[_joint_state_cdr(i) for i in range(64)], [_wrench_cdr(i) for i in range(64)]]
+    deadline = time.monotonic() + 20.0
+    while any(p.get_subscription_count() == 0 for p in pubs):
+        if time.monotonic() > deadline:
+            print(json.dumps({'error': 'recorder never subscribed'}))
+            return
+        time.sleep(0.02)
+    time.sleep(0.3)  # let the recorder's subscriptions finish matching both ways
+    sent = [0, 0]
+    total = 0
+    t0 = time.perf_counter()
+    while (elapsed := time.perf_counter() - t0) < duration:
+        due = int(rate * elapsed)
+        while total < due:
+            k = total & 1
+            pubs[k].publish(pools[k][sent[k] & 63])
+            sent[k] += 1
+            total += 1
+        time.sleep(0.0005)
+    elapsed = time.perf_counter() - t0
+    for p in pubs:
+        p.wait_for_all_acked(Duration(seconds=5))
+    print(json.dumps({'joint_states': sent[0], 'wrench': sent[1], 'achieved': total / elapsed}))
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
+    from tdrslip_core.bags import bag_info
+
+    env = dict(os.environ)
+    env.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    env.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
+    env.setdefault('AMENT_PREFIX_PATH', sys.prefix)
+    exe = shutil.which('recorder_node', path=os.path.join(sys.prefix, 'bin'))
+    if exe is None:
+        sys.exit('recorder_node is not installed: pip install -e .')
+    steps: list[dict[str, float]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        bag = Path(tmp, 'bag')
+        rec = subprocess.Popen([exe, '--ros-args', '-p', f'output:={bag}', '-p', 'discovery_period_s:=0.1'],
+                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        sent: list[dict[str, float]] = []
+        try:
+            for i, rate in enumerate(rates):
+                out = subprocess.run(
+                    [sys.executable, __file__, '--publisher', f'/bench{i}', str(rate), str(step_s)],
+                    env=env, capture_output=True, text=True, timeout=120,
+                )
+                lines = out.stdout.strip().splitlines()
+                result = json.loads(lines[-1]) if lines else {'error': out.stderr.strip()[-300:]}
+                if 'error' in result:
+                    sys.exit(f'publisher at {rate:.0f} msg/s failed: {result["error"]}')
+                result['rate'] = rate
+                sent.append(result)
+                print(f'  step {i}: asked {rate:7.0f} msg/s, published {result["achieved"]:7.0f} msg/s',
+                      flush=True)
+                time.sleep(1.0)  # let the recorder drain its queues before the next step
+                if result['achieved'] < 0.95 * rate:
+                    print('  publisher cannot keep this rate; ramp ends')
+                    break
+                if i >= 1 and _drops_so_far(rec, bag, sent):
+                    break
+        finally:
+            rec.send_signal(signal.SIGINT)
+            rec.wait(timeout=60)
+        counts = {t.name: t.count for t in bag_info(bag).topics}
+    for i, result in enumerate(sent):
+        recorded = counts.get(f'/bench{i}/joint_states', 0) + counts.get(f'/bench{i}/wrench', 0)
+        published = result['joint_states'] + result['wrench']
+        steps.append({'rate': result['rate'], 'achieved': result['achieved'],
+                      'published': published, 'recorded': recorded, 'drops': published - recorded})
+    return steps
+
+
+def _drops_so_far(rec: subprocess.Popen[bytes], bag: Path, sent: list[dict[str, float]]) -> bool:
+    """Whether the last step dropped messages, from the bag's closed chunks (the bag stays open)."""
+    from tdrslip_core.bags import bag_info
+
+    time.sleep(1.2)  # the recorder closes its open chunk every second (flush_period_s)
+    counts = {t.name: t.count for t in bag_info(bag).topics}
+    i = len(sent) - 1
+    recorded = counts.get(f'/bench{i}/joint_states', 0) + counts.get(f'/bench{i}/wrench', 0)
+    return recorded < sent[-1]['joint_states'] + sent[-1]['wrench']
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--rates', default='2000,5000,8000,11250,15000,20000,25000,30000,40000',
+                        help='comma-separated publish rates to ramp through [msg/s]')
+    parser.add_argument('--step-s', type=float, default=3.0, help='seconds of publishing per step')
+    parser.add_argument('--publisher', nargs=3, metavar=('PREFIX', 'RATE', 'DURATION'),
+                        help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.publisher:
+        publisher(args.publisher[0], float(args.publisher[1]), float(args.publisher[2]))
+        return
+
+    mcap_rate, rosbags_rate = bench_writers()
+    print('writers, raw JointState CDR (12 joints), in-process:')
+    print(f'  BagWriter (mcap Writer): {mcap_rate:9.0f} msg/s')
+    print(f'  rosbags Writer:          {rosbags_rate:9.0f} msg/s')
+    print(f'  RATIO mcap/rosbags = {mcap_rate / rosbags_rate:.2f}; '
+          f'mcap writer vs experiment rate = {mcap_rate / EXPERIMENT_RATE:.1f}x')
+
+    print('recorder_node end to end (publisher and recorder in separate processes):', flush=True)
+    rates = [float(r) for r in args.rates.split(',')]
+    steps = ramp(rates, args.step_s)
+    for s in steps:
+        print(f'  {s["achieved"]:7.0f} msg/s: published {s["published"]:6.0f}, '
+              f'recorded {s["recorded"]:6.0f}, drops {s["drops"]:5.0f}')
+    clean = [s['achieved'] for s in steps if s['drops'] == 0]
+    best = max(clean, default=0.0)
+    print(f'max zero-drop rate: {best:.0f} msg/s; experiment needs {EXPERIMENT_RATE:.0f} msg/s '
+          f'(3.75k msg/s sim time x real-time factor 3)')
+    print(f'RATIO max zero-drop / experiment = {best / EXPERIMENT_RATE:.2f}')
+
+
+if __name__ == '__main__':
+    main()
