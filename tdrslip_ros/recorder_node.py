@@ -6,7 +6,11 @@ rosbag2 does: transient local + reliable if every publisher is transient local (
 message published before the recorder started is still recorded), best effort as soon as one
 publisher is best effort. The publishers' offered QoS profiles are stored in the bag, so latched
 topics replay latched. Log times come from the node clock: with ``use_sim_time:=true`` they
-are simulation times.
+are simulation times (discovery and flushing run on wall time, so they go on while /clock waits).
+
+Throughput: each subscription callback drains its queue (up to DRAIN_MAX messages) with
+take_message instead of returning to the executor per message; benchmarks/recorder.py records
+15-20k msg/s (JointState + WrenchStamped) with zero drops, against ~6k msg/s one per callback.
 
 Parameters (all read-only; bad values stop the node at start-up with a one-line error):
   topics              string[]  topics to record; empty = every topic of the graph, re-discovered

@@ -341,9 +341,11 @@ def test_salvage_and_info_errors_name_the_file(tmp_path: Path) -> None:
     assert main(['bag', 'info', str(tmp_path / 'missing')]) == 2
 
 
-def test_writer_salvage_roundtrip_without_ros(tmp_path: Path) -> None:
+def test_writer_salvage_roundtrip_without_ros(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """A file cut at every kind of place salvages to a prefix of what was written."""
     from rosbags.typesys import Stores, get_typestore
+
+    from tdrslip_ros.cli import main
 
     store = get_typestore(Stores.ROS2_JAZZY)
     String = store.types['std_msgs/msg/String']
@@ -358,6 +360,9 @@ def test_writer_salvage_roundtrip_without_ros(tmp_path: Path) -> None:
     data = (tmp_path / 'whole' / 'whole_0.mcap').read_bytes()
     info = bags.bag_info(tmp_path / 'whole')
     assert info.complete and info.message_count == 400 and info.topics[0].durability == 'transient_local'
+    assert main(['bag', 'info', str(tmp_path / 'whole')]) == 0
+    listing = capsys.readouterr().out
+    assert '/chatter' in listing and ' 400 ' in listing and 'latched' in listing
     previous = -1
     for cut in (20, len(data) // 3, len(data) // 2 + 7, len(data) - 40, len(data)):
         src = tmp_path / f'cut{cut}'
