@@ -29,8 +29,11 @@ and without metadata.yaml, and the open chunk is lost - it lives only in memory 
 closed. Closed chunks are written unbuffered at once, so the loss is bounded by one chunk: at
 most ``chunk_size`` bytes of message records (about chunk_size / (CDR size + 31 B) messages)
 and at most ``flush_period_s`` seconds of data, whichever is less, plus whatever was still
-queued in the middleware. ``tdrslip bag salvage DIR`` turns such a file into a valid bag
-holding every message of every closed chunk.
+queued in the middleware. At the experiment's load (~0.73 MB of records per simulated second,
+real-time factor 3) a 1 MiB chunk closes every ~0.5 s of wall time, so a SIGKILL loses about
+1.4 s of simulated time (~5k messages); lower chunk_size to lose less.
+``tdrslip bag salvage DIR`` turns such a file into a valid bag holding every message of every
+closed chunk.
 """
 
 from __future__ import annotations

@@ -140,7 +140,8 @@ def test_records_counts_contents_qos_and_sim_time(tmp_path: Path, pub_node: Any)
     out = tmp_path / 'bag'
     proc = start_recorder(out, 'use_sim_time:=true', 'discovery_period_s:=0.2', log=tmp_path / 'rec.log')
     try:
-        wait_until(lambda: joints.get_subscription_count() > 0 and clock.get_subscription_count() > 0,
+        # /clock has two subscribers in the recorder: its time source and its recording.
+        wait_until(lambda: joints.get_subscription_count() > 0 and clock.get_subscription_count() >= 2,
                    'the recorder to subscribe to /joint_states and /clock')
         # A publisher that appears after the recorder started is found by re-discovery.
         late = pub_node.create_publisher(WrenchStamped, '/plate_left/wrench', QoSProfile(depth=100))
