@@ -172,6 +172,30 @@ def _hermite_root(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb:
 
 
 @njit(cache=True, error_model='numpy')
+def _friction_at_crossing(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb: float,
+                          p: Any, tmp: Any) -> float:
+    """|Fx|/Fy where Fy crosses FRICTION_MIN_FY inside a step (Hermite interpolant, bisection).
+
+    With a hip torque the friction demand grows as Fy falls, so its maximum over the loaded
+    stance sits at this crossing; step ends alone would make it depend on the step sequence.
+    """
+    a = 0.0
+    b = h
+    ga = fa - FRICTION_MIN_FY
+    for _ in range(50):
+        m = 0.5 * (a + b)
+        gm = _hermite_fy(y, f, ynew, fnew, h, m, p, tmp) - FRICTION_MIN_FY
+        if (gm > 0.0) == (ga > 0.0):
+            a = m
+            ga = gm
+        else:
+            b = m
+    _hermite_fy(y, f, ynew, fnew, h, 0.5 * (a + b), p, tmp)
+    _, _, fx, fyv = _acc(tmp[0], tmp[1], tmp[2], tmp[3], p[0], p[1], p[2], p[3], p[4], p[5])
+    return abs(fx) / max(fyv, FRICTION_MIN_FY)
+
+
+@njit(cache=True, error_model='numpy')
 def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_max: float,
                      t_samples: Any, samples: Any, out: Any) -> int:
     """Integrate one stance from touchdown state y0 to liftoff.
@@ -198,6 +222,13 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
     if not fy0 > -1e-12:
         out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
         return 0
+    if fy0 <= 1e-12:
+        # Fy = 0 at touchdown (R-SLIP: spring at rest, no torque): its sign just after
+        # touchdown decides, before any step could step over a short negative dip.
+        _step(y, f, 1e-7, p, K, ynew, fnew, ytmp)
+        if not _fy(ynew, p) > 0.0:
+            out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
+            return 0
     n_samp = t_samples.shape[0]
     i_samp = 0
     n_rec = 0
@@ -225,7 +256,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             if t + h_try >= t_samples[i_samp]:
                 h_try = t_samples[i_samp] - t
                 hit_sample = True
-        if (h_try < 1e-12 * (1.0 + t) and not hit_sample) or steps + rejects > MAX_STEPS:
+        if (h_try < 1e-12 * (1.0 + t) and not hit_sample) or steps + rejects > MAX_STEPS + n_samp:
             status = FAIL_NONFINITE  # step size underflow or runaway step count
             break
         _step(y, f, h_try, p, K, ynew, fnew, ytmp)
@@ -246,18 +277,21 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             fac = min(10.0, max(0.2, 0.9 * err ** (-1.0 / 8.0)))
         h_next = h_try * fac
         fy_new = _fy(ynew, p)
-        if fy_new <= 0.0 and (fy_prev > 0.0 or steps > 1):
-            if steps == 1 and fy_prev <= 1e-12:
-                # Started at Fy = 0 and went negative: the leg would pull on the ground.
-                status = FAIL_NEGATIVE_FORCE_TD
-                break
-            # Liftoff inside this step: find h* with Fy(step(y, h*)) = 0. A cubic Hermite
-            # interpolant of the step gives the first guess and the slope; each iterate is
-            # then a full DOP853 step of that length (Newton with a fixed approximate slope,
-            # safeguarded by the bracket [a_h, b_h]).
+        if fy_new <= 0.0:
             a_h = 0.0
+            fa_root = fy_prev
+            if fy_prev <= 1e-12:
+                # Only at touchdown (R-SLIP has Fy = 0 exactly there): look just after it.
+                # If the force is already negative the leg would pull on the ground.
+                h_probe = 1e-6 * h_try
+                _step(y, f, h_probe, p, K, ytmp, fl, yl)
+                fa_root = _fy(ytmp, p)
+                if not fa_root > 0.0:
+                    status = FAIL_NEGATIVE_FORCE_TD
+                    break
+                a_h = h_probe
             b_h = h_try
-            m_h, slope = _hermite_root(y, f, ynew, fnew, h_try, fy_prev, fy_new, p, ytmp)
+            m_h, slope = _hermite_root(y, f, ynew, fnew, h_try, max(fy_prev, fa_root), fy_new, p, ytmp)
             for _ in range(60):
                 if not (a_h < m_h < b_h):
                     m_h = 0.5 * (a_h + b_h)
@@ -276,6 +310,10 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
                 y[j] = ytmp[j]
             status = OK
         else:
+            if (fy_prev - FRICTION_MIN_FY) * (fy_new - FRICTION_MIN_FY) < 0.0:
+                dem = _friction_at_crossing(y, f, ynew, fnew, h_try, fy_prev, fy_new, p, ytmp)
+                if dem > friction:
+                    friction = dem
             t = t + h_try
             for j in range(n):
                 y[j] = ynew[j]
@@ -297,13 +335,13 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             dem = abs(fx) / fyv
             if dem > friction:
                 friction = dem
-        if status == OK:
-            break
         for j in range(n):
             if not math.isfinite(y[j]):
                 status = FAIL_NONFINITE
-        if status >= 0:
+        if status > 0:
             break
+        # The leg-geometry checks apply to the liftoff state too (a liftoff step may end
+        # with the rim through the ground).
         if math.cos(ph - th) <= 0.0:
             status = FAIL_RIM_THROUGH_GROUND
             break
@@ -312,6 +350,8 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             break
         if abs(math.sin(ph) + math.cos(th)) < SINGULAR_TOL:
             status = FAIL_SINGULAR
+            break
+        if status == OK:
             break
         if t > t_max:
             status = FAIL_STANCE_TOO_LONG

@@ -265,6 +265,49 @@ def _solve_speed(params: ModelParams, beta: float, v: float, alpha: float, targe
     return None
 
 
+def _refine_branch_ends(cands: list[_Candidate], conservative: bool, betas: Sequence[float],
+                        speeds: Sequence[float], parts: int = 4) -> list[_Candidate]:
+    """Add fixed points between grid levels where a branch ends.
+
+    Near the end of a branch (the next landing angle, or R-SLIP speed, has no fixed point
+    close by) the average speed can change fast: continue the branch by Newton in steps of
+    1/``parts`` of the grid spacing, so speeds between the grid levels can be bracketed.
+    """
+    grid = sorted(speeds) if conservative else sorted(betas)
+    if len(grid) < 2:
+        return cands
+    step = min(b - a for a, b in itertools.pairwise(grid)) / parts
+    extra: list[_Candidate] = []
+    for c in cands:
+        here = c.v if conservative else c.beta
+        for direction in (1.0, -1.0):
+            nxt = here + direction * parts * step
+            has_next = any(abs((o.v if conservative else o.beta) - nxt) < 1e-9 and o.params == c.params
+                           and abs(o.alpha - c.alpha) < 0.2 and (conservative or o.beta == c.beta
+                                                                  or abs(o.v - c.v) < 0.3)
+                           for o in cands)
+            if has_next:
+                continue
+            v, a = c.v, c.alpha
+            for i in range(1, parts):
+                pos = here + direction * i * step
+                if conservative:
+                    res = newton_refine(c.params, c.beta, pos, a, fix_v=True)
+                    if res is None:
+                        break
+                    v, a = pos, res[1]
+                    extra.append(_Candidate(c.params, c.beta, v, a, math.nan, False))
+                else:
+                    if not 0.0 < pos < math.pi:
+                        break
+                    res = newton_refine(c.params, pos, v, a)
+                    if res is None:
+                        break
+                    v, a = res[0], res[1]
+                    extra.append(_Candidate(c.params, pos, v, a, math.nan, False))
+    return _dedupe(cands + _with_speeds(_dedupe(extra)))
+
+
 def _pairs_with_free(cands: list[_Candidate], conservative: bool
                      ) -> list[tuple[_Candidate, _Candidate, str]]:
     """Neighbouring fixed points and the parameter that varies between them."""
@@ -320,6 +363,7 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
         tau_list = (0.0,)
     target = speed_mps / base.speed_scale
     cands = _candidates(model_c, tau_list, beta_list, atlas, v_list)
+    cands = _refine_branch_ends(cands, conservative, beta_list, v_list)
     stable = [c for c in cands if c.stable]
     intervals = [(lo * base.speed_scale, hi * base.speed_scale)
                  for lo, hi in feasible_intervals(cands, conservative)]

@@ -224,7 +224,16 @@ def simulate_stride(params: ModelParams, beta: float, v: float, alpha: float, *,
         buf = np.empty((samples + 2, K.NSTATE + 1))
         row2 = np.empty(K.NOUT)
         n = K.stride_one(p, beta, v, alpha, rtol, atol, t_max, t_s, buf, row2)
+        if row2[K.O_STATUS] != row[K.O_STATUS] or n != samples:
+            msg = (f'sampled re-integration disagrees with the first pass (status '
+                   f'{int(row2[K.O_STATUS])} vs {int(row[K.O_STATUS])}, {n} of {samples} samples)')
+            raise RuntimeError(msg)
         stance = _trajectory(params, beta, buf[:n, 0], buf[:n, 1:5])
+        # The dense samples can only raise the friction peak found at step ends and crossings.
+        loaded = stance.fy >= K.FRICTION_MIN_FY
+        if loaded.any():
+            row[K.O_FRICTION] = max(float(row[K.O_FRICTION]),
+                                    float(np.max(np.abs(stance.fx[loaded]) / stance.fy[loaded])))
     return _result_from_row(params, beta, v, alpha, row, stance)
 
 
@@ -257,24 +266,31 @@ def _reference_stride(params: ModelParams, beta: float, v: float, alpha: float, 
     def rim(_t: float, s: FloatArray) -> float:
         return math.cos(s[1] - s[0])
 
+    def straight(_t: float, s: FloatArray) -> float:
+        return abs(math.sin(s[1]) + math.cos(s[0])) - K.SINGULAR_TOL
+
     liftoff.terminal = True  # type: ignore[attr-defined]
     liftoff.direction = -1.0  # type: ignore[attr-defined]
     rim.terminal = True  # type: ignore[attr-defined]
     rim.direction = -1.0  # type: ignore[attr-defined]
+    straight.terminal = True  # type: ignore[attr-defined]
+    straight.direction = -1.0  # type: ignore[attr-defined]
 
     if fy0 < -1e-12:
         row[K.O_STATUS] = 1
         return _result_from_row(params, beta, v, alpha, row, None)
     sol = solve_ivp(rhs, (0.0, t_max), [th0, ph0, thd0, phd0, 0.0, 0.0], method='DOP853',
-                    rtol=rtol, atol=atol, events=[liftoff, rim], dense_output=samples > 0)
+                    rtol=rtol, atol=atol, events=[liftoff, rim, straight], dense_output=samples > 0,
+                    first_step=1e-6)
     if sol.status == 1 and sol.t_events[0].size:
         code = 0
         t_end = float(sol.t_events[0][0])
         s_end = sol.y_events[0][0]
     elif sol.status == 1:
-        code = 2
-        t_end = float(sol.t_events[1][0])
-        s_end = sol.y_events[1][0]
+        which = 1 if sol.t_events[1].size else 2
+        code = 2 if which == 1 else 7
+        t_end = float(sol.t_events[which][0])
+        s_end = sol.y_events[which][0]
     else:
         code = 4 if sol.status == 0 else 8
         t_end = float(sol.t[-1])

@@ -367,12 +367,6 @@ def test_reference_agrees_on_failure_reasons() -> None:
     assert checked > 80
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'kernel bug (_kernel.integrate_stance, liftoff test `fy_new <= 0.0 and (fy_prev > 0.0 or '
-    'steps > 1)`): an R-SLIP touchdown has Fy = 0 exactly, so a first step that ends with Fy <= 0 '
-    'is accepted unchecked; the next step then "finds" a liftoff between two negative values. '
-    'A leg that pulls at once is named apex_below_touchdown instead of '
-    'negative_force_at_touchdown, and a stance shorter than the first step lifts off at Fy != 0'))
 def test_zero_force_touchdown_is_handled() -> None:
     """R-SLIP lands with the spring at rest, so Fy(0) = 0. If the spring starts to extend, Fy < 0
     right after touchdown: negative force at touchdown. Otherwise the stance ends where Fy
@@ -397,10 +391,6 @@ def test_zero_force_touchdown_is_handled() -> None:
     assert not bad_liftoff, f'{len(bad_liftoff)} liftoffs with Fy != 0, e.g. {bad_liftoff[:2]}'
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'kernel bug: integrate_stance breaks out on liftoff (status OK) before the rim / mass / '
-    'singular checks, so a rim that crosses cos(phi - theta) = 0 inside the liftoff step is '
-    'missed: the stride is reported ok/apex_below with the rim through the ground'))
 def test_no_liftoff_with_the_rim_through_the_ground() -> None:
     bad = []
     for p, b, v, a, rows in scan():
@@ -480,10 +470,6 @@ def test_no_samples_means_no_stance() -> None:
     assert r.stance is None and r.ok
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'simulate_stride bug: sample-landing steps count toward _kernel.MAX_STEPS (20000), so with '
-    'more samples the second (sampling) integration stops early with FAIL_NONFINITE and the '
-    'stance is silently truncated while the result says ok'))
 def test_many_samples_cover_the_whole_stance() -> None:
     r = simulate_stride(TDR, math.radians(80.0), 1.4522, math.radians(10.26), samples=30001)
     assert r.ok and r.stance is not None
@@ -491,10 +477,6 @@ def test_many_samples_cover_the_whole_stance() -> None:
     assert abs(r.stance.t[-1] - r.stance_time) < 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'kernel bug: peak_friction is the max of |Fx|/Fy over accepted step ends only; the maximum '
-    'sits where Fy falls to FRICTION_MIN_FY inside the last steps, so the value depends on the '
-    'step sequence and is far below the stance maximum'))
 def test_peak_friction_is_the_stance_maximum() -> None:
     worst = 0.0
     for p, b, v, a in _sampled_cases():
