@@ -13,14 +13,23 @@ OUT ?= results
 
 $(STAMP): requirements.txt requirements-dev.txt constraints.txt setup.py setup.cfg
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	@# pip itself first: the venv's pip 23 would install the editable project the old way
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check pip==26.3 setuptools==65.5.0 wheel==0.45.1
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check \
 		-r requirements.txt -r requirements-dev.txt -c constraints.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	@touch $(STAMP)
 
+# The main job (until the experiment campaign lands): the default fixed-point atlas, the
+# paper's Section II figures and findings from it, and plans for the paper's six experiments.
 run: $(STAMP)
-	$(BIN)/tdrslip fixed-points --k 5 --c 1.0 --tau 0.3 --beta-deg 70:88:1 --out $(OUT)/fixed_points.json
-	@echo "output: $(OUT)/fixed_points.json"
+	$(BIN)/tdrslip atlas --out $(OUT)/atlas.json
+	$(BIN)/tdrslip report --atlas $(OUT)/atlas.json --out $(OUT)/report
+	@for d in none 500k 1M; do for s in 1.5 2.0; do \
+		echo "--- plan: $$s m/s, damper $$d"; \
+		$(BIN)/tdrslip plan --speed $$s --damper $$d --atlas $(OUT)/atlas.json || true; \
+	done; done
+	@echo "outputs: $(OUT)/atlas.json, $(OUT)/report/report.md (figures beside it)"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
@@ -34,7 +43,7 @@ pytest: $(STAMP)
 test: lint typecheck pytest
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/return_map.py
+	@for b in benchmarks/*.py; do echo "=== $$b"; $(BIN)/python $$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) build install log
