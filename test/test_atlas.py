@@ -27,8 +27,8 @@ from tdrslip_core.sweep import journal_path, run_sweep
 
 BIN = Path(sys.prefix) / 'bin'
 
-SMALL = AtlasSpec(c_values=(1.0,), tau_values=(0.3,), beta_values=tuple(math.radians(b) for b in (78, 80, 82)),
-                  rslip_v_values=(1.6,))
+SMALL = AtlasSpec(c_values=(1.0,), tau_values=(0.3,),
+                  beta_values=tuple(math.radians(b) for b in (78, 80, 82)), rslip_v_values=(1.6,))
 
 
 @pytest.fixture(scope='module')
@@ -65,12 +65,12 @@ def test_file_round_trip_is_exact(small_atlas: Atlas, tmp_path: Path) -> None:
 def test_bad_atlas_files(tmp_path: Path) -> None:
     bad = tmp_path / 'bad.json'
     bad.write_text('{"format": "something else"}')
-    with pytest.raises(AtlasError, match='bad.json'):
+    with pytest.raises(AtlasError, match=r'bad\.json'):
         Atlas.load(bad)
     bad.write_text('not json')
     with pytest.raises(AtlasError, match='not valid JSON'):
         Atlas.load(bad)
-    with pytest.raises(AtlasError, match='missing.json'):
+    with pytest.raises(AtlasError, match=r'missing\.json'):
         Atlas.load(tmp_path / 'missing.json')
     bad.write_text(json.dumps({'format': 'tdrslip-atlas', 'version': 99}))
     with pytest.raises(AtlasError, match='version 99'):
@@ -141,8 +141,8 @@ def test_interrupted_sweep_resumes(tmp_path: Path, sig: signal.Signals) -> None:
     kept = [json.loads(line)['cell'] for line in jpath.read_text().splitlines()[1:] if line.strip()]
     assert len(kept) >= 2
     # Continue in-process: the first progress report counts the kept cells as done.
-    from tdrslip_ros.cli.atlas import spec_from_args
     from tdrslip_ros.cli import build_parser
+    from tdrslip_ros.cli.atlas import spec_from_args
 
     spec = spec_from_args(build_parser().parse_args(_atlas_cmd(out)[1:]))
     reports: list[tuple[int, int]] = []
@@ -155,8 +155,9 @@ def test_interrupted_sweep_resumes(tmp_path: Path, sig: signal.Signals) -> None:
 
 
 def test_cli_bad_arguments(tmp_path: Path) -> None:
-    r = subprocess.run([str(BIN / 'tdrslip'), 'atlas', '--out', str(tmp_path / 'x.json'), '--beta-deg', '80:70:1'],
-                       capture_output=True, text=True, timeout=60, env=dict(os.environ))
+    r = subprocess.run([str(BIN / 'tdrslip'), 'atlas', '--out', str(tmp_path / 'x.json'),
+                        '--beta-deg', '80:70:1'], capture_output=True, text=True, timeout=60,
+                       env=dict(os.environ))
     assert r.returncode == 2
     assert '--beta-deg' in r.stderr and len(r.stderr.strip().splitlines()) == 1
     r = subprocess.run([str(BIN / 'tdrslip'), 'atlas', '--out', str(tmp_path / 'x.json'), '--workers', '0'],

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import math
 import subprocess
 import sys
-import json
 from pathlib import Path
 
 import pytest
