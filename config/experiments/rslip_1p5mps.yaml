@@ -1,0 +1,69 @@
+# Experiment rslip_1p5mps: R-SLIP: legs without oil (spring only, c_t = 0); the planner plans R-SLIP (tau = 0),
+# running at 1.5 m/s (paper Section IV: 1.5 and 2 m/s x {no oil, 500k, 1M}, five runs each).
+#
+# Standard ROS 2 params file: every node loads it directly, after the robot and simulator files:
+#   <node> --ros-args --params-file config/robot.yaml --params-file config/sim.yaml \
+#          --params-file config/experiments/rslip_1p5mps.yaml [-p key:=value ...]
+# Later files override earlier ones per parameter (this file's robot.damper wins over robot.yaml's);
+# -p assignments override every file. `tdrslip experiment run` does exactly that per node and run,
+# adding -p use_sim_time:=true (all but the simulator), -p seed:=S -p duration_s:=D (simulator) and
+# -p output:=DIR/run_k/bag (recorder). launch/experiment.launch.py starts the same graph.
+
+# Every node: the robot's leg setting. The simulator builds its spring-damper legs from it;
+# the planner's robot.* parameters carry it too.
+/**:
+  ros__parameters:
+    robot:
+      damper: 'none'                       # one of robot.damper_settings in config/robot.yaml
+
+# planner_node: plans the stable fixed point at the requested speed, latched on /plan/*.
+planner:
+  ros__parameters:
+    use_sim_time: true
+    speed: 1.5                             # m/s, requested average forward speed
+    damper: 'none'                         # none | 500k | 1M | a c_t value; same leg setting as robot.damper
+    atlas: ''                              # atlas file (tdrslip atlas); '' = search afresh (~30-60 s a plan)
+
+# hexapod_sim_node: owns /clock. duration_s and seed come from the experiment section below,
+# per run; everything else from config/sim.yaml except what is set here.
+hexapod_sim:
+  ros__parameters:
+    wait_for_first_command_s: 300.0        # s wall: the simulator holds t = 0 until the planner's first
+                                           # plan reaches the gait node (planning afresh takes ~30-60 s)
+    # Run-to-run variation, all drawn from the run's seed (config/sim.yaml has none, so every
+    # run would be identical); the same seeds in all six experiments give every leg setting the
+    # same disturbances.
+    ground_friction_noise: 0.05            # relative s.d. of the ground friction factor per run
+    ground_height_noise: 0.001             # m, s.d. of each runway tile's height (plates stay at 0)
+    initial_position_noise: 0.005          # m, s.d. of the initial x and y
+    initial_angle_noise_deg: 0.5           # deg, s.d. of the initial roll, pitch and yaw
+    plate_force_noise: 0.5                 # N, s.d. of the plates' force noise per component
+    plate_moment_noise: 0.05               # N m, same for the moments
+
+# tripod_gait_node: turns the plan into /hip_trajectory windows (defaults of the node otherwise).
+tripod_gait:
+  ros__parameters:
+    use_sim_time: true
+
+# recorder_node: one rosbag2/MCAP bag per run; output is set per run (DIR/run_k/bag).
+recorder:
+  ros__parameters:
+    use_sim_time: true                     # log times in sim time
+    topics: ['/plan/trajectory', '/plan/summary', '/plan/prediction', '/joint_states', '/odom',
+             '/force_plate_1/wrench', '/force_plate_2/wrench', '/hip_trajectory', '/gait/status',
+             '/diagnostics', '/robot_description']
+
+# The orchestration (tdrslip_ros.experiment); no node has this name, so the nodes ignore it.
+experiment:
+  ros__parameters:
+    duration_s: 4.0                        # s of sim time per run (passed to the simulator as duration_s):
+                                           # start-up ramp, then running across both force plates
+                                           # (x = 1.7 to 2.91 m) with room to spare on the runway
+    runs: 5                                # runs of this experiment (tdrslip experiment run --runs N: first N)
+    seeds: [1, 2, 3, 4, 5]                 # simulator seed of each run, in order; at least `runs` of them
+    nodes: ['hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node']
+                                           # executables started per run (ros2 run tdrslip_hexapod <exe>);
+                                           # planner_node is started last, once the rest of the graph is up
+    graph_timeout_s: 120.0                 # s wall for every node to join the graph
+    run_timeout_s: 900.0                   # s wall from the graph being up to the simulator's exit
+    stop_timeout_s: 20.0                   # s wall after SIGINT before SIGTERM, then as long before SIGKILL
