@@ -31,6 +31,7 @@ setup(
             'recorder_node = tdrslip_ros.recorder_node:main',
             'hexapod_sim_node = hexapod_sim_node.node:main',
             'tripod_gait_node = tdrslip_ros.tripod_gait_node:main',
+            'planner_node = tdrslip_ros.planner_node:main',
         ],
     },
 )

@@ -1,0 +1,364 @@
+"""planner: serves the most robust stable TDR-SLIP plan for a requested speed and damper.
+
+Run: ``planner_node --ros-args --params-file config/robot.yaml -p speed:=2.0 -p damper:=1M
+[-p atlas:=atlas.json]``
+
+A request is a parameter change of ``speed`` and/or ``damper`` (``ros2 param set /planner speed
+2.0``, or /planner/set_parameters[_atomically] from any client). The on-set-parameters callback
+plans it with `tdrslip_core.planner.plan_running` and, if feasible, publishes the new plan (new
+plan_id) before it accepts the change; otherwise it refuses with SetParametersResult(successful=
+False, reason=...) naming the feasible speed range(s) for the damper, and the plan in use stays
+published. The SetParameters service sets one parameter at a time (each is a request of its
+own); to change speed and damper together use SetParametersAtomically.
+
+Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`)
+- ``/plan/trajectory`` trajectory_msgs/JointTrajectory: one model stance (theta, phi).
+- ``/plan/prediction`` std_msgs/Float64MultiArray: CoM velocity and ground force over a stride.
+- ``/plan/summary`` diagnostic_msgs/DiagnosticStatus; besides the plan's own keys (plan_id,
+  period_s, stance_s, flight_s, beta_deg, tau_per_leg_nm, duty_factor, flight_fraction, ...):
+  speed_mps (requested), average_speed_mps, stability, robustness (1 - max|lambda|, for R-SLIP
+  of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
+  eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
+  dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
+  model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
+  alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
+  feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
+
+Parameters (declared with descriptors; validated by a callback registered before declaring, so a
+bad params file stops the node at start-up with a one-line error naming the key, exit 2)
+- robot.mass (kg), robot.leg_l, robot.leg_r (m), robot.phi0_deg (deg), robot.k_t (N m/rad per
+  leg): read-only, the subset of config/robot.yaml the model needs (other keys are ignored).
+- speed (double, m/s, > 0; default 1.5). No descriptor range: a bad value is refused by the
+  callback, whose reason names the feasible range.
+- damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number;
+  default '1M').
+- atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
+The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
+
+Latency and responsiveness: a request takes ~1-2 s with an atlas and ~30-60 s without (the
+planner searches the fixed points afresh). Planning runs inside the set-parameters callback,
+so a change is atomic: the parameter takes its new value only once its plan is published.
+Set requests are served one at a time (a lock held from the on-set to the post-set callback);
+the parameter services sit in a reentrant callback group of a MultiThreadedExecutor, so
+get/list/describe_parameters answer while a plan is being computed, and the latched plan
+topics are served by the middleware throughout. SIGINT during a search exits when it ends.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import rclpy
+import rclpy.exceptions
+from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.parameter_service import ParameterService
+from std_msgs.msg import Float64MultiArray
+from trajectory_msgs.msg import JointTrajectory
+
+from tdrslip_core.atlas import Atlas, AtlasError
+from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
+from tdrslip_core.gait import GaitError, plan_from_fixed_point
+from tdrslip_core.params import RobotParams
+from tdrslip_core.planner import Plan, plan_running, robustness
+from tdrslip_ros.plan_msgs import (
+    PLAN_QOS,
+    PREDICTION_TOPIC,
+    SUMMARY_TOPIC,
+    TRAJECTORY_TOPIC,
+    make_plan_messages,
+)
+
+NODE_NAME = 'planner'
+EXIT_BAD_PARAMS = 2
+DEFAULT_SPEED = 1.5
+DEFAULT_DAMPER = '1M'
+EXECUTOR_THREADS = 4
+
+#: robot.<name>: (default, low, high, description); doubles, read-only, ranges closed.
+ROBOT_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
+    'mass': (2.9, 0.01, 1000.0, 'whole robot mass [kg]'),
+    'leg_l': (0.111, 1e-3, 10.0, 'hip to passive joint, the upper beam [m]'),
+    'leg_r': (0.070, 1e-3, 10.0, 'rim radius [m]'),
+    'phi0_deg': (60.0, 0.1, 179.9, 'rest angle of the passive joint [deg]'),
+    'k_t': (7.0, 1e-3, 1e4, 'torsional spring per leg [N m/rad]'),
+}
+REQUEST_PARAMETERS = ('speed', 'damper')
+
+
+class StartupError(Exception):
+    """The node cannot start: the message is one line naming the parameter or file."""
+
+
+def _ranges(intervals: Sequence[tuple[float, float]]) -> str:
+    return ', '.join(f'{lo:.3f}-{hi:.3f}' for lo, hi in intervals) + ' m/s'
+
+
+def _num(x: float) -> str:
+    """Shortest round-trip text of a number (numpy scalars too)."""
+    return repr(float(x))
+
+
+def _damper_label(value: Any) -> str:
+    return value if isinstance(value, str) else f'{float(value):g}'
+
+
+class PlannerNode(Node):
+    """Plans on every accepted speed/damper change and keeps the newest plan latched."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(NODE_NAME, start_parameter_services=False, **kwargs)
+        self._lock = threading.Lock()  # one set request at a time, on-set to post-set
+        self._serving = False
+        self._plan_id = 0
+        self._plan: Plan | None = None
+        self._damper: Any = None  # the damper parameter value of the plan in use
+        self._feasible: dict[float, tuple[tuple[float, float], ...]] = {}  # c_t -> intervals (m/s)
+
+        self.add_on_set_parameters_callback(self._on_set)
+        for name, (default, low, high, text) in ROBOT_PARAMETERS.items():
+            self.declare_parameter(f'robot.{name}', default, ParameterDescriptor(
+                description=text, read_only=True,
+                floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        self.declare_parameter('speed', DEFAULT_SPEED, ParameterDescriptor(
+            type=ParameterType.PARAMETER_DOUBLE,
+            description='requested average forward speed [m/s], > 0; a request outside the feasible '
+                        'range of the damper is refused with that range'))
+        self.declare_parameter('damper', DEFAULT_DAMPER, ParameterDescriptor(
+            dynamic_typing=True,
+            description=f'leg damper: one of {", ".join(DAMPER_PRESETS)} or a c_t >= 0 [N m s/rad per '
+                        'leg] (string or number)'))
+        self.declare_parameter('atlas', '', ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING, read_only=True,
+            description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
+
+        self._robot = self._robot_params()
+        path = str(self.get_parameter('atlas').value)
+        self._atlas_path = path
+        self._atlas = self._load_atlas(path) if path else None
+
+        speed = float(self.get_parameter('speed').value)
+        damper = self.get_parameter('damper').value
+        t0 = time.perf_counter()
+        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        self._remember(plan, damper)
+        if not plan.ok:
+            msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
+            raise StartupError(msg)
+        # Advertised only once there is a plan: a node that fails to start publishes nothing.
+        self._pub_traj = self.create_publisher(JointTrajectory, TRAJECTORY_TOPIC, PLAN_QOS)
+        self._pub_summary = self.create_publisher(DiagnosticStatus, SUMMARY_TOPIC, PLAN_QOS)
+        self._pub_pred = self.create_publisher(Float64MultiArray, PREDICTION_TOPIC, PLAN_QOS)
+        try:
+            self._publish(plan, damper, time.perf_counter() - t0)
+        except GaitError as exc:
+            msg = f"parameter 'speed' = {speed!r} m/s: {exc}"
+            raise StartupError(msg) from None
+
+        # The parameter services in a reentrant group, so reads answer during a long plan.
+        group = ReentrantCallbackGroup()
+        default_group, self._default_callback_group = self._default_callback_group, group
+        try:
+            self._parameter_service = ParameterService(self)
+        finally:
+            self._default_callback_group = default_group
+        self.add_post_set_parameters_callback(self._on_set_done)
+        self._serving = True
+
+    # ------------------------------------------------------------------ start-up
+
+    def _robot_params(self) -> RobotParams:
+        p = {name: float(self.get_parameter(f'robot.{name}').value) for name in ROBOT_PARAMETERS}
+        phi0 = math.radians(p['phi0_deg'])
+        try:
+            return RobotParams(mass=p['mass'], l0=p['leg_l'] + p['leg_r'] * (1.0 - math.cos(phi0)),
+                               r=p['leg_r'], phi0=phi0, k_t=p['k_t'], c_t=0.0, tau=0.0)
+        except ValueError as exc:
+            msg = f'parameters robot.leg_l, robot.leg_r, robot.phi0_deg: {exc}'
+            raise StartupError(msg) from None
+
+    def _load_atlas(self, path: str) -> Atlas:
+        try:
+            atlas = Atlas.load(Path(path))
+        except AtlasError as exc:
+            msg = f"parameter 'atlas': {exc}"
+            raise StartupError(msg) from None
+        model = self._robot.to_model()
+        mismatch = [name for name in ('l', 'r', 'phi0', 'k')
+                    if not math.isclose(getattr(atlas.spec, name), getattr(model, name), rel_tol=1e-9)]
+        if mismatch:
+            self.get_logger().warning(
+                f'atlas {path} was made for another robot ({", ".join(mismatch)} differ from robot.*): '
+                'the planner may not use it and then searches afresh')
+        self.get_logger().info(f'atlas {path}: {len(atlas.points)} fixed points')
+        return atlas
+
+    # ------------------------------------------------------------------ requests
+
+    def _on_set(self, params: list[Parameter]) -> SetParametersResult:
+        """Validate every parameter; once serving, plan a speed/damper request (atomically)."""
+        values = {p.name: p.value for p in params}  # robot.*: type and range checked by rclpy
+        if 'damper' in values:
+            damper = values['damper']
+            if isinstance(damper, bool) or not isinstance(damper, (str, int, float)):
+                return SetParametersResult(successful=False, reason=(
+                    f"parameter 'damper' = {damper!r} must be one of {', '.join(DAMPER_PRESETS)} or a "
+                    'c_t >= 0 N m s/rad'))
+        if not self._serving:
+            return self._check_request(values)
+        if not any(name in values for name in REQUEST_PARAMETERS):
+            return SetParametersResult(successful=True)
+        self._lock.acquire()  # released here on refusal, else by _on_set_done once stored
+        try:
+            result = self._request(values)
+        except BaseException:
+            self._lock.release()
+            raise
+        if not result.successful:
+            self._lock.release()
+        return result
+
+    def _on_set_done(self, params: list[Parameter]) -> None:
+        if any(p.name in REQUEST_PARAMETERS for p in params):
+            self._lock.release()
+
+    def _check_request(self, values: dict[str, Any]) -> SetParametersResult:
+        """Syntax of speed and damper (start-up: the plan itself comes after declaring)."""
+        if 'speed' in values:
+            speed = values['speed']
+            if not math.isfinite(speed) or speed <= 0.0:
+                return SetParametersResult(successful=False, reason=(
+                    f"parameter 'speed' = {speed!r} m/s must be a finite number > 0"))
+        if 'damper' in values:
+            try:
+                resolve_damper(values['damper'])
+            except DamperError as exc:
+                return SetParametersResult(successful=False, reason=f"parameter 'damper': {exc}")
+        return SetParametersResult(successful=True)
+
+    def _request(self, values: dict[str, Any]) -> SetParametersResult:
+        assert self._plan is not None
+        speed = float(values.get('speed', self._plan.speed_mps))
+        damper = values.get('damper', self._damper)
+        keep = f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
+        check = self._check_request(values)
+        if not check.successful:
+            known = self._known_ranges(damper)
+            reason = f'{check.reason}{known}; {keep}'
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        t0 = time.perf_counter()
+        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        self._remember(plan, damper)
+        if not plan.ok:
+            reason = f"parameter 'speed' = {speed!r} m/s, damper {_damper_label(damper)}: " \
+                      f'{self._refusal(plan)}; {keep}'
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        try:
+            self._publish(plan, damper, time.perf_counter() - t0)
+        except GaitError as exc:
+            reason = f"parameter 'speed' = {speed!r} m/s: {exc}; {keep}"
+            self.get_logger().error(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        return SetParametersResult(successful=True)
+
+    def _remember(self, plan: Plan, damper: Any) -> None:
+        self._feasible[resolve_damper(damper)] = plan.feasible_intervals_mps
+
+    def _known_ranges(self, damper: Any) -> str:
+        try:
+            intervals = self._feasible.get(resolve_damper(damper))
+        except DamperError:
+            return ''
+        if intervals is None:
+            return ''
+        if not intervals:
+            return f'; no stable running with damper {_damper_label(damper)}'
+        return f'; feasible speed range with damper {_damper_label(damper)}: {_ranges(intervals)}'
+
+    @staticmethod
+    def _refusal(plan: Plan) -> str:
+        if plan.feasible_intervals_mps:
+            return (f'no stable fixed point runs at this speed ({plan.reason}); feasible speed range with '
+                    f'damper {plan.damper}: {_ranges(plan.feasible_intervals_mps)}')
+        return f'{plan.message} ({plan.reason}): no feasible speed range with damper {plan.damper}'
+
+    # ------------------------------------------------------------------ publishing
+
+    def _publish(self, plan: Plan, damper: Any, seconds: float) -> None:
+        fp = plan.fixed_point
+        assert fp is not None
+        model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=self._plan_id + 1)
+        self._plan_id += 1
+        m = fp.params
+        extra = {
+            'speed_mps': _num(plan.speed_mps),
+            'average_speed_mps': _num(plan.average_speed_mps),
+            'stability': fp.stability,
+            'robustness': _num(robustness(fp)),
+            'eigenvalues': ' '.join(repr(complex(e)) for e in fp.eigenvalues),
+            'eigenvalue_abs': ' '.join(_num(abs(e)) for e in fp.eigenvalues),
+            'v_star': _num(fp.v),
+            'v_star_mps': _num(fp.v * plan.robot.speed_scale),
+            'alpha_star_deg': _num(math.degrees(fp.alpha)),
+            'alpha_star_rad': _num(fp.alpha),
+            'beta_rad': _num(fp.beta),
+            'tau': _num(m.tau),
+            'model_l': _num(m.l),
+            'model_r': _num(m.r),
+            'model_phi0_rad': _num(m.phi0),
+            'model_k': _num(m.k),
+            'model_c': _num(m.c),
+            'residual': _num(fp.residual),
+            'damper': plan.damper,
+            'c_t_per_leg_nms': _num(plan.robot.c_t),
+            'feasible_speeds_mps': _ranges(plan.feasible_intervals_mps),
+            'atlas': self._atlas_path,
+        }
+        traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
+                                                 stamp=self.get_clock().now().to_msg())
+        self._pub_traj.publish(traj)
+        self._pub_pred.publish(pred)
+        self._pub_summary.publish(summary)
+        self._plan, self._damper = plan, damper
+        self.get_logger().info(
+            f'plan {self._plan_id}: {plan.speed_mps:g} m/s with damper {plan.damper}, beta '
+            f'{math.degrees(fp.beta):.2f} deg, tau~ {m.tau:.4g}, {fp.stability}, max|lambda| '
+            f'{max(abs(e) for e in fp.eigenvalues):.3f}, period {plan.period_s * 1e3:.1f} ms '
+            f'(planned in {seconds:.2f} s)')
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    node: PlannerNode | None = None
+    try:
+        try:
+            node = PlannerNode()
+        except (rclpy.exceptions.ParameterException, StartupError) as exc:
+            print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
+            return EXIT_BAD_PARAMS
+        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,314 @@
+"""planner_node as a real process (its console script) over Fast DDS, planning from a small atlas."""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.params import ModelParams
+from tdrslip_core.planner import plan_running
+from tdrslip_core.stride import simulate_stride
+from tdrslip_core.sweep import run_sweep
+from tdrslip_ros.cli.plan import load_robot
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+REPO = Path(__file__).resolve().parent.parent
+EXE = Path(sys.executable).parent / 'planner_node'
+ROBOT_YAML = REPO / 'config' / 'robot.yaml'
+TAUS = (0.6, 0.8)
+BETAS = tuple(math.radians(b) for b in range(85, 90))
+START_TIMEOUT = 120.0
+REQUEST_TIMEOUT = 120.0
+
+
+@dataclass(frozen=True)
+class Speeds:
+    lo: float
+    hi: float
+    first: float
+    second: float
+
+
+@pytest.fixture(scope='module')
+def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    spec = AtlasSpec(c_values=(1.0,), tau_values=TAUS, beta_values=BETAS, rslip_v_values=(1.6,))
+    out = tmp_path_factory.mktemp('planner_node') / 'atlas.json'
+    run_sweep(spec, out, workers=1)
+    return out
+
+
+@pytest.fixture(scope='module')
+def speeds(atlas_file: Path) -> Speeds:
+    """Two feasible speeds inside the widest feasible interval of the 1M damper (the robot of robot.yaml)."""
+    probe = plan_running(load_robot(ROBOT_YAML), 100.0, '1M', atlas=Atlas.load(atlas_file))
+    assert not probe.ok and probe.reason == 'speed_out_of_range'
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    assert hi > lo
+    return Speeds(lo, hi, lo + 0.5 * (hi - lo), lo + 0.7 * (hi - lo))
+
+
+def _write_params(path: Path, **values: Any) -> Path:
+    lines = ['planner:', '  ros__parameters:']
+    for key, value in values.items():
+        if isinstance(value, dict):
+            lines.append(f'    {key}:')
+            lines.extend(f'      {k}: {v!r}' for k, v in value.items())
+        else:
+            lines.append(f'    {key}: {value!r}')
+    path.write_text('\n'.join(lines) + '\n')
+    return path
+
+
+def _run_to_exit(params: Path, tmp_path: Path) -> subprocess.CompletedProcess[str]:
+    cmd = [str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file', str(params)]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=START_TIMEOUT, cwd=tmp_path)
+
+
+@pytest.fixture(scope='module')
+def planner(atlas_file: Path, speeds: Speeds, tmp_path_factory: pytest.TempPathFactory
+            ) -> Iterator[subprocess.Popen[bytes]]:
+    tmp = tmp_path_factory.mktemp('planner_run')
+    params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file))
+    log = (tmp / 'planner.log').open('wb')
+    proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
+                             str(params)], stdout=log, stderr=subprocess.STDOUT, cwd=tmp)
+    try:
+        yield proc
+    finally:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        log.close()
+    assert proc.returncode == 0, (tmp / 'planner.log').read_text()
+
+
+class Client:
+    """A test-side node: parameter service clients of /planner and late-joining plan subscribers."""
+
+    def __init__(self, context: Any, proc: subprocess.Popen[bytes]) -> None:
+        from rcl_interfaces.srv import GetParameters, SetParameters
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.node import Node
+
+        self.proc = proc
+        self.node = Node('planner_test_client', context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.set_client = self.node.create_client(SetParameters, '/planner/set_parameters')
+        self.get_client = self.node.create_client(GetParameters, '/planner/get_parameters')
+        deadline = time.monotonic() + START_TIMEOUT
+        while not (self.set_client.service_is_ready() and self.get_client.service_is_ready()):
+            assert proc.poll() is None, f'planner_node exited with {proc.returncode} at start-up'
+            assert time.monotonic() < deadline, 'planner_node never offered its parameter services'
+            self.executor.spin_once(timeout_sec=0.1)
+
+    def close(self) -> None:
+        self.executor.shutdown()
+        self.node.destroy_node()
+
+    def wait(self, future: Any, timeout: float = REQUEST_TIMEOUT) -> Any:
+        deadline = time.monotonic() + timeout
+        while not future.done():
+            assert self.proc.poll() is None, f'planner_node died with {self.proc.returncode}'
+            assert time.monotonic() < deadline, 'no answer from planner_node'
+            self.executor.spin_once(timeout_sec=0.05)
+        return future.result()
+
+    def set_async(self, name: str, value: Any) -> Any:
+        from rcl_interfaces.srv import SetParameters
+        from rclpy.parameter import Parameter
+
+        request = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
+        return self.set_client.call_async(request)
+
+    def set(self, name: str, value: Any) -> Any:
+        response = self.wait(self.set_async(name, value))
+        assert len(response.results) == 1
+        return response.results[0]
+
+    def get_async(self, *names: str) -> Any:
+        from rcl_interfaces.srv import GetParameters
+
+        return self.get_client.call_async(GetParameters.Request(names=list(names)))
+
+    def latched(self, *, newer_than: int = 0) -> tuple[Any, Any, Any]:
+        """A fresh subscriber's (trajectory, summary, prediction) of one plan, plan_id > newer_than."""
+        from diagnostic_msgs.msg import DiagnosticStatus
+        from std_msgs.msg import Float64MultiArray
+        from trajectory_msgs.msg import JointTrajectory
+
+        from tdrslip_ros.plan_msgs import (
+            PLAN_QOS,
+            PREDICTION_TOPIC,
+            SUMMARY_TOPIC,
+            TRAJECTORY_TOPIC,
+            PlanMismatchError,
+            parse_plan,
+            summary_values,
+        )
+
+        got: dict[str, Any] = {}
+        subs = [self.node.create_subscription(kind, topic, lambda m, k=key: got.__setitem__(k, m), PLAN_QOS)
+                for key, kind, topic in (('traj', JointTrajectory, TRAJECTORY_TOPIC),
+                                         ('summary', DiagnosticStatus, SUMMARY_TOPIC),
+                                         ('pred', Float64MultiArray, PREDICTION_TOPIC))]
+        deadline = time.monotonic() + REQUEST_TIMEOUT
+        try:
+            while True:
+                assert time.monotonic() < deadline, f'no plan newer than {newer_than}: got {sorted(got)}'
+                self.executor.spin_once(timeout_sec=0.05)
+                if len(got) < 3 or int(summary_values(got['summary'])['plan_id']) <= newer_than:
+                    continue
+                try:
+                    parse_plan(got['traj'], got['summary'])
+                except PlanMismatchError:
+                    continue
+                return got['traj'], got['summary'], got['pred']
+        finally:
+            for sub in subs:
+                self.node.destroy_subscription(sub)
+
+
+@pytest.fixture
+def client(rclpy_context: Any, planner: subprocess.Popen[bytes]) -> Iterator[Client]:
+    c = Client(rclpy_context, planner)
+    try:
+        yield c
+    finally:
+        c.close()
+
+
+def _values(summary: Any) -> dict[str, str]:
+    from tdrslip_ros.plan_msgs import summary_values
+
+    return summary_values(summary)
+
+
+def _check_plan(traj: Any, summary: Any, pred: Any, speed: float) -> None:
+    """The plan runs at ``speed``, is a stable fixed point, and its messages are its stride."""
+    from tdrslip_ros.plan_msgs import parse_plan, parse_prediction
+
+    v = _values(summary)
+    for key in ('v_star', 'alpha_star_deg', 'beta_deg', 'tau', 'eigenvalues', 'stability', 'period_s',
+                'duty_factor', 'flight_fraction', 'average_speed_mps', 'speed_mps', 'plan_id'):
+        assert key in v, key
+    assert float(v['speed_mps']) == speed
+    assert float(v['average_speed_mps']) == pytest.approx(speed, rel=1e-6)
+    assert v['stability'] == 'asymptotically stable'
+    eig = [complex(e) for e in v['eigenvalues'].split()]
+    assert len(eig) == 2 and max(abs(e) for e in eig) < 1.0
+    # The summary's fixed point reproduces the trajectory exactly and maps onto itself.
+    model = ModelParams(l=float(v['model_l']), r=float(v['model_r']), phi0=float(v['model_phi0_rad']),
+                        k=float(v['model_k']), c=float(v['model_c']), tau=float(v['tau']))
+    beta, vs, alpha = float(v['beta_rad']), float(v['v_star']), float(v['alpha_star_rad'])
+    assert math.degrees(beta) == pytest.approx(float(v['beta_deg']), abs=1e-12)
+    stride = simulate_stride(model, beta, vs, alpha, samples=len(traj.points))
+    assert stride.ok and stride.stance is not None
+    assert abs(stride.next_v - vs) < 1e-8 and abs(stride.next_alpha - alpha) < 1e-8
+    plan = parse_plan(traj, summary)
+    np.testing.assert_array_equal(plan.theta, stride.stance.theta)
+    np.testing.assert_array_equal(plan.phi, stride.stance.phi)
+    robot = load_robot(ROBOT_YAML)
+    time_scale = math.sqrt(robot.l0 / model.l0 / robot.g)
+    np.testing.assert_allclose(plan.t, stride.stance.t * time_scale, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(plan.theta_dot, stride.stance.theta_dot / time_scale, rtol=1e-12)
+    assert float(v['period_s']) == pytest.approx(stride.period * time_scale, rel=1e-12)
+    # Prediction over one stride: mean forward velocity = the average speed, mean vertical
+    # ground force = weight (periodic motion, vertical impulse balance).
+    p = parse_prediction(pred)
+    period = float(v['period_s'])
+    assert p.t[0] == 0.0 and p.t[-1] == pytest.approx(period, rel=1e-9)
+    assert np.trapezoid(p.vx, p.t) / period == pytest.approx(speed, rel=1e-4)
+    assert np.trapezoid(p.fz, p.t) / period == pytest.approx(robot.mass * robot.g, rel=1e-3)
+
+
+def test_serves_latched_plan(client: Client, speeds: Speeds) -> None:
+    traj, summary, pred = client.latched()
+    v = _values(summary)
+    assert v['plan_id'] == '1' and v['damper'] == '1M'
+    _check_plan(traj, summary, pred, speeds.first)
+    got = client.wait(client.get_async('speed', 'damper', 'robot.mass')).values
+    assert [got[0].double_value, got[1].string_value, got[2].double_value] == [speeds.first, '1M', 2.9]
+
+
+def test_infeasible_request_refused_old_plan_stays(client: Client, speeds: Speeds) -> None:
+    _, before, _ = client.latched()
+    pid = _values(before)['plan_id']
+    # The node answers a read while it plans the (infeasible) request.
+    pending = client.set_async('speed', 100.0)
+    read = client.get_async('speed')
+    got = client.wait(read).values[0].double_value
+    assert not pending.done(), 'get_parameters was not answered while a request was being planned'
+    assert got == speeds.first
+    result = client.wait(pending).results[0]
+    assert not result.successful
+    assert f'{speeds.lo:.3f}-{speeds.hi:.3f} m/s' in result.reason and 'speed' in result.reason
+    assert client.wait(client.get_async('speed')).values[0].double_value == speeds.first
+    traj, after, pred = client.latched()  # a new subscriber still gets the old plan
+    assert _values(after)['plan_id'] == pid
+    assert _values(after)['trajectory_crc32'] == _values(before)['trajectory_crc32']
+    _check_plan(traj, after, pred, speeds.first)
+
+
+@pytest.mark.parametrize(('name', 'value', 'named'), [
+    ('speed', float('nan'), 'speed'),
+    ('speed', -1.0, 'speed'),
+    ('damper', 'oil9', 'oil9'),
+    ('speed', 2, 'DOUBLE'),  # an integer for a double
+    ('robot.mass', 3.5, 'robot.mass'),  # read-only
+])
+def test_bad_requests_refused(client: Client, speeds: Speeds, name: str, value: Any, named: str) -> None:
+    _, before, _ = client.latched()
+    result = client.set(name, value)
+    assert not result.successful and named in result.reason, result.reason
+    if name == 'speed' and isinstance(value, float):
+        assert f'{speeds.lo:.3f}-{speeds.hi:.3f} m/s' in result.reason
+    _, after, _ = client.latched()
+    assert _values(after)['plan_id'] == _values(before)['plan_id']
+
+
+def test_feasible_request_publishes_new_plan(client: Client, speeds: Speeds) -> None:
+    _, before, _ = client.latched()
+    pid = int(_values(before)['plan_id'])
+    result = client.set('speed', speeds.second)
+    assert result.successful, result.reason
+    traj, summary, pred = client.latched(newer_than=pid)
+    assert int(_values(summary)['plan_id']) == pid + 1
+    _check_plan(traj, summary, pred, speeds.second)
+    assert client.wait(client.get_async('speed')).values[0].double_value == speeds.second
+
+
+@pytest.mark.parametrize(('values', 'named'), [
+    ({'speed': 'fast'}, "'speed'"),
+    ({'speed': -1.0}, "'speed'"),
+    ({'speed': 100.0, 'atlas': 'ATLAS'}, "'speed'"),  # infeasible initial request
+    ({'damper': 'oil9'}, "'damper'"),
+    ({'robot': {'mass': 'heavy'}}, "'robot.mass'"),
+    ({'robot': {'k_t': 0.0}}, 'robot.k_t'),
+    ({'atlas': '/nonexistent/atlas.json'}, '/nonexistent/atlas.json'),
+])
+def test_bad_params_file_fails_at_startup(tmp_path: Path, atlas_file: Path, ros_domain: int,
+                                          values: dict[str, Any], named: str) -> None:
+    values = {k: (str(atlas_file) if v == 'ATLAS' else v) for k, v in values.items()}
+    assert os.environ['ROS_DOMAIN_ID'] == str(ros_domain)
+    r = _run_to_exit(_write_params(tmp_path / 'bad.yaml', **values), tmp_path)
+    errors = [line for line in r.stderr.splitlines() if line.startswith('planner: error:')]
+    assert r.returncode == 2, r.stderr
+    assert len(errors) == 1 and named in errors[0], r.stderr
