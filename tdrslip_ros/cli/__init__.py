@@ -22,6 +22,7 @@ _COMMAND_MODULES = (
     'tdrslip_ros.cli.report',
     'tdrslip_ros.cli.damper',
     'tdrslip_ros.cli.bag',
+    'tdrslip_ros.cli.analyze',
     'tdrslip_ros.cli.experiment',
 )
 

@@ -1,0 +1,426 @@
+"""Experiments from their bags: per-run analysis, per-experiment statistics, summary.json/.md, Fig. 8 and 9.
+
+Layout read (``find_runs``): each bag is a directory with one ``.mcap`` (or a bare ``.mcap``);
+a bag named ``bag`` belongs to the run directory above it (``EXP/run_k/bag``, with the runner's
+``run.json`` next to it); the experiment is the run directory's parent when the run directory is
+called ``run_<k>``, else the run directory itself. Several experiments may sit in one folder.
+
+Runs: a run is ok when the simulator's final status says 'duration reached' (and run.json, if
+present, does not say it failed); otherwise failed. Strides fully on the plates of failed runs
+still count: they were measured before the fault.
+
+Statistics across runs pool every stride of every run of the experiment (mean, ddof = 0 std).
+Mass: from the URDF in /robot_description (sum of link masses), else the plan's 'mass_kg'.
+Plate layout: not in the bag (see tdrslip_core.analysis); ``PlateLayout`` defaults to the
+runway of config/sim.yaml (plates at x = 2.0 and 2.61, 0.6 m long each).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tdrslip_core import analysis as an
+from tdrslip_core.bag_reader import BagReadError, RunData, read_run
+
+FloatArray = an.FloatArray
+CHANNELS = ('vx', 'vz', 'fx', 'fz')
+CHANNEL_LABELS = {'vx': 'Vx (m/s)', 'vz': 'Vz (m/s)', 'fx': 'Fx (N)', 'fz': 'Fz (N)'}
+
+
+@dataclass(frozen=True)
+class PlateLayout:
+    """Span of the force plates along the runway (world x, m)."""
+
+    x_min: float = 1.7
+    x_max: float = 2.91
+
+
+@dataclass(frozen=True)
+class AnalysisOptions:
+    plates: PlateLayout = field(default_factory=PlateLayout)
+    on_fraction: float = 0.2  # contact once the force exceeds this share of m g
+    off_fraction: float = 0.05  # contact ends below this share of m g
+    samples: int = 101
+
+
+@dataclass
+class RunResult:
+    path: Path
+    ok: bool
+    reason: str
+    strides: an.Strides
+    traces: dict[str, FloatArray]  # channel -> (strides, samples) on the normalised grid
+    pitch_deg: FloatArray
+    speed: FloatArray
+    force_over_weight: FloatArray
+    slip: FloatArray  # |slip velocity| samples of stance legs in the valid strides
+    plan: Any
+    mass: float
+    messages: int
+    warnings: list[str]
+
+
+@dataclass
+class Experiment:
+    name: str
+    runs: list[RunResult] = field(default_factory=list)
+    failed_unreadable: list[str] = field(default_factory=list)
+
+
+def find_runs(folders: Sequence[Path | str]) -> list[tuple[str, Path, Path]]:
+    """(experiment name, run dir, bag path) for every bag under the folders; ValueError if none."""
+    out: list[tuple[str, Path, Path]] = []
+    for folder in map(Path, folders):
+        if not folder.exists():
+            msg = f'{folder}: no such file or directory'
+            raise ValueError(msg)
+        files = [folder] if folder.is_file() else sorted(folder.rglob('*.mcap'))
+        if not files:
+            msg = f'{folder}: holds no bag (no .mcap file)'
+            raise ValueError(msg)
+        for mcap in files:
+            bag = mcap.parent if mcap.parent != folder or folder.is_dir() else mcap
+            run_dir = bag.parent if bag.name == 'bag' else bag
+            if re.fullmatch(r'run_?\d+', run_dir.name):
+                exp = run_dir.parent.name
+            else:
+                exp = run_dir.name
+            out.append((exp, run_dir, bag))
+    return out
+
+
+def _run_json(run_dir: Path) -> dict[str, Any]:
+    path = run_dir / 'run.json'
+    if not path.is_file():
+        return {}
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def _json_failed(info: dict[str, Any]) -> str:
+    status = str(info.get('status', info.get('result', ''))).lower()
+    if info.get('ok') is False or status in ('failed', 'fail', 'error', 'timeout'):
+        return str(info.get('reason', status or 'failed'))
+    return ''
+
+
+def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> RunResult:
+    """One run: strides on the plates, normalised traces, per-stride numbers, slip."""
+    warnings = list(run.warnings)
+    mass = run.robot.mass_kg if run.robot else run.plan.number('mass_kg')
+    if not math.isfinite(mass) or mass <= 0.0:
+        msg = f'{run.path}: no robot mass (neither /robot_description nor mass_kg in the plan)'
+        raise BagReadError(msg)
+    weight = mass * an.G
+    fz = run.plate_force[:, 2]
+    contacts = an.segment_contacts(run.plate_t, fz, on=opts.on_fraction * weight,
+                                   off=opts.off_fraction * weight)
+    strides = an.strides_from_contacts(contacts)
+    reach = run.robot.reach_m if run.robot else 0.35
+    x = run.position[:, 0]
+    mask = an.strides_on_plates(strides, run.odom_t, x, x_min=opts.plates.x_min, x_max=opts.plates.x_max,
+                                reach=reach)
+    # The plates must have measured the whole stride (recording may have started late or ended early).
+    mask &= (strides.start >= run.plate_t[0]) & (strides.end <= run.plate_t[-1])
+    valid = strides.select(mask)
+    s = an.grid(opts.samples)
+    traces = {
+        'vx': an.normalise(run.odom_t, run.velocity[:, 0], valid, s),
+        'vz': an.normalise(run.odom_t, run.velocity[:, 2], valid, s),
+        'fx': an.normalise(run.plate_t, run.plate_force[:, 0], valid, s),
+        'fz': an.normalise(run.plate_t, fz, valid, s),
+    }
+    pitch = an.normalise(run.odom_t, np.degrees(run.pitch), valid, s)
+    speed = an.stride_speed(run.odom_t, x, valid)
+    fow = an.stride_mean(run.plate_t, fz, valid) / weight
+    slip = _slip(run, valid)
+    end = run.end_reason or 'no final status'
+    failed = _json_failed(info) or ('' if run.end_reason == 'duration reached' else end)
+    return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, traces=traces,
+                     pitch_deg=pitch, speed=speed, force_over_weight=fow, slip=slip, plan=run.plan, mass=mass,
+                     messages=run.message_count, warnings=warnings)
+
+
+def _slip(run: RunData, strides: an.Strides) -> FloatArray:
+    if run.robot is None or len(strides) == 0:
+        return np.empty(0)
+    t = run.joint_t
+    sel = np.zeros(t.size, dtype=bool)
+    for a, b in zip(strides.start, strides.end, strict=True):
+        sel |= (t >= a) & (t <= b)
+    if not sel.any():
+        return np.empty(0)
+    bx = np.interp(t, run.odom_t, run.position[:, 0])
+    bz = np.interp(t, run.odom_t, run.position[:, 2])
+    pitch = np.interp(t, run.odom_t, run.pitch)
+    rate = np.interp(t, run.odom_t, run.angular_velocity[:, 1])
+    names = list(run.joint_names)
+    rb = run.robot
+    out = []
+    for leg, (hx, _, hz) in rb.hip_xyz.items():
+        if f'{leg}_hip' not in names or f'{leg}_knee' not in names:
+            continue
+        i, k = names.index(f'{leg}_hip'), names.index(f'{leg}_knee')
+        geom = an.LegGeometry(hip_x=hx, hip_z=hz, knee_x=rb.knee_offset[0], knee_z=rb.knee_offset[2],
+                              rim_cx=rb.rim_center[0], rim_cz=rb.rim_center[1], r=rb.rim_radius_m)
+        v, contact = an.contact_slip(t, bx, bz, pitch, run.joint_position[:, i], run.joint_position[:, k],
+                                     run.joint_velocity[:, i], run.joint_velocity[:, k], rate, geom)
+        out.append(np.abs(v[contact & sel]))
+    return np.concatenate(out) if out else np.empty(0)
+
+
+def load_experiments(folders: Sequence[Path | str], opts: AnalysisOptions | None = None
+                     ) -> tuple[list[Experiment], list[str]]:
+    """Read and analyse every run; (experiments in order of appearance, warnings)."""
+    opts = opts or AnalysisOptions()
+    experiments: dict[str, Experiment] = {}
+    warnings: list[str] = []
+    for name, run_dir, bag in find_runs(folders):
+        exp = experiments.setdefault(name, Experiment(name))
+        info = _run_json(run_dir)
+        try:
+            result = analyse_run(read_run(bag), info, opts)
+        except BagReadError as exc:
+            reason = _json_failed(info)
+            if not reason:
+                raise
+            exp.failed_unreadable.append(f'{bag}: {reason}')
+            warnings.append(f'{exc} (run recorded as failed: {reason})')
+            continue
+        warnings.extend(result.warnings)
+        exp.runs.append(result)
+    return list(experiments.values()), warnings
+
+
+def _f(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str, Any]:
+    """The summary.json entry of one experiment (plus traces for the figures under '_traces')."""
+    opts = opts or AnalysisOptions()
+    s = an.grid(opts.samples)
+    runs = exp.runs
+    plan = runs[0].plan if runs else None
+    empty = np.empty((0, s.size))
+    cat = {c: np.concatenate([r.traces[c] for r in runs]) if runs else empty for c in CHANNELS}
+    pitch = np.concatenate([r.pitch_deg for r in runs]) if runs else np.empty((0, s.size))
+    stride_list = [r.strides for r in runs]
+    ff = np.concatenate([st.flight_fraction for st in stride_list]) if runs else np.empty(0)
+    speed = np.concatenate([r.speed for r in runs]) if runs else np.empty(0)
+    fow = np.concatenate([r.force_over_weight for r in runs]) if runs else np.empty(0)
+    slip = np.concatenate([r.slip for r in runs]) if runs else np.empty(0)
+    stats = {c: an.mean_std(cat[c]) for c in CHANNELS}
+    model = an.model_on_grid(plan.prediction, s, plan.number('period_s')) if plan else np.full((4, s.size),
+                                                                                            np.nan)
+    n = int(ff.size)
+    rmse = {c: _f(an.rmse(stats[c].mean, model[i])) if n else None for i, c in enumerate(CHANNELS)}
+    offset = {c: _f(float(np.mean(stats[c].mean - model[i]))) if n else None for i, c in enumerate(CHANNELS)}
+    avg_speed = float(np.mean(speed)) if n else math.nan
+    weight = runs[0].mass * an.G if runs else math.nan
+    std_norm = {c: float(np.mean(stats[c].std)) if n else math.nan for c in CHANNELS}
+    repeat = (std_norm['vx'] + std_norm['vz']) / 2.0 + (std_norm['fx'] + std_norm['fz']) / (2.0 * weight) \
+        if n else math.nan
+    tau = plan.number('tau_tripod_nm') if plan else math.nan
+    return {
+        'requested_speed_mps': _f(plan.number('speed_mps')) if plan else None,
+        'model_average_speed_mps': _f(plan.number('average_speed_mps')) if plan else None,
+        'average_speed_mps': _f(avg_speed),
+        'speed_std_mps': _f(float(np.std(speed))) if n else None,
+        'flight_fraction': {'mean': _f(float(np.mean(ff))) if n else None,
+                            'std': _f(float(np.std(ff))) if n else None,
+                            'model': _f(plan.number('flight_fraction')) if plan else None},
+        'period_s': {'mean': _f(float(np.mean([p for st in stride_list for p in st.period]))) if n else None,
+                     'model': _f(plan.number('period_s')) if plan else None},
+        'pitch_amplitude_deg': _f(float(np.mean(an.amplitude(pitch)))) if n else None,
+        'vertical_force_over_weight': _f(float(np.mean(fow))) if n else None,
+        'slip_speed_mps': {'mean': _f(float(np.mean(slip))) if slip.size else None,
+                           'p90': _f(float(np.percentile(slip, 90))) if slip.size else None},
+        'rmse': rmse,
+        'model_offset': offset,
+        'trace_std': {c: _f(v) for c, v in std_norm.items()},
+        'repeatability': _f(repeat),
+        'tdr_slip': bool(math.isfinite(tau) and tau != 0.0),
+        'mass_kg': _f(runs[0].mass) if runs else None,
+        'strides': n,
+        'runs_ok': sum(r.ok for r in runs),
+        'runs_failed': sum(not r.ok for r in runs) + len(exp.failed_unreadable),
+        'failures': [f'{r.path}: {r.reason}' for r in runs if not r.ok] + exp.failed_unreadable,
+        'messages': sum(r.messages for r in runs),
+        '_traces': {'s': s, 'stats': stats, 'model': model, 'pitch': pitch},
+    }
+
+
+def _verdict(ok: bool | None) -> str:
+    return 'n/a' if ok is None else ('agrees' if ok else 'differs')
+
+
+def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
+    """The paper's observations (Sec. IV), each with the computed values and a verdict."""
+    rows: list[dict[str, str]] = []
+    ffs = {k: v['flight_fraction']['mean'] for k, v in summary.items()
+           if v['flight_fraction']['mean'] is not None}
+    inside = [k for k, f in ffs.items() if 0.35 <= f <= 0.40]
+    rows.append({'observation': 'flight for 35-40 % of the period',
+                 'computed': ', '.join(f'{k} {100 * f:.1f} %' for k, f in ffs.items()) or 'no strides',
+                 'verdict': _verdict(len(inside) == len(ffs) if ffs else None)})
+    pairs = []
+    for k, v in summary.items():
+        if not v['tdr_slip'] or not v['strides']:
+            continue
+        for k2, v2 in summary.items():
+            if not v2['tdr_slip'] and v2['strides'] and v2['requested_speed_mps'] is not None and \
+                    v['requested_speed_mps'] is not None and \
+                    abs(v2['requested_speed_mps'] - v['requested_speed_mps']) < 0.05:
+                pairs.append((k, k2))
+
+    def paired(title: str, key: str, better: str) -> None:
+        vals = []
+        oks = []
+        for tdr, rs in pairs:
+            a, b = _get(summary[tdr], key), _get(summary[rs], key)
+            if a is None or b is None:
+                continue
+            vals.append(f'{tdr} {a:.3g} vs {rs} {b:.3g}')
+            oks.append(a < b if better == 'lower' else a > b)
+        rows.append({'observation': title, 'computed': '; '.join(vals) or 'needs R-SLIP and TDR-SLIP runs at '
+                     'the same speed', 'verdict': _verdict(all(oks) if oks else None)})
+
+    paired('TDR-SLIP runs repeat better (smaller std across runs)', 'repeatability', 'lower')
+    paired('TDR-SLIP suppresses body pitch vibration', 'pitch_amplitude_deg', 'lower')
+    paired('TDR-SLIP slips more', 'slip_speed_mps.mean', 'higher')
+    follows = []
+    oks = []
+    for k, v in summary.items():
+        if not v['strides']:
+            continue
+        off, rx, rz = v['model_offset']['vx'], v['rmse']['vx'], v['rmse']['vz']
+        if off is None or rx is None or rz is None:
+            continue
+        resid = math.sqrt(max(rx * rx - off * off, 0.0))  # RMSE left once the mean offset is removed
+        follows.append(f'{k}: Vx offset {off:+.3f} m/s (rest {resid:.3f}), Vz RMSE {rz:.3f} m/s')
+        oks.append(resid < abs(off) and rz < 0.1)
+    rows.append({'observation': 'forward speed follows the model with an offset, vertical velocity closely',
+                 'computed': '; '.join(follows) or 'no strides',
+                 'verdict': _verdict(all(oks) if oks else None)})
+    return rows
+
+
+def _get(entry: dict[str, Any], key: str) -> float | None:
+    value: Any = entry
+    for part in key.split('.'):
+        value = value.get(part) if isinstance(value, dict) else None
+    return float(value) if isinstance(value, (int, float)) else None
+
+
+def _fmt(x: Any, spec: str = '.3f') -> str:
+    return '-' if x is None else format(x, spec)
+
+
+def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], warnings: Sequence[str]) -> str:
+    lines = ['# Running experiments: analysis from the bags', '',
+             '| experiment | runs ok/failed | strides | requested m/s | average m/s | flight % (mean +- std) '
+             '| pitch amp. deg | Fz / mg | slip m/s | RMSE Vx / Vz m/s | RMSE Fx / Fz N |',
+             '|---|---|---|---|---|---|---|---|---|---|---|']
+    for k, v in summary.items():
+        ff = v['flight_fraction']
+        flight = '-' if ff['mean'] is None else f"{100 * ff['mean']:.1f} +- {100 * ff['std']:.1f}"
+        lines.append(
+            f"| {k} | {v['runs_ok']}/{v['runs_failed']} | {v['strides']} | {_fmt(v['requested_speed_mps'])} "
+            f"| {_fmt(v['average_speed_mps'])} | {flight} | {_fmt(v['pitch_amplitude_deg'], '.2f')} "
+            f"| {_fmt(v['vertical_force_over_weight'])} | {_fmt(v['slip_speed_mps']['mean'])} "
+            f"| {_fmt(v['rmse']['vx'])} / {_fmt(v['rmse']['vz'])} | {_fmt(v['rmse']['fx'], '.2f')} / "
+            f"{_fmt(v['rmse']['fz'], '.2f')} |")
+    lines += ['', '## The paper\'s observations', '', '| observation | computed | verdict |', '|---|---|---|']
+    lines += [f"| {r['observation']} | {r['computed']} | {r['verdict']} |" for r in rows]
+    failures = [f for v in summary.values() for f in v['failures']]
+    if failures:
+        lines += ['', '## Failed runs', ''] + [f'- {f}' for f in failures]
+    if warnings:
+        lines += ['', '## Warnings', ''] + [f'- {w}' for w in warnings]
+    lines += ['', 'Strides: touchdown to touchdown from the plates\' summed vertical force (hysteresis '
+              '0.2 / 0.05 m g), only strides with the whole robot over the plates; time normalised by each '
+              'stride\'s period, the model by its own period, aligned at touchdown. Slip: rim contact-point '
+              'velocity from planar kinematics (odometry + joint states). Fz / mg: mean plate force over '
+              'whole strides against the weight (momentum balance).', '']
+    return '\n'.join(lines)
+
+
+def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
+    """Fig. 8 (rows: experiments, columns Vx, Vz, Fx, Fz; mean +- std, model dashed) and Fig. 9 (pitch)."""
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    names = list(summary)
+    rows = max(len(names), 1)
+    fig, axes = plt.subplots(rows, 4, figsize=(14, 2.4 * rows + 0.6), squeeze=False, sharex=True)
+    for i, name in enumerate(names):
+        tr = summary[name]['_traces']
+        s = tr['s']
+        for j, c in enumerate(CHANNELS):
+            ax = axes[i][j]
+            st = tr['stats'][c]
+            if st.n:
+                ax.plot(s, st.mean, 'C0-', lw=1.5, label=f'sim (n = {st.n})')
+                ax.fill_between(s, st.mean - st.std, st.mean + st.std, color='C0', alpha=0.25, lw=0)
+            ax.plot(s, tr['model'][j], 'k--', lw=1.2, label='model')
+            if i == 0:
+                ax.set_title(CHANNEL_LABELS[c])
+            if j == 0:
+                ax.set_ylabel(name, fontsize=8)
+            if i == rows - 1:
+                ax.set_xlabel('stride time / period')
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    p8 = out / 'fig8_strides.png'
+    fig.savefig(p8, dpi=100)
+    plt.close(fig)
+    fig, axes = plt.subplots(rows, 1, figsize=(6, 1.8 * rows + 0.6), squeeze=False, sharex=True)
+    for i, name in enumerate(names):
+        ax = axes[i][0]
+        tr = summary[name]['_traces']
+        pitch = tr['pitch']
+        for row in pitch:
+            ax.plot(tr['s'], row, color='0.6', lw=0.6)
+        if len(pitch):
+            ax.plot(tr['s'], pitch.mean(axis=0), 'C3-', lw=1.5)
+        amp = summary[name]['pitch_amplitude_deg']
+        ax.set_ylabel('pitch (deg)', fontsize=8)
+        ax.set_title(f'{name}: amplitude {_fmt(amp, ".2f")} deg', fontsize=9)
+    axes[-1][0].set_xlabel('stride time / period')
+    fig.tight_layout()
+    p9 = out / 'fig9_pitch.png'
+    fig.savefig(p9, dpi=100)
+    plt.close(fig)
+    return [p8, p9]
+
+
+def write_report(folders: Sequence[Path | str], out: Path | str, opts: AnalysisOptions | None = None,
+                 *, plots: bool = True) -> tuple[dict[str, dict[str, Any]], list[str], list[dict[str, str]]]:
+    """Analyse the folders and write summary.json, summary.md and the figures into ``out``."""
+    opts = opts or AnalysisOptions()
+    experiments, warnings = load_experiments(folders, opts)
+    summary = {e.name: summarise(e, opts) for e in experiments}
+    rows = comparison(summary)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    if plots:
+        figures(summary, out)
+    public = {k: {kk: vv for kk, vv in v.items() if not kk.startswith('_')} for k, v in summary.items()}
+    doc = {'experiments': public, 'comparison': rows, 'warnings': list(warnings)}
+    (out / 'summary.json').write_text(json.dumps(doc, indent=2) + '\n')
+    (out / 'summary.md').write_text(markdown(summary, rows, warnings))
+    return public, warnings, rows
