@@ -1,17 +1,34 @@
-"""Start the tdrslip_hexapod node graph, every node loading the same params file.
+"""One run of an experiment: the whole tdrslip_hexapod node graph (what `tdrslip experiment run` starts).
 
-    ros2 launch tdrslip_hexapod experiment.launch.py params_file:=/path/to/params.yaml
+    ros2 launch tdrslip_hexapod experiment.launch.py experiment:=tdr_1m_2p0mps seed:=1 \\
+        output:=/tmp/tdr_1m_2p0mps/run_1/bag
 
-The simulator owns time (it publishes /clock); every other node runs with use_sim_time:=true.
-Params files use the standard format (``node_name:`` or ``/**:`` then ``ros__parameters:``), so
-one file can carry the parameters of every node; without ``params_file`` each node starts with
-its declared defaults (the simulator's are config/robot.yaml and config/sim.yaml). The gait node
-moves the hips only once a plan is latched on /plan/trajectory and /plan/summary. Needs a ROS 2
-installation with launch_ros (not on PyPI); the nodes also run without it, through their console
-entry points.
+Arguments
+- ``experiment``: a file of share/tdrslip_hexapod/config/experiments (name without .yaml) or a
+  path to an experiment params file (default tdr_1m_2p0mps).
+- ``seed`` (default: the first of ``experiment.seeds``) and ``duration_s`` (default
+  ``experiment.duration_s``): the simulator's, for this run.
+- ``output``: the recorder's bag directory, must not exist ('' = results/bags/<timestamp>).
+- ``planner_delay_s`` (default 5.0): wall seconds between starting the other nodes and the
+  planner. The gait node publishes its first /hip_trajectory windows (not latched) as soon as
+  a plan arrives, so the simulator and the recorder must be on the graph by then;
+  `tdrslip experiment run` waits for the graph instead of a fixed delay.
+
+Every node loads config/robot.yaml, config/sim.yaml and the experiment file, in that order, plus
+node-scoped overrides (``-p hexapod_sim:seed:=S``; an unscoped ``-p`` would lose against
+sim.yaml's own ``hexapod_sim:`` section); use_sim_time:=true for all but the simulator, which
+owns /clock. The launch ends when the simulator exits (duration reached or a fault); launch
+then stops the other nodes with SIGINT, so the recorder closes its bag. Needs a ROS 2
+installation with launch_ros (not on PyPI); without it use `tdrslip experiment run`.
 """
 
-from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from pathlib import Path
+
+import yaml
+from ament_index_python.packages import get_package_share_directory
+from launch.actions import DeclareLaunchArgument, EmitEvent, OpaqueFunction, RegisterEventHandler, TimerAction
+from launch.event_handlers import OnProcessExit
+from launch.events import Shutdown
 from launch.launch_context import LaunchContext
 from launch.launch_description import LaunchDescription
 from launch.substitutions import LaunchConfiguration
@@ -19,30 +36,73 @@ from launch_ros.actions import Node
 
 PACKAGE = 'tdrslip_hexapod'
 
-# Executables (console_scripts in setup.py) started by this launch file, in start order.
-NODE_EXECUTABLES = ('hexapod_sim_node', 'tripod_gait_node', 'recorder_node')
+# Executables (console_scripts in setup.py) started by this launch file, in start order, with
+# their node names; planner_node is started planner_delay_s later (see the docstring).
+NODE_EXECUTABLES = ('hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node')
+NODE_NAMES = {'hexapod_sim_node': 'hexapod_sim', 'tripod_gait_node': 'tripod_gait',
+              'recorder_node': 'recorder', 'planner_node': 'planner'}
+START_LAST = ('planner_node',)
 
-# The node that publishes /clock; it must not itself wait for /clock.
+# The node that publishes /clock; it must not itself wait for /clock, and the run ends with it.
 CLOCK_SOURCE = 'hexapod_sim_node'
 
 
-def _nodes(context: LaunchContext) -> list[Node]:
-    params_file = LaunchConfiguration('params_file').perform(context)
-    nodes = []
-    for executable in NODE_EXECUTABLES:
-        parameters: list[object] = [{'use_sim_time': executable != CLOCK_SOURCE}]
-        if params_file:
-            parameters.append(params_file)
-        nodes.append(Node(package=PACKAGE, executable=executable, parameters=parameters, output='screen'))
-    return nodes
+def _experiment_file(share: Path, value: str) -> Path:
+    path = Path(value)
+    if path.suffix != '.yaml':
+        path = share / 'config' / 'experiments' / f'{value}.yaml'
+    if not path.is_file():
+        msg = f'experiment: no experiment file {path}'
+        raise RuntimeError(msg)
+    return path
+
+
+def _nodes(context: LaunchContext) -> list[object]:
+    share = Path(get_package_share_directory(PACKAGE))
+    experiment = _experiment_file(share, LaunchConfiguration('experiment').perform(context))
+    section = yaml.safe_load(experiment.read_text())['experiment']['ros__parameters']
+    seed = LaunchConfiguration('seed').perform(context) or str(section['seeds'][0])
+    duration = LaunchConfiguration('duration_s').perform(context) or repr(float(section['duration_s']))
+    output = LaunchConfiguration('output').perform(context)
+    delay = float(LaunchConfiguration('planner_delay_s').perform(context))
+    files = [str(share / 'config' / 'robot.yaml'), str(share / 'config' / 'sim.yaml'), str(experiment)]
+    wanted = [exe for exe in NODE_EXECUTABLES if exe in section.get('nodes', NODE_EXECUTABLES)]
+
+    actions: list[object] = []
+    later: list[object] = []
+    for exe in wanted:
+        name = NODE_NAMES[exe]
+        overrides = {'use_sim_time': 'false' if exe == CLOCK_SOURCE else 'true'}
+        if exe == CLOCK_SOURCE:
+            overrides.update(seed=seed, duration_s=duration)
+        if exe == 'recorder_node' and output:
+            overrides['output'] = output
+        ros_arguments: list[str] = []
+        for key, value in overrides.items():
+            ros_arguments += ['-p', f'{name}:{key}:={value}']
+        node = Node(package=PACKAGE, executable=exe, name=name, parameters=files,
+                    ros_arguments=ros_arguments, output='screen')
+        (later if exe in START_LAST else actions).append(node)
+        if exe == CLOCK_SOURCE:
+            actions.append(RegisterEventHandler(OnProcessExit(
+                target_action=node,
+                on_exit=[EmitEvent(event=Shutdown(reason='the simulator ended the run'))])))
+    if later:
+        actions.append(TimerAction(period=delay, actions=later))
+    return actions
 
 
 def generate_launch_description() -> LaunchDescription:
     return LaunchDescription([
-        DeclareLaunchArgument(
-            'params_file',
-            default_value='',
-            description='ROS 2 params file loaded by every node ("" = node defaults)',
-        ),
+        DeclareLaunchArgument('experiment', default_value='tdr_1m_2p0mps',
+                              description='experiment name (config/experiments) or path to its params file'),
+        DeclareLaunchArgument('seed', default_value='',
+                              description="simulator seed ('' = experiment.seeds[0])"),
+        DeclareLaunchArgument('duration_s', default_value='',
+                              description="sim seconds of the run ('' = experiment.duration_s)"),
+        DeclareLaunchArgument('output', default_value='',
+                              description="recorder bag dir, must not exist ('' = results/bags/<time>)"),
+        DeclareLaunchArgument('planner_delay_s', default_value='5.0',
+                              description='wall seconds before the planner starts'),
         OpaqueFunction(function=_nodes),
     ])

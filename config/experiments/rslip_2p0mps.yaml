@@ -28,6 +28,9 @@ planner:
 # per run; everything else from config/sim.yaml except what is set here.
 hexapod_sim:
   ros__parameters:
+    real_time_factor: 1.0                  # paced at real time: unpaced (~1.5-3x on 2 shared cores) the
+                                           # recorder lost 1-20 % of the 1 kHz plate wrenches in gaps of
+                                           # up to 0.12 s (the sensors' KEEP_LAST 100 history overflows)
     wait_for_first_command_s: 300.0        # s wall: the simulator holds t = 0 until the planner's first
                                            # plan reaches the gait node (planning afresh takes ~30-60 s)
     # Run-to-run variation, all drawn from the run's seed (config/sim.yaml has none, so every
