@@ -261,14 +261,14 @@ class PlannerNode(Node):
         plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
         self._remember(plan, damper)
         if not plan.ok:
-            reason = f"parameter 'speed' = {speed!r} m/s, damper {_damper_label(damper)}: " \
-                      f'{self._refusal(plan)}; {keep}'
+            asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
+            reason = f'parameter {asked}: {self._refusal(plan)}; {keep}'
             self.get_logger().warning(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
         try:
             self._publish(plan, damper, time.perf_counter() - t0)
         except GaitError as exc:
-            reason = f"parameter 'speed' = {speed!r} m/s: {exc}; {keep}"
+            reason = f'speed {speed!r} m/s with damper {_damper_label(damper)}: {exc}; {keep}'
             self.get_logger().error(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
         return SetParametersResult(successful=True)
@@ -290,8 +290,9 @@ class PlannerNode(Node):
     @staticmethod
     def _refusal(plan: Plan) -> str:
         if plan.feasible_intervals_mps:
-            return (f'no stable fixed point runs at this speed ({plan.reason}); feasible speed range with '
-                    f'damper {plan.damper}: {_ranges(plan.feasible_intervals_mps)}')
+            return (f'no stable fixed point runs at {plan.speed_mps:g} m/s with damper {plan.damper} '
+                    f'({plan.reason}); feasible speed range with damper {plan.damper}: '
+                    f'{_ranges(plan.feasible_intervals_mps)}')
         return f'{plan.message} ({plan.reason}): no feasible speed range with damper {plan.damper}'
 
     # ------------------------------------------------------------------ publishing

@@ -143,6 +143,19 @@ class Client:
         assert len(response.results) == 1
         return response.results[0]
 
+    def set_atomically(self, **values: Any) -> Any:
+        from rcl_interfaces.srv import SetParametersAtomically
+        from rclpy.parameter import Parameter
+
+        client = self.node.create_client(SetParametersAtomically, '/planner/set_parameters_atomically')
+        try:
+            assert client.wait_for_service(timeout_sec=START_TIMEOUT)
+            request = SetParametersAtomically.Request(
+                parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+            return self.wait(client.call_async(request)).result
+        finally:
+            self.node.destroy_client(client)
+
     def get_async(self, *names: str) -> Any:
         from rcl_interfaces.srv import GetParameters
 
@@ -251,16 +264,22 @@ def test_serves_latched_plan(client: Client, speeds: Speeds) -> None:
 def test_infeasible_request_refused_old_plan_stays(client: Client, speeds: Speeds) -> None:
     _, before, _ = client.latched()
     pid = _values(before)['plan_id']
-    # The node answers a read while it plans the (infeasible) request.
-    pending = client.set_async('speed', 100.0)
-    read = client.get_async('speed')
-    got = client.wait(read).values[0].double_value
+    # Damper 200k has no stable running near this speed (its feasible ranges lie below and above);
+    # carrying the atlas to its damping takes seconds, and the node answers a read meanwhile.
+    pending = client.set_async('damper', '200k')
+    read = client.get_async('damper')
+    got = client.wait(read).values[0].string_value
     assert not pending.done(), 'get_parameters was not answered while a request was being planned'
-    assert got == speeds.first
+    assert got == '1M'
     result = client.wait(pending).results[0]
     assert not result.successful
+    assert 'damper 200k' in result.reason and 'feasible speed range' in result.reason, result.reason
+    # A speed outside the range of the 1M damper: the reason names that range.
+    result = client.set('speed', 100.0)
+    assert not result.successful
     assert f'{speeds.lo:.3f}-{speeds.hi:.3f} m/s' in result.reason and 'speed' in result.reason
-    assert client.wait(client.get_async('speed')).values[0].double_value == speeds.first
+    got = client.wait(client.get_async('speed', 'damper')).values
+    assert (got[0].double_value, got[1].string_value) == (speeds.first, '1M')
     traj, after, pred = client.latched()  # a new subscriber still gets the old plan
     assert _values(after)['plan_id'] == pid
     assert _values(after)['trajectory_crc32'] == _values(before)['trajectory_crc32']
@@ -293,6 +312,16 @@ def test_feasible_request_publishes_new_plan(client: Client, speeds: Speeds) -> 
     assert int(_values(summary)['plan_id']) == pid + 1
     _check_plan(traj, summary, pred, speeds.second)
     assert client.wait(client.get_async('speed')).values[0].double_value == speeds.second
+    # Speed and damper (as a c_t number, the 1M oil's) in one atomic request: one new plan.
+    result = client.set_atomically(speed=speeds.first, damper=0.1674)
+    assert result.successful, result.reason
+    traj, summary, pred = client.latched(newer_than=pid + 1)
+    v = _values(summary)
+    assert int(v['plan_id']) == pid + 2 and v['damper'] == '0.1674'
+    assert float(v['c_t_per_leg_nms']) == pytest.approx(0.1674, rel=1e-12)
+    _check_plan(traj, summary, pred, speeds.first)
+    got = client.wait(client.get_async('speed', 'damper')).values
+    assert (got[0].double_value, got[1].double_value) == (speeds.first, 0.1674)
 
 
 @pytest.mark.parametrize(('values', 'named'), [
