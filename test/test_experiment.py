@@ -237,3 +237,32 @@ def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file
     assert record['failed_node'] == 'tripod_gait_node' and 'planner_node' not in record['pids']
     assert_processes_gone(record)
     assert os.path.isdir(record['run_dir'])
+
+
+@pytest.mark.ros
+@pytest.mark.slow
+def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> None:
+    config = derive(tmp_path, 'tdr_1m_2p0mps', 'long', {
+        'planner': {'atlas': str(atlas_file)}, 'experiment': {'duration_s': 60.0}})
+    out = tmp_path / 'out'
+    proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--out', str(out)],
+                            stderr=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    seen = []
+    try:
+        for line in proc.stderr:
+            seen.append(line)
+            if 'running 60 s of sim time' in line:
+                break
+        proc.terminate()
+        _, rest = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, ''.join(seen) + rest
+    record = json.loads((out / 'run_1' / 'run.json').read_text())
+    assert record['status'] == 'failed' and record['failure'] == 'interrupted'
+    assert set(record['pids']) == set(NODE_NAMES)
+    assert_processes_gone(record)
+    assert (out / 'run_1' / 'bag' / 'metadata.yaml').is_file()  # the recorder closed its bag on SIGINT
+    assert not (out / 'run_2').exists()

@@ -3,12 +3,14 @@
 Exit status: 0 every run ok; 3 every run completed but some ended in a simulator fault (e.g.
 the robot fell over: recorded as failed with its reason); 1 a run failed otherwise (a node
 died, a timeout, a node that did not stop on SIGINT), named on stderr, and no further runs
-were started; 2 a bad request (file, key, --runs, existing run directory).
+were started; 2 a bad request (file, key, --runs, existing run directory); 130 interrupted
+(SIGINT or SIGTERM: the run's nodes are stopped and its run.json says 'interrupted').
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import time
 from pathlib import Path
@@ -40,6 +42,10 @@ def register(subparsers: Any) -> None:
     r.set_defaults(func=cmd_run)
 
 
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from tdrslip_ros.experiment import load_experiment, run_experiment
 
@@ -47,7 +53,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     stamp = time.strftime('%Y%m%d-%H%M%S', time.gmtime())
     out = args.out or Path('results') / 'experiments' / f'{config.name}-{stamp}'
     print(f'tdrslip experiment: {config.name} -> {out}', file=sys.stderr, flush=True)
-    results = run_experiment(config, out, runs=args.runs)
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the nodes as Ctrl-C does
+    try:
+        results = run_experiment(config, out, runs=args.runs)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     ok = sum(r.ok for r in results)
     faults = [r for r in results if r.failure == 'sim_fault']
     print(f'tdrslip experiment: {config.name}: {ok} of {len(results)} runs ok, {len(faults)} simulator '
