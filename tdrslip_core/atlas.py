@@ -65,7 +65,7 @@ class AtlasSpec:
     c_values: tuple[float, ...] = (0.25, 0.5, 0.75, 1.0)
     tau_values: tuple[float, ...] = tuple(round(0.1 * i, 10) for i in range(1, 11))
     beta_values: tuple[float, ...] = tuple(math.radians(b) for b in range(60, 90))
-    rslip_v_values: tuple[float, ...] = tuple(round(0.6 + 0.2 * i, 10) for i in range(13))
+    rslip_v_values: tuple[float, ...] = tuple(round(0.6 + 0.05 * i, 10) for i in range(49))
     grid: SearchGrid = ATLAS_GRID
 
     def __post_init__(self) -> None:

@@ -44,7 +44,7 @@ from tdrslip_core.return_map import (
 SPEED_RTOL = 1e-6
 DEFAULT_TAUS = tuple(round(0.1 * i, 10) for i in range(1, 11))
 DEFAULT_BETAS = tuple(math.radians(b) for b in range(60, 90))
-DEFAULT_RSLIP_V = tuple(round(0.6 + 0.2 * i, 10) for i in range(13))
+DEFAULT_RSLIP_V = tuple(round(0.6 + 0.05 * i, 10) for i in range(49))
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ def register(subparsers: Any) -> None:
     p.add_argument('--k', type=float, default=None,
                    help='stiffness k~ (default: the robot of config/robot.yaml, 3 legs of 7 N m/rad)')
     p.add_argument('--beta-deg', default=None, help='START:STOP:STEP in degrees (default 60:89:1)')
-    p.add_argument('--rslip-v', default=None, help='R-SLIP touchdown speeds (default 0.6:3.0:0.2)')
+    p.add_argument('--rslip-v', default=None, help='R-SLIP touchdown speeds (default 0.6:3.0:0.05)')
     p.add_argument('--workers', type=int, default=None, help='local worker processes (default: cores)')
     p.add_argument('--scheduler', default=None, help='Dask scheduler address, e.g. tcp://host:8786')
     p.add_argument('--no-progress', action='store_true')
