@@ -11,8 +11,11 @@ still count: they were measured before the fault.
 
 Statistics across runs pool every stride of every run of the experiment (mean, ddof = 0 std).
 Mass: from the URDF in /robot_description (sum of link masses), else the plan's 'mass_kg'.
-Plate layout: not in the bag (see tdrslip_core.analysis); ``PlateLayout`` defaults to the
-runway of config/sim.yaml (plates at x = 2.0 and 2.61, 0.6 m long each).
+Plate layout: not in the bag (see tdrslip_core.analysis); taken from the experiment file named
+by run.json's 'config' when it sets plate_x / plate_length, else ``AnalysisOptions.plates``, which
+defaults to the runway of config/sim.yaml (plates at x = 2.0 and 2.61, 0.6 m long each).
+Experiment name: run.json's 'experiment' when present, else from the folders as above.
+R-SLIP or TDR-SLIP: the plan's 'c_t_per_leg_nms' (> 0: TDR-SLIP), else its hip torque (!= 0).
 """
 
 from __future__ import annotations
@@ -57,6 +60,7 @@ class RunResult:
     ok: bool
     reason: str
     strides: an.Strides
+    detected: int  # strides found on the plates' force, before the plate-span selection
     traces: dict[str, FloatArray]  # channel -> (strides, samples) on the normalised grid
     pitch_deg: FloatArray
     speed: FloatArray
@@ -89,7 +93,10 @@ def find_runs(folders: Sequence[Path | str]) -> list[tuple[str, Path, Path]]:
         for mcap in files:
             bag = mcap.parent if mcap.parent != folder or folder.is_dir() else mcap
             run_dir = bag.parent if bag.name == 'bag' else bag
-            if re.fullmatch(r'run_?\d+', run_dir.name):
+            named = _run_json(run_dir).get('experiment')
+            if isinstance(named, str) and named:
+                exp = named
+            elif re.fullmatch(r'run_?\d+', run_dir.name):
                 exp = run_dir.parent.name
             else:
                 exp = run_dir.name
@@ -110,14 +117,32 @@ def _run_json(run_dir: Path) -> dict[str, Any]:
 
 def _json_failed(info: dict[str, Any]) -> str:
     status = str(info.get('status', info.get('result', ''))).lower()
-    if info.get('ok') is False or status in ('failed', 'fail', 'error', 'timeout'):
+    if info.get('ok') is False or status in ('failed', 'fail', 'error', 'timeout', 'interrupted'):
         return str(info.get('reason', status or 'failed'))
     return ''
+
+
+def plate_layout(info: dict[str, Any], default: PlateLayout) -> PlateLayout:
+    """The plates of the run's experiment file (run.json 'config', section hexapod_sim) if it sets them."""
+    import yaml
+
+    config = info.get('config')
+    if not isinstance(config, str) or not Path(config).is_file():
+        return default
+    try:
+        doc = yaml.safe_load(Path(config).read_text())
+        params = doc['hexapod_sim']['ros__parameters']
+        xs, ls = params['plate_x'], params['plate_length']
+        return PlateLayout(min(x - le / 2 for x, le in zip(xs, ls, strict=True)),
+                           max(x + le / 2 for x, le in zip(xs, ls, strict=True)))
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError):
+        return default
 
 
 def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> RunResult:
     """One run: strides on the plates, normalised traces, per-stride numbers, slip."""
     warnings = list(run.warnings)
+    plates = plate_layout(info, opts.plates)
     mass = run.robot.mass_kg if run.robot else run.plan.number('mass_kg')
     if not math.isfinite(mass) or mass <= 0.0:
         msg = f'{run.path}: no robot mass (neither /robot_description nor mass_kg in the plan)'
@@ -129,8 +154,7 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     strides = an.strides_from_contacts(contacts)
     reach = run.robot.reach_m if run.robot else 0.35
     x = run.position[:, 0]
-    mask = an.strides_on_plates(strides, run.odom_t, x, x_min=opts.plates.x_min, x_max=opts.plates.x_max,
-                                reach=reach)
+    mask = an.strides_on_plates(strides, run.odom_t, x, x_min=plates.x_min, x_max=plates.x_max, reach=reach)
     # The plates must have measured the whole stride (recording may have started late or ended early).
     mask &= (strides.start >= run.plate_t[0]) & (strides.end <= run.plate_t[-1])
     valid = strides.select(mask)
@@ -147,7 +171,8 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     slip = _slip(run, valid)
     end = run.end_reason or 'no final status'
     failed = _json_failed(info) or ('' if run.end_reason == 'duration reached' else end)
-    return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, traces=traces,
+    return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, detected=len(strides),
+                     traces=traces,
                      pitch_deg=pitch, speed=speed, force_over_weight=fow, slip=slip, plan=run.plan, mass=mass,
                      messages=run.message_count, warnings=warnings)
 
@@ -232,7 +257,9 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     std_norm = {c: float(np.mean(stats[c].std)) if n else math.nan for c in CHANNELS}
     repeat = (std_norm['vx'] + std_norm['vz']) / 2.0 + (std_norm['fx'] + std_norm['fz']) / (2.0 * weight) \
         if n else math.nan
+    c_t = plan.number('c_t_per_leg_nms') if plan else math.nan
     tau = plan.number('tau_tripod_nm') if plan else math.nan
+    tdr = c_t > 0.0 if math.isfinite(c_t) else (math.isfinite(tau) and tau != 0.0)
     return {
         'requested_speed_mps': _f(plan.number('speed_mps')) if plan else None,
         'model_average_speed_mps': _f(plan.number('average_speed_mps')) if plan else None,
@@ -251,9 +278,11 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'model_offset': offset,
         'trace_std': {c: _f(v) for c, v in std_norm.items()},
         'repeatability': _f(repeat),
-        'tdr_slip': bool(math.isfinite(tau) and tau != 0.0),
+        'tdr_slip': bool(tdr),
+        'damper': plan.values.get('damper') if plan else None,
         'mass_kg': _f(runs[0].mass) if runs else None,
         'strides': n,
+        'strides_detected': sum(r.detected for r in runs),
         'runs_ok': sum(r.ok for r in runs),
         'runs_failed': sum(not r.ok for r in runs) + len(exp.failed_unreadable),
         'failures': [f'{r.path}: {r.reason}' for r in runs if not r.ok] + exp.failed_unreadable,

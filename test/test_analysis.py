@@ -272,7 +272,8 @@ def test_real_run_from_simulation_to_summary(real_run, tmp_path):
     for key in ('requested_speed_mps', 'average_speed_mps', 'flight_fraction', 'pitch_amplitude_deg',
                 'vertical_force_over_weight', 'strides', 'runs_ok', 'runs_failed'):
         assert key in entry, key
-    assert entry['strides'] >= 2
+    assert entry['strides'] >= 2 and entry['strides_detected'] >= entry['strides']
+    assert entry['tdr_slip'] is True  # the plan has a hip torque
     assert entry['runs_ok'] + entry['runs_failed'] == 1
     # Momentum balance over whole strides on the plates: mean vertical force = weight within 15 %.
     assert entry['vertical_force_over_weight'] == pytest.approx(1.0, abs=0.15)
@@ -308,6 +309,12 @@ def test_bad_inputs_name_the_file(real_run, tmp_path):
     with pytest.raises(BagReadError, match=f'{no_plan}.*no plan'):
         read_run(no_plan)
     assert main(['analyze', str(no_plan.parent.parent), '--no-plots']) == 2
+    # The same bag of a run that run.json records as failed: counted as failed, with a warning.
+    (no_plates.parent / 'run.json').write_text(json.dumps({'experiment': 'named', 'status': 'failed',
+                                                           'reason': 'planner_node exited with code 2'}))
+    summary, warnings, _ = write_report([no_plates.parent.parent], tmp_path / 'o3', plots=False)
+    assert summary['named']['runs_failed'] == 1 and summary['named']['strides'] == 0
+    assert any(str(no_plates) in w and 'planner_node exited' in w for w in warnings)
     # Truncated: a killed recorder leaves no metadata.yaml and no footer; what the complete chunks
     # hold is analysed, with a warning naming the file.
     cut = tmp_path / 'cut' / 'run_1' / 'bag'
