@@ -15,7 +15,16 @@
       mass: 2.9                       # kg, whole robot (body + 6 legs); not given in the paper
       body_size: [0.5, 0.2, 0.05]     # m, box (length x, width y, height z); box inertia
       hip_x: [0.2, 0.0, -0.2]         # m, hip positions along x for legs 1 (front), 2, 3 (rear)
-      hip_y: 0.125                    # m, |y| of the hips (legs just outside the body)
+      hip_y: 0.125                    # m, |y| of the front and rear hips (legs just outside the body)
+      hip_y_middle: 0.25              # m, |y| of the middle hips. Twice hip_y so that each tripod's legs
+                                      # (front + rear on one side, middle on the other) have their centroid
+                                      # on the centre line: the legs of a tripod are identical and follow
+                                      # one trajectory, so they carry about equal loads; with all hips at
+                                      # 0.125 the load centre sits 42 mm to the side of the CoM, a roll
+                                      # moment of 0.042 F_z alternating every stance (~5 rad/s of roll rate
+                                      # per 1M stance: +-40 deg roll, one-legged bouncing, measured with
+                                      # hexapod_sim_node.run_offline) and, with equal fore-aft forces, a
+                                      # yaw moment too. The paper gives no hip positions.
       leg_l: 0.111                    # m, hip to passive joint (upper beam)
       leg_r: 0.070                    # m, rim radius (Table I)
       leg_width: 0.030                # m, rim width (Table I)
@@ -28,9 +37,16 @@
       damper: '1M'                    # leg setting, one of damper_settings
       damper_settings: ['none', '200k', '500k', '1M']
       damper_c_t: [0.0, 0.069, 0.1036, 0.1674]   # N m s/rad per leg (Table II measured c_t)
-      hip_kp: 30.0                    # N m/rad, hip PD
-      hip_kd: 0.5                     # N m s/rad
+      hip_kp: 60.0                    # N m/rad, hip PD (was 30: the tracking error at which the 6 N m
+                                      # motor saturates is 0.1 rad, not 0.2; the running plans sweep only
+                                      # 0.6-0.9 rad in stance; see hexapod_sim_node/run_offline.py)
+      hip_kd: 0.8                     # N m s/rad (was 0.5; damping ratio ~0.8 with the leg's 4.5e-3 kg m^2
+                                      # about the hip)
       hip_torque_limit: 6.0           # N m, stall torque of a hip motor
+                                      # (12 N m / 80 rad/s tried: runs no better, less repeatable)
       hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there)
+                                      # The plans need more in recirculation: 1M 2.0 m/s up to 32 rad/s,
+                                      # 'none' 2.0 m/s 50, 500k 2.0 m/s 69 (tdrslip_core.gait
+                                      # .recirculation_speed_range); there the legs lag the schedule.
       friction: 0.9                   # rim lateral friction (pybullet multiplies it by the ground's)
       rolling_friction: 0.0           # rim rolling friction (m)

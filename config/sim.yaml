@@ -14,7 +14,8 @@ hexapod_sim:
     # runway_width / 2, top at z = 0, cut into tiles along x; the force plates sit flush in it.
     runway_start_x: -1.0
     runway_length: 8.0
-    runway_width: 1.0
+    runway_width: 4.0               # m; nothing steers the robot: running, its heading drifts 10-30 deg and
+                                    # it leaves a 1 m runway sideways after ~2 m (run_offline, 1M 2 m/s)
     tile_length: 0.5
     ground_friction: 1.0            # pybullet multiplies it by the rim's robot.friction
     ground_friction_noise: 0.0      # relative s.d. of a seeded factor on the ground's friction, per run
@@ -23,7 +24,7 @@ hexapod_sim:
     plate_x: [2.0, 2.61]            # m, plate centres (origin of the plate frame: top surface centre)
     plate_y: [0.0, 0.0]
     plate_length: [0.6, 0.6]        # m along x
-    plate_width: [0.5, 0.5]         # m along y
+    plate_width: [0.6, 0.6]         # m along y; 0.6 so the middle rims (robot.hip_y_middle 0.25 m) stand on them
     plate_force_noise: 0.0          # N, s.d. of seeded Gaussian noise on each force component
     plate_moment_noise: 0.0         # N m, same for each moment component
     # Initial state: body at (initial_x, initial_y), yaw initial_yaw_deg, level, dropped from just

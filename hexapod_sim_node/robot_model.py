@@ -5,7 +5,8 @@ No ROS and no pybullet here: `load_robot_config` reads the ROS 2 params file int
 and the node publishes on /robot_description.
 
 Geometry (paper Table I, Fig. 7; eq. (1)-(2)). Body frame: x forward, y left, z up, origin at
-the body's centre of mass. Each leg: a hip joint (axis +y) at (hip_x[i], +-hip_y, 0) -> the upper
+the body's centre of mass. Each leg: a hip joint (axis +y) at (hip_x[i], +-hip_y, 0) (middle legs:
++-hip_y_middle, see config/robot.yaml) -> the upper
 beam, hanging along -z at hip angle 0, of length l -> the passive joint (axis +y) -> the rim, a
 half circle of radius r through the passive joint. In the rim frame (origin at the passive
 joint, z along the beam towards the hip when the spring is at rest) the rim centre is at
@@ -64,6 +65,7 @@ class RobotConfig:
     body_size: tuple[float, float, float]
     hip_x: tuple[float, float, float]
     hip_y: float
+    hip_y_middle: float
     leg_l: float
     leg_r: float
     leg_width: float
@@ -83,8 +85,8 @@ class RobotConfig:
     rolling_friction: float
 
     def __post_init__(self) -> None:
-        positive = ('mass', 'hip_y', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width', 'leg_mass',
-                    'rim_mass', 'k_t', 'hip_torque_limit', 'hip_speed_limit')
+        positive = ('mass', 'hip_y', 'hip_y_middle', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width',
+                    'leg_mass', 'rim_mass', 'k_t', 'hip_torque_limit', 'hip_speed_limit')
         for name in positive:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
@@ -143,7 +145,8 @@ class RobotConfig:
         out = {}
         for leg in LEG_NAMES:
             side = 1.0 if leg[0] == 'L' else -1.0
-            out[leg] = (self.hip_x[int(leg[1]) - 1], side * self.hip_y, 0.0)
+            y = self.hip_y_middle if leg[1] == '2' else self.hip_y
+            out[leg] = (self.hip_x[int(leg[1]) - 1], side * y, 0.0)
         return out
 
     def with_damper(self, damper: str) -> RobotConfig:

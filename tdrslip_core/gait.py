@@ -29,6 +29,16 @@ from the standing pose blended out with the quintic smoothstep b(s) = 10 s^3 - 1
 Position and velocity are continuous, the velocity is 0 at the start, and the legs only turn
 forward (q_run(w_0) >= 0 for both tripods when beta <= 90 deg). Effort is scaled by b.
 
+Start-up walk (``start_duty``, optional): with the plan's own timing the ramp passes through
+slow strides in which neither tripod is down (a 1M plan has a leg-cycle stance fraction of
+0.17), and the body drops onto recirculating legs. With start_duty = d (> 0.5) each tripod
+follows u = w + lambda(t) D(w - c_x) instead of w: a periodic time warp (``_WalkWarp``) that
+spreads the plan's stance over d of the leg cycle and speeds the recirculation up to match,
+so the stances of the two tripods overlap (a walk; the ramp begins with both tripods down,
+tripod A ending and tripod B starting its stance). lambda is 1 for the first half of the
+ramp and blends to 0 by its end (smoothstep), where the gait is the plan's running gait
+exactly; the standing offset is blended out over that first half. Rates stay >= 0.
+
 Plan switch (``TripodGait.with_plan``): at the first liftoff of tripod A at or after the
 requested time (and after the ramp), when both tripods are in the air in the model. From
 there the schedule follows the new plan: tripod B, in recirculation, is re-targeted from its
@@ -308,6 +318,57 @@ class _Epoch:
     w0: float
 
 
+#: Fraction of the ramp spent walking at start_duty before the walk blends into the run.
+_WALK_HOLD = 0.5
+#: Overlap of the tripods' walk stances at the start of the ramp, in plan periods T.
+_WALK_OVERLAP = 0.1
+_WALK_TABLE = 4096
+
+
+class _WalkWarp:
+    """The start-up walk: a periodic time warp that stretches each tripod's stance.
+
+    G(w) maps the walk's schedule time to the plan's, with G' = r_s inside a window of
+    start_duty * 2T around each stance centre c_x (raised-cosine edges 0.1 * 2T wide) and r_f
+    outside; mean G' = 1 (so G(w + 2T) = G(w) + 2T) and G(c_x + start_duty T) - G(c_x) = T_s / 2
+    (the stance of the plan is spread over start_duty of the leg cycle). With start_duty > 0.5
+    the two tripods' stances overlap: a walk, one tripod always down. The displacement
+    D = G(w) - w is periodic and odd about c_x; tripod x follows u = w + lambda D(w - c_x),
+    lambda 1 -> 0 over the ramp, and G' stays > 0 for every lambda in [0, 1] (forward only).
+    """
+
+    def __init__(self, plan: ModelPlan, duty: float) -> None:
+        period = 2.0 * plan.period_s
+        self.period = period
+        # Walk stance windows: tripod A's ends, and B's began, _WALK_OVERLAP T after / before the
+        # ramp starts (schedule time T), so the gait starts with both tripods down.
+        half_t = duty * period / 2.0
+        lead = half_t - _WALK_OVERLAP * plan.period_s
+        self.centres = (lead, plan.period_s + lead)
+        self.shift = 0.5 * plan.stance_s - lead  # the plan's stance centres, for lambda = 1
+        phi = np.linspace(-0.5 * period, 0.5 * period, _WALK_TABLE + 1)
+        half, edge = 0.5 * duty * period, 0.1 * period
+        a = np.clip((np.abs(phi) - (half - 0.5 * edge)) / edge, 0.0, 1.0)
+        window = 0.5 * (1.0 + np.cos(math.pi * a))  # 1 inside the stance window, 0 outside
+        cum = np.concatenate([[0.0], np.cumsum(0.5 * (window[1:] + window[:-1]) * np.diff(phi))])
+        cum -= np.interp(0.0, phi, cum)  # integral of the window from 0
+        w_total = float(cum[-1] - cum[0])
+        w_half = float(np.interp(half, phi, cum))
+        # r_f P + (r_s - r_f) w_total = P;  r_f half + (r_s - r_f) w_half = T_s / 2
+        m = np.array([[period - w_total, w_total], [half - w_half, w_half]])
+        r_f, r_s = np.linalg.solve(m, np.array([period, 0.5 * plan.stance_s]))
+        self.phi = phi
+        self.d = r_f * phi + (r_s - r_f) * cum - phi
+        self.dd = r_f + (r_s - r_f) * window - 1.0
+
+    def displacement(self, w: FloatArray, x: Tripod) -> tuple[FloatArray, FloatArray]:
+        """D(w - c_x) and D' (periodic)."""
+        p = self.period
+        phi = np.mod(w - self.centres[x] + 0.5 * p, p) - 0.5 * p
+        return (np.asarray(np.interp(phi, self.phi, self.d) + self.shift, dtype=np.float64),
+                np.asarray(np.interp(phi, self.phi, self.dd), dtype=np.float64))
+
+
 @dataclass(frozen=True, eq=False)
 class GaitCommand:
     """Hip set points at times t (s): q (rad), qdot (rad/s), effort (N m), shape (n, 6), columns
@@ -322,11 +383,21 @@ class GaitCommand:
 class TripodGait:
     """The gait of one run: a first plan, a start-up ramp and later plan switches (immutable)."""
 
-    def __init__(self, plan: ModelPlan, *, start_s: float, ramp_s: float) -> None:
+    def __init__(self, plan: ModelPlan, *, start_s: float, ramp_s: float,
+                 start_duty: float | None = None) -> None:
         self._start = _finite('start_s', start_s, nonnegative=True)
         self._ramp = _finite('ramp_s', ramp_s, positive=True)
         self._epochs: tuple[_Epoch, ...] = (_Epoch(plan, 0, 0.0),)
         self._w_ramp0 = plan.period_s  # stride 1 (tripod B) touches down when the ramp begins
+        self._start_duty = start_duty
+        self._walk: _WalkWarp | None = None
+        if start_duty is not None:
+            d = _finite('start_duty', start_duty)
+            if not plan.stance_s / (2.0 * plan.period_s) <= d < 0.9:
+                msg = (f'start_duty = {start_duty!r} must be in [{plan.stance_s / (2.0 * plan.period_s):.3g}'
+                       f' (the plan\'s stance fraction of a leg cycle), 0.9)')
+                raise GaitError(msg)
+            self._walk = _WalkWarp(plan, d)
 
     # ------------------------------------------------------------------ schedule
 
@@ -363,6 +434,30 @@ class TripodGait:
         dw = np.where(u <= r, 3.0 * s**2 - 2.0 * s**3, 1.0)
         return np.asarray(w, dtype=np.float64), np.asarray(dw, dtype=np.float64)
 
+    def walk_weight(self, t: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Weight lambda of the start-up walk's time warp at sim times t and d lambda / dt: 1 for the
+        first half of the ramp, then a smoothstep down to 0 at its end (0 without start_duty)."""
+        u = np.asarray(t, dtype=np.float64) - self._start
+        if self._walk is None:
+            z = np.zeros_like(u)
+            return z, z.copy()
+        r = self._ramp
+        s = np.clip((u / r - _WALK_HOLD) / (1.0 - _WALK_HOLD), 0.0, 1.0)
+        lam = 1.0 - s * s * (3.0 - 2.0 * s)
+        dlam = np.where((s > 0.0) & (s < 1.0), -6.0 * s * (1.0 - s) / ((1.0 - _WALK_HOLD) * r), 0.0)
+        return np.asarray(lam, dtype=np.float64), np.asarray(dlam, dtype=np.float64)
+
+    def tripod_time(self, t: ArrayLike, x: Tripod) -> tuple[FloatArray, FloatArray]:
+        """Schedule time of tripod x and its rate at sim times t: the schedule time w, warped during
+        the ramp by the start-up walk, u = w + lambda(t) D(w - c_x) (see ``_WalkWarp``)."""
+        w, dw = self.schedule_time(t)
+        if self._walk is None:
+            return w, dw
+        lam, dlam = self.walk_weight(t)
+        d, dd = self._walk.displacement(w, x)
+        return np.asarray(w + lam * d, dtype=np.float64), np.asarray(dw * (1.0 + lam * dd) + dlam * d,
+                                                                    dtype=np.float64)
+
     def _time_of(self, w: float) -> float:
         """Sim time of schedule time w after the ramp."""
         return self._start + self._ramp + (w - self._w_ramp0 - 0.5 * self._ramp)
@@ -373,7 +468,7 @@ class TripodGait:
         and the gait restarts with ``plan`` (same start and ramp)."""
         t_min = _finite('not_before_s', not_before_s)
         if t_min <= self._start:
-            return TripodGait(plan, start_s=self._start, ramp_s=self._ramp)
+            return TripodGait(plan, start_s=self._start, ramp_s=self._ramp, start_duty=self._start_duty)
         w_min = max(float(self.schedule_time(t_min)[0]), self._w_ramp0 + 0.5 * self._ramp)
         last = self._epochs[-1]
         T, ts = last.plan.period_s, last.plan.stance_s
@@ -387,6 +482,7 @@ class TripodGait:
                 lo = self._td(last, k) + ts
         gait = TripodGait.__new__(TripodGait)
         gait._start, gait._ramp, gait._w_ramp0 = self._start, self._ramp, self._w_ramp0
+        gait._start_duty, gait._walk = self._start_duty, self._walk
         gait._epochs = (*self._epochs, _Epoch(plan, k + 1, lo + plan.flight_s))
         return gait
 
@@ -484,12 +580,13 @@ class TripodGait:
         """Hip angle (rad), rate (rad/s) and effort (N m) of tripod x (0 = A, 1 = B) at sim times t."""
         t = np.atleast_1d(np.asarray(t, dtype=np.float64))
         u = t - self._start
-        s = np.clip(u / self._ramp, 0.0, 1.0)
+        blend = self._ramp * (_WALK_HOLD if self._walk is not None else 1.0)
+        s = np.clip(u / blend, 0.0, 1.0)
         b = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
-        db = 30.0 * s**2 * (1.0 - s) ** 2 / self._ramp
-        w, dw = self.schedule_time(t)
+        db = 30.0 * s**2 * (1.0 - s) ** 2 / blend
+        w, dw = self.tripod_time(t, x)
         q_run, v_run, e_run = self._running(w, x)
-        q_start = float(self._running(np.array([self._w_ramp0]), x)[0][0])
+        q_start = float(self._running(self.tripod_time(np.array([self._start]), x)[0], x)[0][0])
         q = q_run - (1.0 - b) * q_start
         v = v_run * dw + db * q_start
         effort = e_run * b
@@ -514,7 +611,7 @@ class TripodGait:
     def in_stance(self, t: ArrayLike, x: Tripod) -> NDArray[np.bool_]:
         """True where tripod x is in a model stance (standing before the start counts as not)."""
         t = np.atleast_1d(np.asarray(t, dtype=np.float64))
-        w, _ = self.schedule_time(t)
+        w, _ = self.tripod_time(t, x)
         k = self._latest_stride(w, x)
         e = self._epoch_index(k)
         W0 = np.array([ep.w0 for ep in self._epochs])
