@@ -24,6 +24,10 @@ runs there are, the simulator seed of each run and which executables to start. P
    ``end_reason`` from /diagnostics, the plan summary, wall time, seed, pids); each node's
    stdout and stderr go to ``DIR/run_k/<exe>.log``, the bag to ``DIR/run_k/bag``.
 
+Extra node-scoped parameters (``with_params(config, ['planner:atlas:=results/atlas.json'])``,
+the CLI's ``-p``) are appended to that node's command line; ``experiment:duration_s:=2`` (and
+the timeouts) change the experiment section. The campaign calls `run_once` per run.
+
 A run is 'ok' when the simulator reached the duration and every node stopped cleanly on
 SIGINT. Otherwise it is 'failed' with a one-line reason and a ``failure`` kind: 'sim_fault'
 (the simulator ended the run, e.g. 'fell over: ...'), 'node_died' ('planner_node exited with
@@ -85,6 +89,8 @@ class ExperimentConfig:
     run_timeout_s: float = 900.0
     stop_timeout_s: float = 20.0
     recorded_topics: tuple[str, ...] = ()
+    #: extra (node name, parameter, value) assignments, passed as -p node:parameter:=value
+    params: tuple[tuple[str, str, str], ...] = ()
 
 
 @dataclass
@@ -197,6 +203,45 @@ def load_experiment(path: str | Path) -> ExperimentConfig:
     )
 
 
+_EXPERIMENT_OVERRIDABLE = ('duration_s', 'graph_timeout_s', 'run_timeout_s', 'stop_timeout_s')
+
+
+def with_params(config: ExperimentConfig, assignments: Sequence[str]) -> ExperimentConfig:
+    """The config with ROS-style assignments 'node:parameter:=value' added (as with ros2 run's
+    -p, scoped to one node; the value is YAML, parsed by the node). 'experiment:duration_s:=2'
+    (also graph_timeout_s, run_timeout_s, stop_timeout_s) changes the experiment section."""
+    import dataclasses
+
+    params = list(config.params)
+    changes: dict[str, float] = {}
+    for text in assignments:
+        head, sep, value = text.partition(':=')
+        node, colon, key = head.partition(':')
+        if not sep or not colon or not node or not key:
+            msg = f'parameter assignment {text!r}: expected NODE:PARAMETER:=VALUE, e.g. planner:speed:=2.0'
+            raise ExperimentConfigError(msg)
+        if node == SECTION:
+            if key not in _EXPERIMENT_OVERRIDABLE:
+                msg = (f'parameter assignment {text!r}: experiment:{key} cannot be overridden '
+                       f'(only {", ".join(_EXPERIMENT_OVERRIDABLE)}; runs: --runs)')
+                raise ExperimentConfigError(msg)
+            try:
+                number = float(value)
+            except ValueError:
+                number = math.nan
+            if not math.isfinite(number) or number <= 0:
+                msg = f'parameter assignment {text!r}: {key} must be a number > 0'
+                raise ExperimentConfigError(msg)
+            changes[key] = number
+            continue
+        if node not in NODE_NAMES.values():
+            known = ', '.join(NODE_NAMES.values())
+            msg = f'parameter assignment {text!r}: unknown node {node!r} (nodes: {known})'
+            raise ExperimentConfigError(msg)
+        params.append((node, key, value))
+    return dataclasses.replace(config, params=tuple(params), **changes)
+
+
 def base_params_files() -> tuple[Path, Path]:
     """config/robot.yaml and config/sim.yaml (source tree, else the installed share dir)."""
     from hexapod_sim_node.robot_model import default_config_dir
@@ -241,6 +286,9 @@ def node_command(config: ExperimentConfig, exe: str, *, seed: int, bag: Path,
         overrides['output'] = str(bag)
     for key, value in overrides.items():
         cmd += ['-p', f'{node}:{key}:={value}']
+    for name, key, value in config.params:
+        if name == node:
+            cmd += ['-p', f'{name}:{key}:={value}']
     return cmd
 
 

@@ -24,6 +24,7 @@ from tdrslip_ros.experiment import (
     load_experiment,
     node_command,
     run_experiment,
+    with_params,
 )
 
 REPO = Path(__file__).resolve().parent.parent
@@ -61,9 +62,11 @@ def derive(tmp: Path, stem: str, name: str, changes: dict[str, dict[str, Any]]) 
     return path
 
 
-def run_cli(config: Path, out: Path, runs: int = 1) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--runs', str(runs),
-                           '--out', str(out)], capture_output=True, text=True, timeout=400)
+def run_cli(config: Path, out: Path, *params: str, runs: int = 1) -> subprocess.CompletedProcess[str]:
+    cmd = [str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--runs', str(runs), '--out', str(out)]
+    for p in params:
+        cmd += ['-p', p]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=400)
 
 
 def assert_processes_gone(record: dict[str, Any]) -> None:
@@ -137,6 +140,17 @@ def test_bad_experiment_files_and_requests_are_named(tmp_path: Path) -> None:
     (tmp_path / 'out' / 'run_1').mkdir(parents=True)
     with pytest.raises(ExperimentConfigError, match='run_1 exists'):
         run_experiment(cfg, tmp_path / 'out', runs=1)
+    for bad_param, match in (('planner:speed=2', 'NODE:PARAMETER:=VALUE'),
+                             ('sim:seed:=1', "unknown node 'sim'"),
+                             ('experiment:runs:=3', 'cannot be overridden'),
+                             ('experiment:duration_s:=-1', 'must be a number > 0')):
+        with pytest.raises(ExperimentConfigError, match=match):
+            with_params(cfg, [bad_param])
+    changed = with_params(cfg, ['experiment:duration_s:=2', 'planner:speed:=1.7'])
+    assert changed.duration_s == 2.0
+    cmd = node_command(changed, 'planner_node', seed=1, bag=tmp_path / 'bag')
+    assert cmd[-2:] == ['-p', 'planner:speed:=1.7']
+    assert 'planner:speed:=1.7' not in node_command(changed, 'hexapod_sim_node', seed=1, bag=tmp_path / 'bag')
     r = subprocess.run([str(BIN / 'tdrslip'), 'experiment', 'run', str(tmp_path / 'missing.yaml')],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and 'missing.yaml' in r.stderr and len(r.stderr.strip().splitlines()) == 1
@@ -151,10 +165,9 @@ def test_short_experiment_end_to_end(tmp_path: Path, atlas_file: Path) -> None:
     from rosbags.highlevel import AnyReader
 
     duration = 1.5
-    config = derive(tmp_path, 'tdr_1m_2p0mps', 'short', {
-        'planner': {'atlas': str(atlas_file)}, 'experiment': {'duration_s': duration}})
     out = tmp_path / 'out'
-    r = run_cli(config, out)
+    r = run_cli(EXPERIMENTS / 'tdr_1m_2p0mps.yaml', out, f'planner:atlas:={atlas_file}',
+                f'experiment:duration_s:={duration}')
     record = json.loads((out / 'run_1' / 'run.json').read_text())
     assert_processes_gone(record)
     if record['status'] == 'ok':
@@ -215,10 +228,9 @@ def test_short_experiment_end_to_end(tmp_path: Path, atlas_file: Path) -> None:
 @pytest.mark.slow
 def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file: Path) -> None:
     # The planner refuses an infeasible speed at start-up (exit 2); two runs requested, one made.
-    config = derive(tmp_path, 'tdr_1m_2p0mps', 'too_fast',
-                    {'planner': {'atlas': str(atlas_file), 'speed': 100.0}})
     out = tmp_path / 'out'
-    r = run_cli(config, out, runs=2)
+    r = run_cli(EXPERIMENTS / 'tdr_1m_2p0mps.yaml', out, f'planner:atlas:={atlas_file}',
+                'planner:speed:=100.0', runs=2)
     assert r.returncode == 1, r.stderr
     assert 'planner_node exited with code 2' in r.stderr.strip().splitlines()[-1]
     record = json.loads((out / 'run_1' / 'run.json').read_text())
@@ -227,7 +239,7 @@ def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file
     assert 'speed' in record['reason']
     assert_processes_gone(record)
     assert not (out / 'run_2').exists()
-    # A bad parameter of another node (out of its declared range) stops it at start-up.
+    # A bad parameter in the file of another node (out of its declared range) stops it at start-up.
     config = derive(tmp_path, 'tdr_1m_2p0mps', 'bad_gait', {'tripod_gait': {'window_s': -1.0}})
     r = run_cli(config, tmp_path / 'out2')
     assert r.returncode == 1, r.stderr
@@ -242,11 +254,11 @@ def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file
 @pytest.mark.ros
 @pytest.mark.slow
 def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> None:
-    config = derive(tmp_path, 'tdr_1m_2p0mps', 'long', {
-        'planner': {'atlas': str(atlas_file)}, 'experiment': {'duration_s': 60.0}})
     out = tmp_path / 'out'
-    proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--out', str(out)],
-                            stderr=subprocess.PIPE, text=True)
+    config = EXPERIMENTS / 'tdr_1m_2p0mps.yaml'
+    proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config),
+                             '--out', str(out), '-p', f'planner:atlas:={atlas_file}',
+                             '-p', 'experiment:duration_s:=60'], stderr=subprocess.PIPE, text=True)
     assert proc.stderr is not None
     seen = []
     try:

@@ -3,11 +3,13 @@
 #
 # Standard ROS 2 params file: every node loads it directly, after the robot and simulator files:
 #   <node> --ros-args --params-file config/robot.yaml --params-file config/sim.yaml \
-#          --params-file config/experiments/tdr_500k_1p5mps.yaml [-p key:=value ...]
+#          --params-file config/experiments/tdr_500k_1p5mps.yaml [-p node_name:key:=value ...]
 # Later files override earlier ones per parameter (this file's robot.damper wins over robot.yaml's);
-# -p assignments override every file. `tdrslip experiment run` does exactly that per node and run,
-# adding -p use_sim_time:=true (all but the simulator), -p seed:=S -p duration_s:=D (simulator) and
-# -p output:=DIR/run_k/bag (recorder). launch/experiment.launch.py starts the same graph.
+# a node's own section wins over /**, and so does a -p scoped to the node over every file (an
+# unscoped -p key:=value counts as /** and loses against e.g. sim.yaml's hexapod_sim: seed). Per node
+# and run `tdrslip experiment run` adds use_sim_time (true for all but the simulator), hexapod_sim:seed
+# and :duration_s (from the experiment section) and recorder:output (DIR/run_k/bag).
+# launch/experiment.launch.py starts the same graph.
 
 # Every node: the robot's leg setting. The simulator builds its spring-damper legs from it;
 # the planner's robot.* parameters carry it too.

@@ -39,6 +39,10 @@ def register(subparsers: Any) -> None:
                    'run k uses experiment.seeds[k-1]')
     r.add_argument('--out', type=Path, default=None,
                    help='output folder (default results/experiments/<name>-<UTC time>)')
+    r.add_argument('-p', '--param', action='append', default=[], metavar='NODE:PARAM:=VALUE',
+                   help='extra parameter for one node (wins over the files), e.g. '
+                        'planner:atlas:=results/atlas.json; experiment:duration_s:=2 sets the run length; '
+                        'repeatable')
     r.set_defaults(func=cmd_run)
 
 
@@ -47,9 +51,9 @@ def _interrupt(signum: int, frame: Any) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from tdrslip_ros.experiment import load_experiment, run_experiment
+    from tdrslip_ros.experiment import load_experiment, run_experiment, with_params
 
-    config = load_experiment(args.config)
+    config = with_params(load_experiment(args.config), args.param)
     stamp = time.strftime('%Y%m%d-%H%M%S', time.gmtime())
     out = args.out or Path('results') / 'experiments' / f'{config.name}-{stamp}'
     print(f'tdrslip experiment: {config.name} -> {out}', file=sys.stderr, flush=True)
