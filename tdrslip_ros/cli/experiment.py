@@ -31,8 +31,7 @@ def register(subparsers: Any) -> None:
                     'sim.yaml and CONFIG as params files; use_sim_time for all but the simulator), wait '
                     'until the graph is up, run until the simulator exits, stop the rest with SIGINT; '
                     'DIR/run_k/ gets run.json, one log per node and the bag. Exit 0: all runs ok; '
-                    '3: some runs ended in a simulator fault; 1: a node died or timed out (named).',
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+                    '3: some runs ended in a simulator fault; 1: a node died or timed out (named).')
     r.add_argument('config', type=Path, metavar='CONFIG', help='experiment file, e.g. '
                    'config/experiments/tdr_1m_2p0mps.yaml')
     r.add_argument('--runs', type=int, default=None, help='number of runs (default: experiment.runs); '
