@@ -318,6 +318,8 @@ class _Epoch:
     w0: float
 
 
+#: The start_duty that made the simulated robot run (hexapod_sim_node/run_offline.py, 2 s ramp).
+WALK_START_DUTY = 0.6
 #: Fraction of the ramp spent walking at start_duty before the walk blends into the run.
 _WALK_HOLD = 0.5
 #: Overlap of the tripods' walk stances at the start of the ramp, in plan periods T.
@@ -365,8 +367,12 @@ class _WalkWarp:
         """D(w - c_x) and D' (periodic)."""
         p = self.period
         phi = np.mod(w - self.centres[x] + 0.5 * p, p) - 0.5 * p
-        return (np.asarray(np.interp(phi, self.phi, self.d) + self.shift, dtype=np.float64),
-                np.asarray(np.interp(phi, self.phi, self.dd), dtype=np.float64))
+        # Cubic Hermite through the table with D' as the slopes: D' is the exact derivative of D.
+        grid = self.phi
+        i = np.clip(np.searchsorted(grid, phi, side='right') - 1, 0, grid.size - 2)
+        h = grid[i + 1] - grid[i]
+        d, dd = _hermite((phi - grid[i]) / h, h, self.d[i], self.dd[i], self.d[i + 1], self.dd[i + 1])
+        return np.asarray(d + self.shift, dtype=np.float64), dd
 
 
 @dataclass(frozen=True, eq=False)

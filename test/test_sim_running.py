@@ -86,3 +86,23 @@ def test_plates_read_zero_in_flight_and_carry_the_stances(running):
     assert np.abs(fz[airborne]).max() < 1e-6
     assert np.mean(np.abs(fz) < 1e-6) > 0.1  # the plates read zero for part of the crossing
     assert fz.max() > 2.0 * 2.9 * 9.81  # stance peaks well above the weight
+
+
+def test_the_start_up_walk_keeps_a_tripod_down_and_is_smooth(running):
+    _, model_plan, gait, _ = running
+    t = np.arange(0.0, gait.ramp_end_s + 4 * model_plan.period_s, 1e-5)
+    c = gait.command(t)
+    walk = (t >= START_S) & (t < START_S + 0.5 * RAMP_S)
+    down = gait.in_stance(t, 0) | gait.in_stance(t, 1)
+    assert np.all(down[walk])
+    assert np.all(gait.in_stance(np.array([START_S]), 0) & gait.in_stance(np.array([START_S]), 1))
+    # Without the walk the plan's own timing leaves both tripods up for most of each period.
+    plain = TripodGait(model_plan, start_s=START_S, ramp_s=RAMP_S)
+    assert np.mean(~(plain.in_stance(t, 0) | plain.in_stance(t, 1))[walk]) > 0.2
+    assert c.qdot.min() >= 0.0
+    dq, dt = np.diff(c.q, axis=0), 1e-5
+    assert np.abs(np.diff(c.qdot, axis=0)).max() <= 3000.0 * dt
+    np.testing.assert_allclose(dq / dt, 0.5 * (c.qdot[1:] + c.qdot[:-1]), rtol=0, atol=0.01)
+    # After the ramp the gait is the plan's running gait exactly.
+    after = t >= gait.ramp_end_s
+    np.testing.assert_array_equal(c.q[after], plain.command(t[after]).q)
