@@ -22,6 +22,12 @@ fast recirculation of a tripod (3 x 0.26 kg, CoM 0.11 m from the hip, 32-69 rad/
 swings 3-6 kg m/s of horizontal momentum forward over the top;
 in flight the body recoils (+-1 m/s oscillation of the body's vx). Heading is not
 controlled and drifts 10-30 deg within a few metres (a 1 m runway is left after ~2.5 m).
+Measured (atlas plans, 6 seeds with 5 mm / 0.5 deg initial noise, 3 s after the ramp): 1M 2.0
+m/s 6/6 ran, 1.91-2.13 m/s; 1M 1.5 m/s 5/6, 1.40-1.53; 500k 2.0 m/s 4/6, 2.56-2.97 (2 fell);
+none 2.0 m/s 2/6, 2.16-2.72 (4 drifted off the 4 m runway). The 500k and none plans need
+recirculation at 69 and 50 rad/s, above the motor's 40 rad/s: the legs lag and the robot runs
+faster than planned; a 12 N m / 80 rad/s motor makes 500k run 6/6 (-15 to -23 %) but the 1M
+plan at 2 m/s drifts off the runway in 5 of 6 runs and 'none' falls in the ramp in 6 of 6.
 """
 
 from __future__ import annotations
