@@ -52,7 +52,7 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
   ERROR): 'fell over: ...', 'non-finite physics state', 'command timeout', 'left the runway ...'.
-Sensor topics are KEEP_LAST 100, RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
+Sensor topics are KEEP_LAST 2000, RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf (tf2_msgs is not among the dependencies).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
@@ -151,7 +151,10 @@ class HexapodSimNode(Node):
         self.wall_elapsed = 0.0
         self._cpu0 = time.process_time()
 
-        sensor_qos = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+        # Deep history: a reliable KEEP_LAST writer overwrites samples a lagging reader has not
+        # acknowledged yet; 2000 samples is 2 s at the fastest rate (the recorder lost 1-20 % of
+        # the 1 kHz topics with depth 100 when the simulator ran faster than real time).
+        sensor_qos = QoSProfile(depth=2000, history=HistoryPolicy.KEEP_LAST,
                                 reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
                                 else ReliabilityPolicy.BEST_EFFORT)
         self.pub_clock = self.create_publisher(Clock, '/clock', 10)

@@ -34,7 +34,10 @@ Publishes
 
 Parameters (read-only; a bad value stops the node at start-up naming the parameter, exit 2)
 - command_dt_s (0.002): point spacing; window_s (0.25); lead_s (0.1): how far ahead of its
-  start a window is sent; ramp_s (0.5): start-up ramp from standing (all q = 0) to running;
+  start a window is sent; ramp_s (2.0): start-up ramp from standing (all q = 0) to running;
+  start_duty (0.6 = tdrslip_core.gait.WALK_START_DUTY): the ramp starts as a walk with this duty
+  factor so one tripod is always down (with the plan's own timing the simulated robot dropped onto
+  recirculating legs; 0.5 s ramps failed even as a walk: hexapod_sim_node/run_offline.py); 0 = off;
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
 The gait node assumes the robot stands with all hips at q = 0 until the gait starts, and serves
@@ -58,7 +61,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from tdrslip_core.gait import HIP_JOINTS, ModelPlan, TripodGait, recirculation_speed_range
+from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     SUMMARY_TOPIC,
@@ -81,7 +84,9 @@ PARAMETERS: dict[str, tuple[float, float, float, str]] = {
     'command_dt_s': (0.002, 1e-4, 0.05, 'spacing of the command points [s of sim time]'),
     'window_s': (0.25, 0.01, 10.0, 'length of one /hip_trajectory window [s], rounded to whole steps'),
     'lead_s': (0.1, 0.001, 10.0, 'a window is published this long before its start [s of sim time]'),
-    'ramp_s': (0.5, 0.01, 60.0, 'start-up ramp from standing to running [s]'),
+    'ramp_s': (2.0, 0.01, 60.0, 'start-up ramp from standing to running [s]'),
+    'start_duty': (WALK_START_DUTY, 0.0, 0.95,
+                   'duty factor of the walk that starts the ramp (0: no walk, the plan timing throughout)'),
     'start_delay_s': (0.5, 0.0, 3600.0, 'sim time of the gait start [s]'),
 }
 
@@ -106,6 +111,7 @@ class TripodGaitNode(Node):
         self._window_ns = self._steps * self._dt_ns
         self._lead_ns = round(p['lead_s'] * 1e9)
         self._ramp_s = p['ramp_s']
+        self._start_duty = p['start_duty'] if p['start_duty'] > 0.0 else None
         self._start_delay_ns = self._ceil_grid(round(p['start_delay_s'] * 1e9))
 
         self._traj: JointTrajectory | None = None
@@ -186,7 +192,8 @@ class TripodGaitNode(Node):
                                       f'(lowest rate {lo:.2f} rad/s)')
         if self._gait is None:
             start = max(self._start_delay_ns, self._ceil_grid(now + self._lead_ns))
-            self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s)
+            self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s,
+                                    start_duty=self._start_duty)
             self._next_window = now // self._window_ns
             self.get_logger().info(f'plan {plan.plan_id}: gait starts at t = {start * 1e-9:.3f} s, '
                                    f'running from {self._gait.ramp_end_s:.3f} s; recirculation '

@@ -198,7 +198,7 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     harness = GaitHarness(rclpy_context)
     cmd = [str(EXE), '--ros-args', '-p', 'use_sim_time:=true', '-p', f'command_dt_s:={DT}',
            '-p', f'window_s:={WINDOW}', '-p', f'lead_s:={LEAD}', '-p', f'ramp_s:={RAMP}',
-           '-p', f'start_delay_s:={START}']
+           '-p', f'start_delay_s:={START}', '-p', 'start_duty:=0.0']
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # Up and waiting: the latched status says so, and without a plan nothing is commanded.

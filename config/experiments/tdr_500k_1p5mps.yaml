@@ -61,7 +61,7 @@ recorder:
 # The orchestration (tdrslip_ros.experiment); no node has this name, so the nodes ignore it.
 experiment:
   ros__parameters:
-    duration_s: 4.0                        # s of sim time per run (passed to the simulator as duration_s):
+    duration_s: 4.5                        # s of sim time per run (passed to the simulator as duration_s):
                                            # start-up ramp, then running across both force plates
                                            # (x = 1.7 to 2.91 m) with room to spare on the runway
     runs: 5                                # runs of this experiment (tdrslip experiment run --runs N: first N)
