@@ -24,6 +24,7 @@ _COMMAND_MODULES = (
     'tdrslip_ros.cli.bag',
     'tdrslip_ros.cli.analyze',
     'tdrslip_ros.cli.experiment',
+    'tdrslip_ros.cli.campaign',
 )
 
 
