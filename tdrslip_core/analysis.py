@@ -4,20 +4,24 @@ Stride segmentation (`segment_contacts`, `strides_from_contacts`): the plates' s
 force with hysteresis - a contact starts where the force rises above ``off`` and becomes one only
 if it then exceeds ``on`` before falling below ``off`` again; touchdown and liftoff are the
 linearly interpolated crossings of ``off``. Noise that crosses ``off`` but never ``on`` (flight,
-sensor noise) is no contact. A stride runs from one touchdown to the next (one model period:
-one tripod's stance, then flight).
+sensor noise) is no contact; a bounce shorter than ``min_gap_s`` does not split a stance and a
+graze shorter than ``min_contact_s`` is no stance (both 10 ms in the report). A stride runs
+from one touchdown to the next (one model period: one tripod's stance, then flight).
 
-Strides fully on the plates (`strides_on_plates`): the bag carries no plate poses, so the plate
-layout along x is an input; a stride counts when the body CoM (odometry) stays, for the whole
-stride, at least the robot's reach (largest |hip x| + leg length, from the URDF) inside the
-plates' span - then every foot of either tripod is on a plate.
+Strides fully on the plates: the bag carries no plate poses, so the plates' span along x is an
+input. `contacts_on_plates` (used when the URDF is in the bag): a stride counts when every rim
+that touches the ground during it (kinematics below; lowest rim point within 1 cm of z = 0)
+does so with its centre inside the span (x, and y less half the rim width) - then all the
+ground force is on the plates.
+`strides_on_plates` (fallback without URDF): the body CoM (odometry) stays, for the whole
+stride, at least a reach (largest |hip x| + leg length) inside the span.
 
 Normalisation and the model overlay (`normalise`, `model_on_grid`): each stride is resampled on
 s = (t - t_touchdown) / T_stride in [0, 1]; the model's prediction (t from its touchdown over one
 model period T_model) on s = t / T_model. Both are aligned at touchdown and each is stretched by
 its own period, so a stride that is longer than the model's is compared phase by phase.
 
-Foot slip (`contact_slip`): planar kinematics of each leg in the x-z plane from odometry
+Foot slip (`rim_kinematics`): planar kinematics of each leg in the x-z plane from odometry
 (position, pitch) and /joint_states (hip q, passive joint psi, both about +y like the pitch):
 rim centre c = p_body + R(pitch) (hip + R(q) (knee + R(psi) c_rim)). On flat ground a circular
 rim that rolls without slipping has its contact point at rest: slip velocity = dc_x/dt - r
@@ -78,10 +82,13 @@ def _crossing(t: FloatArray, y: FloatArray, i: int, level: float) -> float:
     return float(t[i] + (level - y0) / (y1 - y0) * (t[i + 1] - t[i]))
 
 
-def segment_contacts(t: FloatArray, fz: FloatArray, *, on: float, off: float) -> Contacts:
+def segment_contacts(t: FloatArray, fz: FloatArray, *, on: float, off: float, min_gap_s: float = 0.0,
+                     min_contact_s: float = 0.0) -> Contacts:
     """Contact intervals of a vertical force trace with hysteresis (see the module docstring).
 
-    Contacts cut by the start or the end of the trace are dropped.
+    Then contacts separated by less than ``min_gap_s`` are merged (a rim bouncing at touchdown
+    is one stance) and contacts shorter than ``min_contact_s`` dropped (a foot grazing a plate
+    in flight). Contacts cut by the start or the end of the trace are dropped.
     """
     t = np.asarray(t, dtype=np.float64)
     fz = np.asarray(fz, dtype=np.float64)
@@ -107,9 +114,14 @@ def segment_contacts(t: FloatArray, fz: FloatArray, *, on: float, off: float) ->
             break  # still in contact at the end of the trace
         f = falls[k]
         if cum[f + 1] - cum[r + 1] > 0:  # some sample in (r, f] exceeds on
-            tds.append(_crossing(t, fz, int(r), off))
-            los.append(_crossing(t, fz, int(f), off))
-    return Contacts(np.asarray(tds), np.asarray(los))
+            td, lo = _crossing(t, fz, int(r), off), _crossing(t, fz, int(f), off)
+            if los and td - los[-1] < min_gap_s:
+                los[-1] = lo
+            else:
+                tds.append(td)
+                los.append(lo)
+    keep = [i for i in range(len(tds)) if los[i] - tds[i] >= min_contact_s]
+    return Contacts(np.asarray([tds[i] for i in keep]), np.asarray([los[i] for i in keep]))
 
 
 def strides_from_contacts(c: Contacts) -> Strides:
@@ -130,6 +142,15 @@ def strides_on_plates(strides: Strides, t: FloatArray, x: FloatArray, *, x_min: 
             xs = np.interp([a, b], t, x)
             out[i] = bool(np.all(x[sel] >= lo) and np.all(x[sel] <= hi) and np.all(xs >= lo)
                           and np.all(xs <= hi))
+    return out
+
+
+def without_gaps(strides: Strides, t: FloatArray, *, max_dt: float) -> npt.NDArray[np.bool_]:
+    """Mask of the strides whose samples t have no gap longer than max_dt (lost messages)."""
+    gaps = np.flatnonzero(np.diff(t) > max_dt)
+    out = np.ones(len(strides), dtype=bool)
+    for g in gaps:
+        out &= ~((t[g + 1] > strides.start) & (t[g] < strides.end))
     return out
 
 
@@ -222,22 +243,60 @@ class LegGeometry:
     rim_cx: float
     rim_cz: float
     r: float
+    hip_y: float = 0.0
 
 
-def contact_slip(t: FloatArray, body_x: FloatArray, body_z: FloatArray, pitch: FloatArray,
-                 q: FloatArray, psi: FloatArray, qdot: FloatArray, psidot: FloatArray,
-                 pitch_rate: FloatArray, leg: LegGeometry, *, contact_tol: float = 0.005
-                 ) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
-    """Slip velocity of one leg's rim contact (m/s, + = forward) and the in-contact mask.
+@dataclass(frozen=True)
+class RimKinematics:
+    """One leg's rim over time (world): centre, slip velocity and contact."""
 
-    All inputs are sampled at the times t (see the module docstring for the kinematics).
+    cx: FloatArray
+    cy: FloatArray
+    cz: FloatArray
+    slip: FloatArray  # forward (world x) velocity of the contact point if the rim rolled on z = 0
+    contact: npt.NDArray[np.bool_]  # lowest point of the rim within contact_tol of the ground
+
+
+def rim_kinematics(t: FloatArray, body_x: FloatArray, body_z: FloatArray, pitch: FloatArray,
+                   q: FloatArray, psi: FloatArray, qdot: FloatArray, psidot: FloatArray,
+                   pitch_rate: FloatArray, leg: LegGeometry, *, body_y: FloatArray | None = None,
+                   yaw: FloatArray | None = None, contact_tol: float = 0.005) -> RimKinematics:
+    """Rim centre, slip velocity and contact of one leg; all inputs sampled at the times t.
+
+    See the module docstring for the kinematics; the sagittal-plane result is placed in the
+    world by the body's yaw (roll neglected).
     """
     kx, kz = _rot(psi, np.full_like(psi, leg.rim_cx), np.full_like(psi, leg.rim_cz))
     bx, bz = _rot(q, leg.knee_x + kx, leg.knee_z + kz)
     wx, wz = _rot(pitch, leg.hip_x + bx, leg.hip_z + bz)
-    cx, cz = body_x + wx, body_z + wz
-    vx = np.gradient(cx, t)
+    yaw = np.zeros_like(t) if yaw is None else yaw
+    body_y = np.zeros_like(t) if body_y is None else body_y
+    cx = body_x + wx * np.cos(yaw) - leg.hip_y * np.sin(yaw)
+    cy = body_y + wx * np.sin(yaw) + leg.hip_y * np.cos(yaw)
+    cz = body_z + wz
     omega = pitch_rate + qdot + psidot
-    slip = np.asarray(vx - leg.r * omega, dtype=np.float64)
-    contact = np.asarray(cz - leg.r < contact_tol)
-    return slip, contact
+    slip = np.asarray(np.gradient(cx, t) - leg.r * omega * np.cos(yaw), dtype=np.float64)
+    return RimKinematics(np.asarray(cx), np.asarray(cy), np.asarray(cz), slip,
+                         np.asarray(cz - leg.r < contact_tol))
+
+
+def contacts_on_plates(strides: Strides, t: FloatArray, rims: Sequence[RimKinematics], *, x_min: float,
+                       x_max: float, y_min: float = -math.inf, y_max: float = math.inf
+                       ) -> npt.NDArray[np.bool_]:
+    """Mask of the strides in which every rim touching the ground does so inside the plates' span.
+
+    Needs samples covering each stride; a stride with a rim in contact outside the span (or
+    with no samples) is not on the plates.
+    """
+    out = np.zeros(len(strides), dtype=bool)
+    for i, (a, b) in enumerate(zip(strides.start, strides.end, strict=True)):
+        sel = (t >= a) & (t <= b)
+        if not sel.any() or t[0] > a or t[-1] < b:
+            continue
+        ok = True
+        for rim in rims:
+            c = sel & rim.contact
+            ok &= bool(np.all((rim.cx[c] >= x_min) & (rim.cx[c] <= x_max) & (rim.cy[c] >= y_min)
+                              & (rim.cy[c] <= y_max)))
+        out[i] = ok
+    return out

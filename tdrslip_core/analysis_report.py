@@ -35,6 +35,7 @@ from tdrslip_core.bag_reader import BagReadError, RunData, read_run
 
 FloatArray = an.FloatArray
 CHANNELS = ('vx', 'vz', 'fx', 'fz')
+RIM_HALF_WIDTH_M = 0.015  # half of Table I's 30 mm rim width: the rim's edge, not its centre, must be on
 CHANNEL_LABELS = {'vx': 'Vx (m/s)', 'vz': 'Vz (m/s)', 'fx': 'Fx (N)', 'fz': 'Fz (N)'}
 
 
@@ -44,6 +45,8 @@ class PlateLayout:
 
     x_min: float = 1.7
     x_max: float = 2.91
+    y_min: float = -0.25
+    y_max: float = 0.25
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,8 @@ class AnalysisOptions:
     plates: PlateLayout = field(default_factory=PlateLayout)
     on_fraction: float = 0.2  # contact once the force exceeds this share of m g
     off_fraction: float = 0.05  # contact ends below this share of m g
+    min_gap_s: float = 0.01  # shorter flights are bounces within one stance
+    min_contact_s: float = 0.01  # shorter contacts are grazes, not stances
     samples: int = 101
 
 
@@ -132,9 +137,14 @@ def plate_layout(info: dict[str, Any], default: PlateLayout) -> PlateLayout:
     try:
         doc = yaml.safe_load(Path(config).read_text())
         params = doc['hexapod_sim']['ros__parameters']
+        if 'plate_x' not in params:
+            return default
         xs, ls = params['plate_x'], params['plate_length']
+        ys, ws = params.get('plate_y', [0.0] * len(xs)), params.get('plate_width', [0.5] * len(xs))
         return PlateLayout(min(x - le / 2 for x, le in zip(xs, ls, strict=True)),
-                           max(x + le / 2 for x, le in zip(xs, ls, strict=True)))
+                           max(x + le / 2 for x, le in zip(xs, ls, strict=True)),
+                           max(y - w / 2 for y, w in zip(ys, ws, strict=True)),
+                           min(y + w / 2 for y, w in zip(ys, ws, strict=True)))
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError):
         return default
 
@@ -150,13 +160,32 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     weight = mass * an.G
     fz = run.plate_force[:, 2]
     contacts = an.segment_contacts(run.plate_t, fz, on=opts.on_fraction * weight,
-                                   off=opts.off_fraction * weight)
+                                   off=opts.off_fraction * weight, min_gap_s=opts.min_gap_s,
+                                   min_contact_s=opts.min_contact_s)
     strides = an.strides_from_contacts(contacts)
-    reach = run.robot.reach_m if run.robot else 0.35
     x = run.position[:, 0]
-    mask = an.strides_on_plates(strides, run.odom_t, x, x_min=plates.x_min, x_max=plates.x_max, reach=reach)
-    # The plates must have measured the whole stride (recording may have started late or ended early).
+    rims = _rims(run)
+    if rims is not None:
+        wide = _rims(run, contact_tol=0.01)
+        assert wide is not None
+        edge = RIM_HALF_WIDTH_M
+        mask = an.contacts_on_plates(strides, run.joint_t, wide, x_min=plates.x_min, x_max=plates.x_max,
+                                     y_min=plates.y_min + edge, y_max=plates.y_max - edge)
+    else:
+        reach = run.robot.reach_m if run.robot else 0.35
+        mask = an.strides_on_plates(strides, run.odom_t, x, x_min=plates.x_min, x_max=plates.x_max,
+                                    reach=reach)
+    # The plates must have measured the whole stride: recorded from before to after it, and no
+    # wrench lost during it (an overloaded recorder drops messages).
     mask &= (strides.start >= run.plate_t[0]) & (strides.end <= run.plate_t[-1])
+    dt = float(np.median(np.diff(run.plate_t))) if run.plate_t.size > 1 else 0.0
+    lost = round(float(run.plate_t[-1] - run.plate_t[0]) / dt) + 1 - run.plate_t.size if dt > 0 else 0
+    if lost > 0:
+        gap_free = an.without_gaps(strides, run.plate_t, max_dt=1.5 * dt)
+        warnings.append(f'{run.path}: {lost} plate wrench samples missing '
+                        f'({100 * lost / (lost + run.plate_t.size):.1f} %); {int(np.sum(mask & ~gap_free))} '
+                        'strides with gaps left out')
+        mask &= gap_free
     valid = strides.select(mask)
     s = an.grid(opts.samples)
     traces = {
@@ -167,8 +196,8 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     }
     pitch = an.normalise(run.odom_t, np.degrees(run.pitch), valid, s)
     speed = an.stride_speed(run.odom_t, x, valid)
-    fow = an.stride_mean(run.plate_t, fz, valid) / weight
-    slip = _slip(run, valid)
+    fow = an.stride_mean(run.plate_t, fz, valid) / weight  # per stride; pooled weighted by period below
+    slip = _slip(run.joint_t, rims or [], valid)
     end = run.end_reason or 'no final status'
     failed = _json_failed(info) or ('' if run.end_reason == 'duration reached' else end)
     return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, detected=len(strides),
@@ -177,32 +206,40 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
                      messages=run.message_count, warnings=warnings)
 
 
-def _slip(run: RunData, strides: an.Strides) -> FloatArray:
-    if run.robot is None or len(strides) == 0:
-        return np.empty(0)
+def _rims(run: RunData, contact_tol: float = 0.005) -> list[an.RimKinematics] | None:
+    """Every leg's rim kinematics at the joint-state times (None without a URDF)."""
+    if run.robot is None:
+        return None
     t = run.joint_t
-    sel = np.zeros(t.size, dtype=bool)
-    for a, b in zip(strides.start, strides.end, strict=True):
-        sel |= (t >= a) & (t <= b)
-    if not sel.any():
-        return np.empty(0)
     bx = np.interp(t, run.odom_t, run.position[:, 0])
     bz = np.interp(t, run.odom_t, run.position[:, 2])
     pitch = np.interp(t, run.odom_t, run.pitch)
+    by = np.interp(t, run.odom_t, run.position[:, 1])
+    yaw = np.interp(t, run.odom_t, np.unwrap(run.yaw))
     rate = np.interp(t, run.odom_t, run.angular_velocity[:, 1])
     names = list(run.joint_names)
     rb = run.robot
     out = []
     for leg, (hx, _, hz) in rb.hip_xyz.items():
         if f'{leg}_hip' not in names or f'{leg}_knee' not in names:
-            continue
+            return None
         i, k = names.index(f'{leg}_hip'), names.index(f'{leg}_knee')
         geom = an.LegGeometry(hip_x=hx, hip_z=hz, knee_x=rb.knee_offset[0], knee_z=rb.knee_offset[2],
-                              rim_cx=rb.rim_center[0], rim_cz=rb.rim_center[1], r=rb.rim_radius_m)
-        v, contact = an.contact_slip(t, bx, bz, pitch, run.joint_position[:, i], run.joint_position[:, k],
-                                     run.joint_velocity[:, i], run.joint_velocity[:, k], rate, geom)
-        out.append(np.abs(v[contact & sel]))
-    return np.concatenate(out) if out else np.empty(0)
+                              rim_cx=rb.rim_center[0], rim_cz=rb.rim_center[1], r=rb.rim_radius_m,
+                              hip_y=rb.hip_xyz[leg][1])
+        out.append(an.rim_kinematics(t, bx, bz, pitch, run.joint_position[:, i], run.joint_position[:, k],
+                                     run.joint_velocity[:, i], run.joint_velocity[:, k], rate, geom,
+                                     body_y=by, yaw=yaw, contact_tol=contact_tol))
+    return out
+
+
+def _slip(t: FloatArray, rims: Sequence[an.RimKinematics], strides: an.Strides) -> FloatArray:
+    """|slip velocity| of every rim sample in contact during the strides."""
+    sel = np.zeros(t.size, dtype=bool)
+    for a, b in zip(strides.start, strides.end, strict=True):
+        sel |= (t >= a) & (t <= b)
+    parts = [np.abs(r.slip[r.contact & sel]) for r in rims]
+    return np.concatenate(parts) if parts else np.empty(0)
 
 
 def load_experiments(folders: Sequence[Path | str], opts: AnalysisOptions | None = None
@@ -246,6 +283,7 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     speed = np.concatenate([r.speed for r in runs]) if runs else np.empty(0)
     fow = np.concatenate([r.force_over_weight for r in runs]) if runs else np.empty(0)
     slip = np.concatenate([r.slip for r in runs]) if runs else np.empty(0)
+    periods = np.concatenate([st.period for st in stride_list]) if runs else np.empty(0)
     stats = {c: an.mean_std(cat[c]) for c in CHANNELS}
     model = an.model_on_grid(plan.prediction, s, plan.number('period_s')) if plan else np.full((4, s.size),
                                                                                             np.nan)
@@ -268,10 +306,11 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'flight_fraction': {'mean': _f(float(np.mean(ff))) if n else None,
                             'std': _f(float(np.std(ff))) if n else None,
                             'model': _f(plan.number('flight_fraction')) if plan else None},
-        'period_s': {'mean': _f(float(np.mean([p for st in stride_list for p in st.period]))) if n else None,
+        'period_s': {'mean': _f(float(np.mean(periods))) if n else None,
                      'model': _f(plan.number('period_s')) if plan else None},
         'pitch_amplitude_deg': _f(float(np.mean(an.amplitude(pitch)))) if n else None,
-        'vertical_force_over_weight': _f(float(np.mean(fow))) if n else None,
+        # Momentum balance: the plates' vertical impulse over all whole strides / (m g total time).
+        'vertical_force_over_weight': _f(float(np.sum(fow * periods) / np.sum(periods))) if n else None,
         'slip_speed_mps': {'mean': _f(float(np.mean(slip))) if slip.size else None,
                            'p90': _f(float(np.percentile(slip, 90))) if slip.size else None},
         'rmse': rmse,
@@ -379,10 +418,12 @@ def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], war
     if warnings:
         lines += ['', '## Warnings', ''] + [f'- {w}' for w in warnings]
     lines += ['', 'Strides: touchdown to touchdown from the plates\' summed vertical force (hysteresis '
-              '0.2 / 0.05 m g), only strides with the whole robot over the plates; time normalised by each '
-              'stride\'s period, the model by its own period, aligned at touchdown. Slip: rim contact-point '
-              'velocity from planar kinematics (odometry + joint states). Fz / mg: mean plate force over '
-              'whole strides against the weight (momentum balance).', '']
+              '0.2 / 0.05 m g, bounces < 10 ms merged, contacts < 10 ms dropped), only strides in which '
+              'every rim touching the ground is over the plates; time normalised by each stride\'s period, '
+              'the model by its own period, aligned at touchdown. Slip: rim contact-point velocity from '
+              'planar kinematics (odometry + joint states). Fz / mg: mean plate force over whole strides '
+              'against the weight (momentum balance). Vx, Vz: /odom, the body box\'s centre of mass, not '
+              'the whole robot\'s (the legs are part of the mass).', '']
     return '\n'.join(lines)
 
 

@@ -118,6 +118,12 @@ class RunData:
         s = np.clip(2.0 * (w * y - z * x), -1.0, 1.0)
         return np.asarray(np.arcsin(s), dtype=np.float64)
 
+    @property
+    def yaw(self) -> FloatArray:
+        """Body yaw (rad, about +z) from the quaternion."""
+        x, y, z, w = self.quaternion.T
+        return np.asarray(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)), dtype=np.float64)
+
 
 # --- CDR layout ---------------------------------------------------------------------------------
 
