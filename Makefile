@@ -20,16 +20,18 @@ $(STAMP): requirements.txt requirements-dev.txt constraints.txt setup.py setup.c
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	@touch $(STAMP)
 
-# The main job (until the experiment campaign lands): the default fixed-point atlas, the
-# paper's Section II figures and findings from it, and plans for the paper's six experiments.
+# The main job: the fixed-point atlas (fast when it exists), the paper's running campaign in
+# simulation (the default subset: 2 runs of each of the six experiments, ~3-4 min on 2 cores;
+# `tdrslip campaign run --all --out $(OUT)/campaign` adds the rest of the 5 runs each) with its
+# analysis and summary table, then the atlas report (Section II figures and findings).
+# The campaign exits 3 when some runs failed (recorded with their reasons): not an error here.
 run: $(STAMP)
 	$(BIN)/tdrslip atlas --out $(OUT)/atlas.json
+	$(BIN)/tdrslip campaign run --out $(OUT)/campaign || test $$? -eq 3
 	$(BIN)/tdrslip report --atlas $(OUT)/atlas.json --out $(OUT)/report
-	@for d in none 500k 1M; do for s in 1.5 2.0; do \
-		echo "--- plan: $$s m/s, damper $$d"; \
-		$(BIN)/tdrslip plan --speed $$s --damper $$d --atlas $(OUT)/atlas.json || true; \
-	done; done
-	@echo "outputs: $(OUT)/atlas.json, $(OUT)/report/report.md (figures beside it)"
+	@echo "outputs: $(OUT)/atlas.json; campaign $(OUT)/campaign/<experiment>/run_k/ (run.json, bag, logs);"
+	@echo "         analysis $(OUT)/campaign/analysis/ (summary.md, summary.json, fig8_strides.png, fig9_pitch.png);"
+	@echo "         atlas report $(OUT)/report/report.md (figures beside it)"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
