@@ -21,12 +21,12 @@ s = (t - t_touchdown) / T_stride in [0, 1]; the model's prediction (t from its t
 model period T_model) on s = t / T_model. Both are aligned at touchdown and each is stretched by
 its own period, so a stride that is longer than the model's is compared phase by phase.
 
-Foot slip (`rim_kinematics`): planar kinematics of each leg in the x-z plane from odometry
-(position, pitch) and /joint_states (hip q, passive joint psi, both about +y like the pitch):
-rim centre c = p_body + R(pitch) (hip + R(q) (knee + R(psi) c_rim)). On flat ground a circular
-rim that rolls without slipping has its contact point at rest: slip velocity = dc_x/dt - r
-d(pitch + q + psi)/dt, evaluated where the rim's lowest point is within ``contact_tol`` of the
-ground (z = 0).
+Foot slip (`rim_kinematics`): kinematics of each leg from odometry (position, orientation,
+angular velocity) and /joint_states (hip q, passive joint psi, both about the body's +y): rim
+centre c = p_body + R_body (hip + R_y(q) (knee + R_y(psi) c_rim)). On flat ground a circular rim
+that rolls without slipping has its contact point at rest; slip velocity = forward velocity of
+the rim's lowest point (dc/dt + omega_rim x (contact - c)), evaluated where that point is within
+``contact_tol`` of the ground (z = 0).
 """
 
 from __future__ import annotations
@@ -253,31 +253,39 @@ class RimKinematics:
     cx: FloatArray
     cy: FloatArray
     cz: FloatArray
-    slip: FloatArray  # forward (world x) velocity of the contact point if the rim rolled on z = 0
+    slip: FloatArray  # forward (world x) velocity of the rim's lowest point
     contact: npt.NDArray[np.bool_]  # lowest point of the rim within contact_tol of the ground
 
 
-def rim_kinematics(t: FloatArray, body_x: FloatArray, body_z: FloatArray, pitch: FloatArray,
-                   q: FloatArray, psi: FloatArray, qdot: FloatArray, psidot: FloatArray,
-                   pitch_rate: FloatArray, leg: LegGeometry, *, body_y: FloatArray | None = None,
-                   yaw: FloatArray | None = None, contact_tol: float = 0.005) -> RimKinematics:
+def rim_kinematics(t: FloatArray, position: FloatArray, rotation: FloatArray, angular_velocity: FloatArray,
+                   q: FloatArray, psi: FloatArray, qdot: FloatArray, psidot: FloatArray, leg: LegGeometry, *,
+                   contact_tol: float = 0.005) -> RimKinematics:
     """Rim centre, slip velocity and contact of one leg; all inputs sampled at the times t.
 
-    See the module docstring for the kinematics; the sagittal-plane result is placed in the
-    world by the body's yaw (roll neglected).
+    position (n, 3) world, rotation (n, 3, 3) body to world, angular_velocity (n, 3) body frame.
+    The leg chain hip -> R_y(q) -> knee -> R_y(psi) -> rim centre lies in the body's x-z plane
+    (all joint axes are the body's +y); it is placed in the world by the full body rotation, so
+    roll and yaw count. The rim's lowest point is r sqrt(1 - n_z^2) below its centre (n: the
+    rim's axis, the body's y in the world); the contact point's velocity is
+    v_centre + omega_rim x (contact - centre), omega_rim = R (omega_body + (q_dot + psi_dot) e_y).
     """
     kx, kz = _rot(psi, np.full_like(psi, leg.rim_cx), np.full_like(psi, leg.rim_cz))
     bx, bz = _rot(q, leg.knee_x + kx, leg.knee_z + kz)
-    wx, wz = _rot(pitch, leg.hip_x + bx, leg.hip_z + bz)
-    yaw = np.zeros_like(t) if yaw is None else yaw
-    body_y = np.zeros_like(t) if body_y is None else body_y
-    cx = body_x + wx * np.cos(yaw) - leg.hip_y * np.sin(yaw)
-    cy = body_y + wx * np.sin(yaw) + leg.hip_y * np.cos(yaw)
-    cz = body_z + wz
-    omega = pitch_rate + qdot + psidot
-    slip = np.asarray(np.gradient(cx, t) - leg.r * omega * np.cos(yaw), dtype=np.float64)
-    return RimKinematics(np.asarray(cx), np.asarray(cy), np.asarray(cz), slip,
-                         np.asarray(cz - leg.r < contact_tol))
+    local = np.stack([leg.hip_x + bx, np.full_like(bx, leg.hip_y), leg.hip_z + bz], axis=1)
+    centre = position + np.einsum('nij,nj->ni', rotation, local)
+    axis = rotation[:, :, 1]
+    drop = leg.r * np.sqrt(np.clip(1.0 - axis[:, 2] ** 2, 0.0, 1.0))
+    omega_body = angular_velocity.copy()
+    omega_body[:, 1] += qdot + psidot
+    omega = np.einsum('nij,nj->ni', rotation, omega_body)
+    down = np.stack([axis[:, 0] * axis[:, 2], axis[:, 1] * axis[:, 2], axis[:, 2] ** 2 - 1.0], axis=1)
+    norm = np.linalg.norm(down, axis=1)
+    down = down / np.where(norm > 0.0, norm, 1.0)[:, None] * leg.r  # centre -> lowest point of the rim
+    v_centre = np.gradient(centre, t, axis=0)
+    v_contact = v_centre + np.cross(omega, down)
+    cz = centre[:, 2]
+    return RimKinematics(np.asarray(centre[:, 0]), np.asarray(centre[:, 1]), np.asarray(cz),
+                         np.asarray(v_contact[:, 0], dtype=np.float64), np.asarray(cz - drop < contact_tol))
 
 
 def contacts_on_plates(strides: Strides, t: FloatArray, rims: Sequence[RimKinematics], *, x_min: float,

@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from tdrslip_core import analysis as an
-from tdrslip_core.bag_reader import BagReadError, RunData, read_run
+from tdrslip_core.bag_reader import BagReadError, RunData, read_run, rotation_matrices
 
 FloatArray = an.FloatArray
 CHANNELS = ('vx', 'vz', 'fx', 'fz')
@@ -211,25 +211,23 @@ def _rims(run: RunData, contact_tol: float = 0.005) -> list[an.RimKinematics] | 
     if run.robot is None:
         return None
     t = run.joint_t
-    bx = np.interp(t, run.odom_t, run.position[:, 0])
-    bz = np.interp(t, run.odom_t, run.position[:, 2])
-    pitch = np.interp(t, run.odom_t, run.pitch)
-    by = np.interp(t, run.odom_t, run.position[:, 1])
-    yaw = np.interp(t, run.odom_t, np.unwrap(run.yaw))
-    rate = np.interp(t, run.odom_t, run.angular_velocity[:, 1])
+    position = np.stack([np.interp(t, run.odom_t, run.position[:, i]) for i in range(3)], axis=1)
+    quat = np.stack([np.interp(t, run.odom_t, run.quaternion[:, i]) for i in range(4)], axis=1)
+    quat /= np.linalg.norm(quat, axis=1)[:, None]
+    rotation = rotation_matrices(quat)
+    omega = np.stack([np.interp(t, run.odom_t, run.angular_velocity[:, i]) for i in range(3)], axis=1)
     names = list(run.joint_names)
     rb = run.robot
     out = []
-    for leg, (hx, _, hz) in rb.hip_xyz.items():
+    for leg, (hx, hy, hz) in rb.hip_xyz.items():
         if f'{leg}_hip' not in names or f'{leg}_knee' not in names:
             return None
         i, k = names.index(f'{leg}_hip'), names.index(f'{leg}_knee')
         geom = an.LegGeometry(hip_x=hx, hip_z=hz, knee_x=rb.knee_offset[0], knee_z=rb.knee_offset[2],
-                              rim_cx=rb.rim_center[0], rim_cz=rb.rim_center[1], r=rb.rim_radius_m,
-                              hip_y=rb.hip_xyz[leg][1])
-        out.append(an.rim_kinematics(t, bx, bz, pitch, run.joint_position[:, i], run.joint_position[:, k],
-                                     run.joint_velocity[:, i], run.joint_velocity[:, k], rate, geom,
-                                     body_y=by, yaw=yaw, contact_tol=contact_tol))
+                              rim_cx=rb.rim_center[0], rim_cz=rb.rim_center[1], r=rb.rim_radius_m, hip_y=hy)
+        out.append(an.rim_kinematics(t, position, rotation, omega, run.joint_position[:, i],
+                                     run.joint_position[:, k], run.joint_velocity[:, i],
+                                     run.joint_velocity[:, k], geom, contact_tol=contact_tol))
     return out
 
 

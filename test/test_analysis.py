@@ -109,6 +109,34 @@ def test_contacts_on_plates_checks_every_touching_rim():
     assert mask.tolist() == [False, True]
 
 
+def test_rim_kinematics_rolling_has_no_slip_sliding_has():
+    t = np.linspace(0.0, 1.0, 501)
+    n = t.size
+    r, v = 0.07, 1.2
+    pos = np.stack([v * t, np.zeros(n), np.full(n, r)], axis=1)  # a wheel centred on its hip
+    eye = np.repeat(np.eye(3)[None], n, axis=0)
+    zero = np.zeros(n)
+    wheel = an.LegGeometry(hip_x=0.0, hip_z=0.0, knee_x=0.0, knee_z=0.0, rim_cx=0.0, rim_cz=0.0, r=r)
+    still = np.zeros((n, 3))
+    rolling = an.rim_kinematics(t, pos, eye, still, v / r * t, zero, np.full(n, v / r), zero, wheel)
+    assert rolling.contact.all()
+    np.testing.assert_allclose(rolling.slip, 0.0, atol=1e-9)
+    sliding = an.rim_kinematics(t, pos, eye, np.zeros((n, 3)), zero, zero, zero, zero, wheel)
+    np.testing.assert_allclose(sliding.slip, v, atol=1e-9)
+    # Rolled 90 deg about x (the rim's axis vertical): its lowest point is its centre's height.
+    flat = np.repeat(np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])[None], n, axis=0)
+    lying = an.rim_kinematics(t, pos, flat, np.zeros((n, 3)), zero, zero, zero, zero, wheel)
+    assert not lying.contact.any()
+    # The robot's own leg: a body at rest, hip 0.2 m ahead, beam down, knee at rest: the rim centre
+    # lies leg_l + r cos(phi0) below the hip and r sin(phi0) ahead of it.
+    leg = an.LegGeometry(hip_x=0.2, hip_z=0.0, knee_x=0.0, knee_z=-0.111, rim_cx=0.07 * math.sin(math.pi / 3),
+                         rim_cz=0.07 * math.cos(math.pi / 3), r=0.07, hip_y=0.125)
+    k = an.rim_kinematics(t, np.zeros((n, 3)), eye, np.zeros((n, 3)), zero, zero, zero, zero, leg)
+    np.testing.assert_allclose(k.cx, 0.2 + 0.07 * math.sin(math.pi / 3))
+    np.testing.assert_allclose(k.cz, -0.111 + 0.07 * math.cos(math.pi / 3))
+    np.testing.assert_allclose(k.cy, 0.125)
+
+
 def test_mean_std_arithmetic():
     a = np.array([[1.0, 2.0, 3.0], [3.0, 2.0, 1.0], [2.0, 5.0, 2.0], [2.0, 3.0, 6.0]])
     ms = an.mean_std(a)
