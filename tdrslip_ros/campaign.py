@@ -6,12 +6,14 @@ with one atlas for the planner (`ensure_atlas`: OUT/atlas.json, else a copy of r
 if that is the default sweep, else the default sweep computed into OUT/atlas.json).
 
 Resumable: a run whose run.json holds a final status ('ok', or 'failed' for any reason but an
-interruption) is kept and skipped; a run folder without run.json or with an interrupted run is
-removed and the run started again; ``force`` reruns every requested run, ``retry_failed`` the
-failed ones. A failed run (the robot fell, a node died, a timeout) stays recorded with its
-reason; if its bag was not closed (no metadata.yaml or no MCAP footer) it is salvaged
-(tdrslip_core.bags.salvage: the bag becomes the salvaged copy, the raw file is kept as
-``bag.partial/*.mcap.partial`` so the analysis does not read it twice). The campaign goes on.
+interruption) and was made with the same settings (`fingerprint`: the experiment, robot and sim
+files and the -p assignments) is kept and skipped; a run folder without run.json, with an
+interrupted run or with other settings is removed and the run started again; ``force`` reruns
+every requested run, ``retry_failed`` the failed ones. A failed run (the robot fell, a node
+died, a timeout) stays recorded with its reason; if its bag was not closed (no metadata.yaml or
+no MCAP footer) it is salvaged (tdrslip_core.bags.salvage: the bag becomes the salvaged copy,
+the raw file is kept as ``bag.partial/*.mcap.partial`` so the analysis does not read it twice).
+The campaign goes on.
 
 Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
 interrupted; it is re-raised here so the caller stops with every finished run kept.
@@ -36,6 +38,7 @@ from typing import Any
 from tdrslip_ros.experiment import (
     ExperimentConfig,
     ExperimentConfigError,
+    base_params_files,
     load_experiment,
     run_once,
     with_params,
@@ -159,6 +162,19 @@ def salvage_bag(run_dir: Path) -> dict[str, Any] | None:
             'stopped_by': report.stopped_by, 'raw': str(partial)}
 
 
+def fingerprint(config: ExperimentConfig, params: Sequence[str]) -> str:
+    """What a finished run must have been made with to be kept: the experiment file, robot.yaml and
+    sim.yaml (contents) and the extra -p assignments (the atlas path is left out)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for f in (*base_params_files(), config.path):
+        h.update(Path(f).read_bytes())
+        h.update(b'\0')
+    h.update('\n'.join(params).encode())
+    return h.hexdigest()[:16]
+
+
 @dataclass
 class RunOutcome:
     experiment: str
@@ -226,6 +242,7 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
     atlas_path = ensure_atlas(out, atlas, progress) if needs_planner else None
     extra = ([f'planner:atlas:={atlas_path.resolve()}'] if atlas_path else []) + list(params)
     configs = {c.name: with_params(c, extra) for c in loaded}
+    prints = {c.name: fingerprint(c, params) for c in loaded}
     result = CampaignResult(out=out, atlas=atlas_path, experiments=[c.name for c in loaded])
     out.mkdir(parents=True, exist_ok=True)
     with (out / 'campaign.log').open('a') as log:
@@ -240,23 +257,34 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
             run_dir = exp_dir / f'run_{k}'
             head = f'[{i}/{len(schedule)}] {config.name} run {k}/{n}'
             record = read_run_json(run_dir)
-            again = force or (retry_failed and record is not None and record.get('status') != 'ok')
+            fp = prints[config.name]
+            stale = record is not None and (record.get('campaign') or {}).get('fingerprint') != fp
+            again = force or stale or (retry_failed and record is not None and record.get('status') != 'ok')
             if finished(record) and not again:
                 assert record is not None
-                o = RunOutcome(config.name, k, n, run_dir, str(record.get('status')),
-                               str(record.get('reason', '')), float(record.get('wall_time_s') or 0.0),
-                               skipped=True)
+                why = str(record.get('reason', ''))
+                if record.get('status') != 'ok':
+                    why = f"{record.get('failure')}: {why}"
+                o = RunOutcome(config.name, k, n, run_dir, str(record.get('status')), why,
+                               float(record.get('wall_time_s') or 0.0), skipped=True)
                 result.outcomes.append(o)
                 progress(f'{head}: skipped ({o.status}, finished before: {o.reason})')
                 continue
-            if run_dir.exists():  # a rerun, an interrupted run or one without run.json
+            if stale and finished(record) and not force:
+                progress(f'{head}: recorded with other settings (experiment, robot or sim file, -p): rerun')
+            if run_dir.exists():  # a rerun, a stale or interrupted run or one without run.json
                 shutil.rmtree(run_dir)
-            r = run_once(config, k, exp_dir, progress=detail)  # KeyboardInterrupt passes through
+            try:
+                r = run_once(config, k, exp_dir, progress=detail)
+            except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
+                progress(f'{head}: interrupted')
+                raise
             salvaged = salvage_bag(run_dir) if not r.ok else None
+            doc = r.to_json()
+            doc['campaign'] = {'fingerprint': fp, 'params': list(params)}
             if salvaged is not None:
-                doc = r.to_json()
                 doc['bag_salvage'] = salvaged
-                (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
+            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
             reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
             o = RunOutcome(config.name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
             result.outcomes.append(o)
@@ -290,8 +318,16 @@ def run_counts(out: Path) -> dict[str, tuple[int, int]]:
     return counts
 
 
-def analyse(out: Path, analysis_out: Path | None = None) -> dict[str, dict[str, Any]]:
-    """Analyse every experiment folder of OUT into OUT/analysis; the summary.json 'experiments'."""
+@dataclass
+class Analysis:
+    summary: dict[str, dict[str, Any]]  # summary.json 'experiments'
+    comparison: list[dict[str, str]]  # the paper's observations with verdicts
+    warnings: list[str]
+    out: Path
+
+
+def analyse(out: Path, analysis_out: Path | None = None) -> Analysis:
+    """Analyse every experiment folder of OUT that holds a bag into OUT/analysis."""
     folders = experiment_folders(out)
     target = analysis_out or Path(out) / ANALYSIS
     if not folders:
@@ -307,9 +343,10 @@ def analyse(out: Path, analysis_out: Path | None = None) -> dict[str, dict[str, 
             msg = f'tdrslip analyze failed: {(done.stderr.strip().splitlines() or ["(no output)"])[-1]}'
             raise ValueError(msg) from None
         doc = json.loads((target / 'summary.json').read_text())
-        return dict(doc.get('experiments', doc))
-    summary, _warnings, _rows = write_report(folders, target)
-    return summary
+        return Analysis(dict(doc['experiments']), list(doc.get('comparison', [])),
+                        list(doc.get('warnings', [])), target)
+    summary, warnings, rows = write_report(folders, target)
+    return Analysis(summary, rows, list(warnings), target)
 
 
 def _num(x: Any, spec: str = '.2f') -> str:

@@ -188,7 +188,15 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     assert f'[1/1] {EXP} run 1/1: {again["status"]}' in r4.stderr
     assert_processes_gone(again)
 
-    # 5. A bag left unclosed (recorder killed: no metadata.yaml, no footer) is salvaged in place.
+    # 5. A finished run made with other settings (here another -p) is not kept: it runs again.
+    before = record(out, 'infeasible_50mps')
+    r5 = run(campaign(out, atlas_file, bad, extra=('--no-analysis',), duration='1.6'))
+    after = record(out, 'infeasible_50mps')
+    assert r5.returncode == 3 and 'recorded with other settings' in r5.stderr, r5.stderr
+    assert after['pids'] != before['pids'] and after['failure'] == 'node_died'
+    assert after['campaign']['params'] == ['experiment:duration_s:=1.6']
+
+    # 6. A bag left unclosed (recorder killed: no metadata.yaml, no footer) is salvaged in place.
     run_dir = tmp_path / 'killed' / 'run_1'
     shutil.copytree(out / EXP / 'run_1' / 'bag', run_dir / 'bag')
     (run_dir / 'bag' / 'metadata.yaml').unlink()

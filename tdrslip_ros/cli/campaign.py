@@ -87,15 +87,20 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f'results: {out}/<experiment>/run_k/ (run.json, bag, node logs), log {out}/campaign.log')
         return code
     try:
-        summary = analyse(out)
+        analysis = analyse(out)
     except KeyboardInterrupt:
         print('tdrslip campaign: interrupted during the analysis', file=sys.stderr)
         return EXIT_INTERRUPTED
     except (ValueError, OSError) as exc:
         print(f'tdrslip campaign: error: analysis: {exc}', file=sys.stderr)
         return EXIT_ANALYSIS
-    print(summary_table(summary, run_counts(out)))
-    print(f'results: {out}/<experiment>/run_k/ (run.json, bag, node logs); analysis: {out}/analysis/ '
+    if analysis.warnings:
+        print(f'tdrslip campaign: analysis: {len(analysis.warnings)} warnings (in {analysis.out}/summary.md),'
+              f' first: {analysis.warnings[0]}', file=sys.stderr)
+    print(summary_table(analysis.summary, run_counts(out)))
+    for row in analysis.comparison:
+        print(f"{row.get('verdict', '?'):>8}: {row.get('observation', '')}")
+    print(f'results: {out}/<experiment>/run_k/ (run.json, bag, node logs); analysis: {analysis.out}/ '
           f'(summary.json, summary.md, fig8_strides.png, fig9_pitch.png); atlas: {result.atlas}; '
           f'log: {out}/campaign.log')
     return code
