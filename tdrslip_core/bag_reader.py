@@ -18,7 +18,8 @@ names), so the raw bytes are stacked into one (n, length) array and the float64 
 out as columns at offsets found by walking the CDR of the first message. A topic whose messages
 differ in length falls back to rosbags' deserialiser, message by message.
 
-A bag whose MCAP file has no footer or no ``metadata.yaml`` (a killed recorder) is read by a
+The MCAP file is opened directly (rosbags' AnyReader on the ``.mcap``; ``metadata.yaml`` is not
+needed). One that AnyReader cannot open (a killed recorder: no footer, no summary) is read by a
 linear scan of its complete chunks (``tdrslip_core.bags.scan``) with a warning saying so.
 """
 
@@ -299,28 +300,23 @@ def _raw_messages(bag: Path, warnings: list[str]) -> tuple[Iterator[tuple[str, s
     from rosbags.highlevel import AnyReader, AnyReaderError
 
     storage = find_storage(bag)
-    complete = (storage.parent / 'metadata.yaml').is_file() if bag.is_dir() else True
-    if complete:
-        try:
-            reader = AnyReader([bag], default_typestore=_typestore())
-            reader.open()
-        except (AnyReaderError, Exception) as exc:  # rosbags raises several types for bad files
-            warnings.append(f'{storage}: cannot be read as a whole ({type(exc).__name__}); '
-                            'analysed from its complete chunks')
-        else:
-            conns = [c for c in reader.connections if c.topic != '/clock']
-
-            def gen() -> Iterator[tuple[str, str, bytes]]:
-                try:
-                    for conn, _, raw in reader.messages(connections=conns):
-                        yield conn.topic, conn.msgtype, raw
-                finally:
-                    reader.close()
-
-            return gen(), reader.typestore.deserialize_cdr  # close() swaps the reader's typestore
+    try:
+        # The bare .mcap: rosbags then skips metadata.yaml (parsing it costs as much as the messages).
+        reader = AnyReader([storage], default_typestore=_typestore())
+        reader.open()
+    except (AnyReaderError, Exception) as exc:  # rosbags raises several types for damaged files
+        why = f'{type(exc).__name__}: {exc}'.splitlines()[0]
     else:
-        warnings.append(f'{storage}: no metadata.yaml (recording did not close); '
-                        'analysed from its complete chunks')
+        conns = [c for c in reader.connections if c.topic != '/clock']
+
+        def gen() -> Iterator[tuple[str, str, bytes]]:
+            try:
+                for conn, _, raw in reader.messages(connections=conns):
+                    yield conn.topic, conn.msgtype, raw
+            finally:
+                reader.close()
+
+        return gen(), reader.typestore.deserialize_cdr  # close() swaps the reader's typestore
     from rosbags.typesys import get_types_from_msg
 
     store = _typestore()
@@ -338,8 +334,10 @@ def _raw_messages(bag: Path, warnings: list[str]) -> tuple[Iterator[tuple[str, s
                 store.register(get_types_from_msg(schema.data.decode(), schema.name))
             yield channel.topic, schema.name if schema else '', bytes(message.data)
         if not result.complete:
-            warnings.append(f'{storage}: truncated ({result.stopped_by or "no footer"}); '
-                            f'{result.complete_chunks} complete chunks analysed')
+            warnings.append(f'{storage}: truncated ({result.stopped_by or "no footer"}); analysed what its '
+                            f'{result.complete_chunks} complete chunks hold')
+        else:
+            warnings.append(f'{storage}: rosbags cannot open it ({why}); read by a linear scan')
 
     return scanned(), store.deserialize_cdr
 
