@@ -21,7 +21,7 @@ $(STAMP): requirements.txt requirements-dev.txt constraints.txt setup.py setup.c
 	@touch $(STAMP)
 
 # The main job: the fixed-point atlas (fast when it exists), the paper's running campaign in
-# simulation (the default subset: 2 runs of each of the six experiments, ~3-4 min on 2 cores;
+# simulation (the default subset: 3 runs of each of the six experiments, ~3.5 min on 2 cores;
 # `tdrslip campaign run --all --out $(OUT)/campaign` adds the rest of the 5 runs each) with its
 # analysis and summary table, then the atlas report (Section II figures and findings).
 # The campaign exits 3 when some runs failed (recorded with their reasons): not an error here.

@@ -44,9 +44,10 @@ from tdrslip_ros.experiment import (
     with_params,
 )
 
-#: runs per experiment of the default campaign: 6 experiments x 2 runs x ~15-20 s wall a run
-#: (2 shared cores) stays under ~5 min with the atlas at hand; --all runs each file's 'runs'.
-DEFAULT_RUNS = 2
+#: runs per experiment of the default campaign: 6 experiments x 3 runs took 207 s of wall time on 2
+#: shared cores (9-19 s a run, 4.5 s of sim time each), the analysis ~4 s: under ~5 min with margin
+#: for a loaded machine (4 runs would be ~4.6 min); --all runs each file's experiment.runs (5).
+DEFAULT_RUNS = 3
 SHARED_ATLAS = Path('results/atlas.json')  # where `make run` / `tdrslip atlas` put the default atlas
 ANALYSIS = 'analysis'
 NOT_FINAL = ('interrupted',)  # failure kinds that do not count as a finished run

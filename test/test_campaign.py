@@ -22,7 +22,7 @@ from typing import Any
 import pytest
 import yaml
 
-from tdrslip_ros.campaign import finished, plan_runs, salvage_bag, summary_table
+from tdrslip_ros.campaign import DEFAULT_RUNS, finished, plan_runs, salvage_bag, summary_table
 from tdrslip_ros.experiment import ExperimentConfigError, load_experiment
 
 REPO = Path(__file__).resolve().parent.parent
@@ -87,10 +87,11 @@ def assert_processes_gone(rec: dict[str, Any]) -> None:
 def test_schedule_and_finished_runs(tmp_path: Path) -> None:
     configs = [load_experiment(EXPERIMENTS / f'{n}.yaml') for n in ('rslip_1p5mps', EXP)]
     default = plan_runs(configs, None)
-    assert [(c.name, k, n) for c, k, n in default] == [
-        ('rslip_1p5mps', 1, 2), (EXP, 1, 2), ('rslip_1p5mps', 2, 2), (EXP, 2, 2)]
+    assert DEFAULT_RUNS == 3 and [(c.name, k, n) for c, k, n in default] == [
+        ('rslip_1p5mps', 1, 3), (EXP, 1, 3), ('rslip_1p5mps', 2, 3), (EXP, 2, 3), ('rslip_1p5mps', 3, 3),
+        (EXP, 3, 3)]
     assert len(plan_runs(configs, None, all_runs=True)) == 10
-    assert len(plan_runs(configs, 3)) == 6
+    assert len(plan_runs(configs, 4)) == 8
     with pytest.raises(ExperimentConfigError, match='--runs'):
         plan_runs(configs, 0)
     with pytest.raises(ExperimentConfigError, match=r'experiment\.seeds'):
