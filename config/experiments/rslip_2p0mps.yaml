@@ -32,7 +32,8 @@ hexapod_sim:
   ros__parameters:
     real_time_factor: 1.0                  # paced at real time: unpaced (~1.5-3x on 2 shared cores) the
                                            # recorder lost 1-20 % of the 1 kHz plate wrenches in gaps of
-                                           # up to 0.12 s (the sensors' KEEP_LAST 100 history overflows)
+                                           # up to 0.12 s with a KEEP_LAST 100 history, and still one
+                                           # 0.175 s gap with 2000 (mid-run, cause not found)
     wait_for_first_command_s: 300.0        # s wall: the simulator holds t = 0 until the planner's first
                                            # plan reaches the gait node (planning afresh takes ~30-60 s)
     # Run-to-run variation, all drawn from the run's seed (config/sim.yaml has none, so every
@@ -44,6 +45,13 @@ hexapod_sim:
     initial_angle_noise_deg: 0.5           # deg, s.d. of the initial roll, pitch and yaw
     plate_force_noise: 0.5                 # N, s.d. of the plates' force noise per component
     plate_moment_noise: 0.05               # N m, same for the moments
+    # Force plates for the running experiments: larger than config/sim.yaml's so that whole strides
+    # land on them. Nothing steers the robot; after the 2 s start-up its heading drifts and at the
+    # plates it is up to ~0.6 m off the centre line (campaign runs), so the plates span |y| <= 0.8 m;
+    # 2 x 0.8 m along x hold ~5-7 model strides at 1.5-2 m/s (stride ~0.2-0.27 m).
+    plate_x: [2.1, 2.91]                   # m, plate centres (x = 1.7 to 3.31)
+    plate_length: [0.8, 0.8]               # m along x
+    plate_width: [1.6, 1.6]                # m along y
 
 # tripod_gait_node: turns the plan into /hip_trajectory windows (defaults of the node otherwise).
 tripod_gait:
@@ -63,7 +71,7 @@ experiment:
   ros__parameters:
     duration_s: 4.5                        # s of sim time per run (passed to the simulator as duration_s):
                                            # start-up ramp, then running across both force plates
-                                           # (x = 1.7 to 2.91 m) with room to spare on the runway
+                                           # (x = 1.7 to 3.31 m) with room to spare on the runway
     runs: 5                                # runs of this experiment (tdrslip experiment run --runs N: first N)
     seeds: [1, 2, 3, 4, 5]                 # simulator seed of each run, in order; at least `runs` of them
     nodes: ['hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node']
