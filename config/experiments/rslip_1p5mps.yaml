@@ -52,6 +52,8 @@ hexapod_sim:
     plate_x: [2.1, 2.91]                   # m, plate centres (x = 1.7 to 3.31)
     plate_length: [0.8, 0.8]               # m along x
     plate_width: [1.6, 1.6]                # m along y
+    runway_length: 12.0                    # m from x = -1: the robot runs up to ~2.8 m/s and must not
+    runway_width: 6.0                      # leave the runway (x = 7, |y| = 2 with sim.yaml's) before the end
 
 # tripod_gait_node: turns the plan into /hip_trajectory windows (defaults of the node otherwise).
 tripod_gait:
