@@ -328,8 +328,13 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     }
 
 
-def _verdict(ok: bool | None) -> str:
-    return 'n/a' if ok is None else ('agrees' if ok else 'differs')
+def _verdict(oks: Sequence[bool]) -> str:
+    """'agrees' when every comparison holds, 'partly agrees' when some do, 'differs' when none do."""
+    if not oks:
+        return 'n/a'
+    if all(oks):
+        return 'agrees'
+    return 'partly agrees' if any(oks) else 'differs'
 
 
 def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
@@ -340,7 +345,7 @@ def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
     inside = [k for k, f in ffs.items() if 0.35 <= f <= 0.40]
     rows.append({'observation': 'flight for 35-40 % of the period',
                  'computed': ', '.join(f'{k} {100 * f:.1f} %' for k, f in ffs.items()) or 'no strides',
-                 'verdict': _verdict(len(inside) == len(ffs) if ffs else None)})
+                 'verdict': _verdict([k in inside for k in ffs])})
     pairs = []
     for k, v in summary.items():
         if not v['tdr_slip'] or not v['strides']:
@@ -361,7 +366,7 @@ def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
             vals.append(f'{tdr} {a:.3g} vs {rs} {b:.3g}')
             oks.append(a < b if better == 'lower' else a > b)
         rows.append({'observation': title, 'computed': '; '.join(vals) or 'needs R-SLIP and TDR-SLIP runs at '
-                     'the same speed', 'verdict': _verdict(all(oks) if oks else None)})
+                     'the same speed', 'verdict': _verdict(oks)})
 
     paired('TDR-SLIP runs repeat better (smaller std across runs)', 'repeatability', 'lower')
     paired('TDR-SLIP suppresses body pitch vibration', 'pitch_amplitude_deg', 'lower')
@@ -379,7 +384,7 @@ def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
         oks.append(resid < abs(off) and rz < 0.1)
     rows.append({'observation': 'forward speed follows the model with an offset, vertical velocity closely',
                  'computed': '; '.join(follows) or 'no strides',
-                 'verdict': _verdict(all(oks) if oks else None)})
+                 'verdict': _verdict(oks)})
     return rows
 
 

@@ -355,7 +355,7 @@ def test_real_run_from_simulation_to_summary(real_run, tmp_path):
     assert entry['average_speed_mps'] == pytest.approx((xs[-1] - xs[0]) / (ts[-1] - ts[0]), rel=0.3)
     assert 0.0 <= entry['flight_fraction']['mean'] < 1.0
     assert entry['requested_speed_mps'] == pytest.approx(float(run.plan.values['speed_mps']))
-    assert len(rows) == 5 and all(r['verdict'] in ('agrees', 'differs', 'n/a') for r in rows)
+    assert len(rows) == 5 and all(r['verdict'] in ('agrees', 'partly agrees', 'differs', 'n/a') for r in rows)
     for name in ('summary.md', 'fig8_strides.png', 'fig9_pitch.png'):
         assert (tmp_path / 'out' / name).stat().st_size > 1000
 
@@ -439,3 +439,12 @@ def test_fast_decode_equals_rosbags_deserialise():
     mixed = [*j_raw[:-1], bytes(ts.serialize_cdr(last, 'sensor_msgs/msg/JointState'))]
     _, _, q3, _ = br._decode_joints(mixed, ts.deserialize_cdr)
     np.testing.assert_array_equal(q3, q)
+
+
+def test_verdicts_grade_partial_agreement() -> None:
+    from tdrslip_core.analysis_report import _verdict
+
+    assert _verdict([True, True]) == 'agrees'
+    assert _verdict([True, False, True]) == 'partly agrees'
+    assert _verdict([False, False]) == 'differs'
+    assert _verdict([]) == 'n/a'
