@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from model_plans import robot_with_model_tau, stable_fixed_point
 
 from tdrslip_core.gait import (
     HIP_JOINTS,
@@ -16,25 +17,10 @@ from tdrslip_core.gait import (
     plan_from_fixed_point,
     recirculation_speed_range,
 )
-from tdrslip_core.params import RobotParams
-from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, find_fixed_points
 from tdrslip_core.stride import simulate_stride
 
 START, RAMP = 0.4, 0.5
 TWO_PI = 2.0 * math.pi
-
-
-def robot_with_model_tau(tau: float) -> RobotParams:
-    """The 1M-oil robot whose model torque (three legs) is tau (dimensionless)."""
-    base = RobotParams(c_t=0.1674)
-    return RobotParams(c_t=0.1674, tau=tau * base.mass * base.g * base.l0 / 3)
-
-
-def stable_fixed_point(robot: RobotParams, beta_deg: float):
-    fps = [f for f in find_fixed_points(robot.to_model(), [math.radians(beta_deg)])
-           if f.stability == ASYMPTOTICALLY_STABLE]
-    assert fps, f'no stable fixed point at beta = {beta_deg} deg'
-    return fps[0]
 
 
 @pytest.fixture(scope='module')

@@ -10,29 +10,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from model_plans import robot_with_model_tau, stable_fixed_point
 
 from tdrslip_core.gait import HIP_JOINTS, TRIPOD_COLUMNS, TripodGait, plan_from_fixed_point
-from tdrslip_core.params import RobotParams
-from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, find_fixed_points
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 EXE = Path(sys.executable).parent / 'tripod_gait_node'
 DT, WINDOW, LEAD, RAMP, START = 0.002, 0.1, 0.05, 0.3, 0.2
 TWO_PI = 2.0 * math.pi
-
-
-def robot_with_model_tau(tau: float) -> RobotParams:
-    """The 1M-oil robot whose model torque (three legs) is tau (dimensionless)."""
-    base = RobotParams(c_t=0.1674)
-    return RobotParams(c_t=0.1674, tau=tau * base.mass * base.g * base.l0 / 3)
-
-
-def stable_fixed_point(robot: RobotParams, beta_deg: float):
-    fps = [f for f in find_fixed_points(robot.to_model(), [math.radians(beta_deg)])
-           if f.stability == ASYMPTOTICALLY_STABLE]
-    assert fps, f'no stable fixed point at beta = {beta_deg} deg'
-    return fps[0]
 
 
 @pytest.fixture(scope='module')

@@ -1,0 +1,21 @@
+"""Real model plans for the gait tests (test helpers, imported by test_gait_*.py)."""
+
+from __future__ import annotations
+
+import math
+
+from tdrslip_core.params import RobotParams
+from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, FixedPoint, find_fixed_points
+
+
+def robot_with_model_tau(tau: float) -> RobotParams:
+    """The 1M-oil robot whose model torque (three legs) is tau (dimensionless)."""
+    base = RobotParams(c_t=0.1674)
+    return RobotParams(c_t=0.1674, tau=tau * base.mass * base.g * base.l0 / 3)
+
+
+def stable_fixed_point(robot: RobotParams, beta_deg: float) -> FixedPoint:
+    fps = [f for f in find_fixed_points(robot.to_model(), [math.radians(beta_deg)])
+           if f.stability == ASYMPTOTICALLY_STABLE]
+    assert fps, f'no stable fixed point at beta = {beta_deg} deg'
+    return fps[0]
