@@ -328,31 +328,47 @@ def _flatten(d: Mapping[str, Any], prefix: str = '') -> dict[str, Any]:
     return out
 
 
-def robot_config_from_params(params: Mapping[str, Any], source: str = 'parameters') -> RobotConfig:
-    """Build a RobotConfig from flat `robot.*` parameter values (names without the prefix)."""
+def _convert(ftype: str, raw: Any) -> Any:
+    """A parameter value as the dataclass field type (given as its annotation string)."""
+    if ftype == 'str':
+        return str(raw)
+    if ftype == 'int':
+        return int(raw)
+    if ftype == 'bool':
+        if not isinstance(raw, bool):
+            raise TypeError
+        return raw
+    if ftype.startswith('tuple['):
+        item = str if 'str' in ftype else float
+        return tuple(item(v) for v in raw)
+    return float(raw)
+
+
+def config_from_params(cls: Any, params: Mapping[str, Any], source: str, prefix: str = '') -> Any:
+    """Build the config dataclass ``cls`` from flat parameter values; every field required,
+    unknown names rejected, errors as one-line ConfigErrors naming ``prefix + field``."""
     values: dict[str, Any] = {}
-    for f in fields(RobotConfig):
+    for f in fields(cls):
         if f.name not in params:
-            raise ConfigError(f'{source}: missing parameter robot.{f.name}')
+            raise ConfigError(f'{source}: missing parameter {prefix}{f.name}')
         raw = params[f.name]
         try:
-            if f.name == 'damper':
-                values[f.name] = str(raw)
-            elif f.name == 'damper_settings':
-                values[f.name] = tuple(str(v) for v in raw)
-            elif f.name in ('body_size', 'hip_x', 'damper_c_t'):
-                values[f.name] = tuple(float(v) for v in raw)
-            else:
-                values[f.name] = float(raw)
+            values[f.name] = _convert(str(f.type), raw)
         except (TypeError, ValueError) as exc:
-            raise ConfigError(f'{source}: parameter robot.{f.name} has a bad value {raw!r}') from exc
-    unknown = sorted(set(params) - {f.name for f in fields(RobotConfig)})
+            raise ConfigError(f'{source}: parameter {prefix}{f.name} has a bad value {raw!r}') from exc
+    unknown = sorted(set(params) - {f.name for f in fields(cls)})
     if unknown:
-        raise ConfigError(f'{source}: unknown parameter robot.{unknown[0]}')
+        raise ConfigError(f'{source}: unknown parameter {prefix}{unknown[0]}')
     try:
-        return RobotConfig(**values)
+        return cls(**values)
     except ConfigError as exc:
         raise ConfigError(f'{source}: {exc}') from exc
+
+
+def robot_config_from_params(params: Mapping[str, Any], source: str = 'parameters') -> RobotConfig:
+    """Build a RobotConfig from flat `robot.*` parameter values (names without the prefix)."""
+    cfg: RobotConfig = config_from_params(RobotConfig, params, source, 'robot.')
+    return cfg
 
 
 def load_robot_config(path: Path | str | None = None) -> RobotConfig:

@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +43,7 @@ from hexapod_sim_node.robot_model import (
     LEG_NAMES,
     ConfigError,
     RobotConfig,
+    config_from_params,
     default_config_dir,
     read_params_section,
     rim_arc_points,
@@ -138,33 +139,8 @@ class SimConfig:
 
 def sim_config_from_params(params: dict[str, Any], source: str = 'parameters') -> SimConfig:
     """Build a SimConfig from flat parameter values (names as in config/sim.yaml)."""
-    values: dict[str, Any] = {}
-    for f in fields(SimConfig):
-        if f.name not in params:
-            raise ConfigError(f'{source}: missing parameter {f.name}')
-        raw = params[f.name]
-        try:
-            if f.type == 'int':
-                values[f.name] = int(raw)
-            elif f.type == 'bool':
-                if not isinstance(raw, bool):
-                    raise TypeError
-                values[f.name] = raw
-            elif f.type == 'tuple[str, ...]':
-                values[f.name] = tuple(str(v) for v in raw)
-            elif f.type == 'tuple[float, ...]':
-                values[f.name] = tuple(float(v) for v in raw)
-            else:
-                values[f.name] = float(raw)
-        except (TypeError, ValueError) as exc:
-            raise ConfigError(f'{source}: parameter {f.name} has a bad value {raw!r}') from exc
-    unknown = sorted(set(params) - {f.name for f in fields(SimConfig)})
-    if unknown:
-        raise ConfigError(f'{source}: unknown parameter {unknown[0]}')
-    try:
-        return SimConfig(**values)
-    except ConfigError as exc:
-        raise ConfigError(f'{source}: {exc}') from exc
+    cfg: SimConfig = config_from_params(SimConfig, params, source)
+    return cfg
 
 
 def load_sim_config(path: Path | str | None = None) -> SimConfig:
