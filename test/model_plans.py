@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from tdrslip_core.params import RobotParams
 from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, FixedPoint, find_fixed_points
@@ -19,3 +20,14 @@ def stable_fixed_point(robot: RobotParams, beta_deg: float) -> FixedPoint:
            if f.stability == ASYMPTOTICALLY_STABLE]
     assert fps, f'no stable fixed point at beta = {beta_deg} deg'
     return fps[0]
+
+
+def small_1m_atlas(out: Path) -> Path:
+    """A small atlas (1M-like damping, two torques, landing angles 85-89 deg): 2 m/s is feasible."""
+    from tdrslip_core.atlas import AtlasSpec
+    from tdrslip_core.sweep import run_sweep
+
+    spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
+                     beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
+    run_sweep(spec, out, workers=1)
+    return out
