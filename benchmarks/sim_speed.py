@@ -4,13 +4,14 @@ Both in one run on the same machine (shared and noisy, so the ratio is what to c
 1. baseline: `World` + `HipCommander` stepping the open-loop tripod gait, no ROS;
 2. the `hexapod_sim_node` process at full speed with the same gait sent as one /hip_trajectory
    window, every topic received by raw subscribers in this process (a recorder's load), and
-   optionally (--record) the project's recorder_node writing a bag as well.
+   optionally (--record) the project's recorder_node writing a bag as well; --record-only is an
+   experiment's graph: the node and recorder_node, nothing listening here (counts from the bag).
 The node's real-time factor is the one it reports in its final /diagnostics status (wall time from
 the first command to the end); CPU-time factors (sim time / process CPU time, the node's DDS
 threads included) are printed too, since the wall-clock figures depend on other load.
 Goal: >= 3x real time at a 1 kHz physics step.
 
-    .venv/bin/python benchmarks/sim_speed.py [--duration 5] [--record]
+    .venv/bin/python benchmarks/sim_speed.py [--duration 5] [--record | --record-only]
 """
 
 from __future__ import annotations
@@ -59,7 +60,7 @@ def physics_alone(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray
 
 
 def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
-              record: bool, reliable: bool) -> dict[str, object]:
+              record: bool, reliable: bool, listen: bool = True) -> dict[str, object]:
     import rclpy
     from builtin_interfaces.msg import Duration
     from diagnostic_msgs.msg import DiagnosticArray
@@ -88,7 +89,7 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
                      else ReliabilityPolicy.BEST_EFFORT)
     topics = {'/clock': Clock, '/joint_states': JointState, '/odom': Odometry,
               '/force_plate_1/wrench': WrenchStamped, '/force_plate_2/wrench': WrenchStamped}
-    for topic, msg_type in topics.items():
+    for topic, msg_type in topics.items() if listen else ():
         def cb(data: bytes, topic: str = topic) -> None:
             struct.unpack_from('<iI', data, 4)
             counts[topic] += 1
@@ -141,6 +142,12 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
                 print('note: recorder_node did not exit within 30 s of SIGINT; killed')
                 recorder.kill()
                 recorder.wait()
+        if not listen and recorder is not None:  # count what the recorder wrote instead
+            from rosbags.highlevel import AnyReader
+
+            with AnyReader([tmp / 'bag']) as reader:
+                for conn, _, _ in reader.messages():
+                    counts[conn.topic] += 1
         node.destroy_node()
         rclpy.try_shutdown()
         shutil.rmtree(tmp, ignore_errors=True)
@@ -161,17 +168,23 @@ def main() -> int:
     parser.add_argument('--duration', type=float, default=5.0, help='sim seconds per measurement')
     parser.add_argument('--record', action='store_true', help='also run recorder_node (if installed)')
     parser.add_argument('--best-effort', action='store_true', help='sensor topics BEST_EFFORT')
+    parser.add_argument('--record-only', action='store_true',
+                        help='the graph of an experiment: simulator + recorder_node only (no listener '
+                             'in this process); messages counted in the bag')
     args = parser.parse_args()
+    if args.record_only:
+        args.record = True
     t = np.arange(0.0, args.duration + 0.51, 0.01)
     q, q0 = tripod_trajectory(t)
     rtf_physics, cpu_rtf_physics, x_end = physics_alone(args.duration, t, q, q0)
-    node = full_node(args.duration, t, q, q0, args.record, not args.best_effort)
+    node = full_node(args.duration, t, q, q0, args.record, not args.best_effort, listen=not args.record_only)
     rtf_node = float(node['rtf'])  # type: ignore[arg-type]
     cpu_rtf_node = float(node['cpu_rtf'])  # type: ignore[arg-type]
     received, expected = node['received'], node['expected']
     print(f'physics alone (baseline): {rtf_physics:.2f}x real time at a 1 kHz step, '
           f'{cpu_rtf_physics:.2f}x per CPU second (gait moved the body {x_end:.2f} m in {args.duration:g} s)')
-    print(f'full node with publishing{" and recording" if args.record else ""}: {rtf_node:.2f}x real time, '
+    what = ' and recorder_node only' if args.record_only else ' and recording' if args.record else ''
+    print(f'full node with publishing{what}: {rtf_node:.2f}x real time, '
           f'{cpu_rtf_node:.2f}x per CPU second of the node process (end: {node["end_reason"]})')
     for topic, n in expected.items():  # type: ignore[union-attr]
         print(f'  {topic}: received {received.get(topic, 0)} of {n}')  # type: ignore[union-attr]
