@@ -123,7 +123,7 @@ class RecorderNode(Node):
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=3600.0)], **ro))
         self.declare_parameter('compression', 'zstd', ParameterDescriptor(
             description=f'chunk compression: {", ".join(COMPRESSIONS)}', **ro))
-        self.declare_parameter('queue_depth', 1000, ParameterDescriptor(
+        self.declare_parameter('queue_depth', 10000, ParameterDescriptor(
             description='subscription queue depth (KEEP_LAST)',
             integer_range=[IntegerRange(from_value=1, to_value=1_000_000)], **ro))
 
