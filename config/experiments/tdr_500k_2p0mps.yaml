@@ -34,6 +34,9 @@ hexapod_sim:
                                            # recorder lost 1-20 % of the 1 kHz plate wrenches in gaps of
                                            # up to 0.12 s with a KEEP_LAST 100 history, and still one
                                            # 0.175 s gap with 2000 (mid-run, cause not found)
+    clock_rate: 250.0                      # Hz of sim time: three nodes follow /clock (use_sim_time); 1 kHz
+                                           # cost them ~20 % of the run's CPU. The motion does not depend on
+                                           # it (same bag at 100, 250, 1000 Hz); the sensors keep their rates.
     wait_for_first_command_s: 300.0        # s wall: the simulator holds t = 0 until the planner's first
                                            # plan reaches the gait node (planning afresh takes ~30-60 s)
     # Run-to-run variation, all drawn from the run's seed (config/sim.yaml has none, so every
