@@ -215,7 +215,9 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     finally:
         proc.terminate()
         try:
-            _, err = proc.communicate(timeout=10)
+            # Generous: once in a warm `make test` on a busy 2-core machine the node took > 10 s
+            # to leave after SIGTERM (it then exits 0 / -15; a kill fails the assertion below).
+            _, err = proc.communicate(timeout=30)
         except subprocess.TimeoutExpired:
             proc.kill()
             _, err = proc.communicate()
