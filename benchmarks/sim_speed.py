@@ -12,12 +12,14 @@ threads included) are printed too, since the wall-clock figures depend on other 
 Goal: >= 3x real time at a 1 kHz physics step.
 
     .venv/bin/python benchmarks/sim_speed.py [--duration 5] [--record | --record-only]
+        [--experiment config/experiments/tdr_1m_2p0mps.yaml]
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 import os
 import shutil
 import struct
@@ -163,6 +165,45 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
             'received': dict(counts), 'expected': expected}
 
 
+def experiment_graph(config: Path) -> dict[str, object]:
+    """One unpaced run of an experiment's whole graph (sim, gait, planner, recorder) through
+    `tdrslip experiment run`; the simulator's real-time factor from its log, counts from the bag."""
+    import re
+
+    from rosbags.highlevel import AnyReader
+
+    from tdrslip_core.atlas import AtlasSpec
+    from tdrslip_core.sweep import run_sweep
+
+    os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    tmp = Path(tempfile.mkdtemp(prefix='sim_speed_graph_'))
+    try:
+        atlas = tmp / 'atlas.json'  # small, enough for the 1M plans at 1.5 and 2 m/s
+        run_sweep(AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8, 0.9),
+                            beta_values=tuple(math.radians(b) for b in range(85, 90)),
+                            rslip_v_values=(1.6,)), atlas, workers=1)
+        out = tmp / 'out'
+        subprocess.run([str(Path(sys.executable).parent / 'tdrslip'), 'experiment', 'run', str(config),
+                        '--runs', '1', '--out', str(out), '-p', f'planner:atlas:={atlas}',
+                        '-p', 'hexapod_sim:real_time_factor:=0.0'],
+                       capture_output=True, text=True, timeout=900, check=False)
+        log = (out / 'run_1' / 'hexapod_sim_node.log').read_text()
+        found = re.findall(r'real-time factor ([0-9.]+)', log)
+        counts: Counter[str] = Counter()
+        with AnyReader([out / 'run_1' / 'bag']) as reader:
+            for conn, _, _ in reader.messages():
+                counts[conn.topic] += 1
+        run = yaml.safe_load((out / 'run_1' / 'run.json').read_text())
+        duration = float(run['sim_time_s'])
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    rates = {'/joint_states': 500, '/odom': 250, '/force_plate_1/wrench': 1000, '/force_plate_2/wrench': 1000}
+    return {'rtf': float(found[-1]) if found else float('nan'), 'status': run['status'],
+            'received': {k: counts.get(k, 0) for k in rates},
+            'expected': {k: round(v * duration) + 1 for k, v in rates.items()}}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--duration', type=float, default=5.0, help='sim seconds per measurement')
@@ -171,6 +212,8 @@ def main() -> int:
     parser.add_argument('--record-only', action='store_true',
                         help='the graph of an experiment: simulator + recorder_node only (no listener '
                              'in this process); messages counted in the bag')
+    parser.add_argument('--experiment', type=Path, default=None,
+                        help='also time one unpaced run of this experiment config (the whole graph)')
     args = parser.parse_args()
     if args.record_only:
         args.record = True
@@ -191,6 +234,15 @@ def main() -> int:
     print(f'ratio node / physics alone: {rtf_node / rtf_physics:.3f} (wall), '
           f'{cpu_rtf_node / cpu_rtf_physics:.3f} (CPU time; less sensitive to other load on the machine)')
     print(f'goal >= 3x real time for the node: {"met" if rtf_node >= 3.0 else "NOT met"}')
+    if args.experiment is not None:
+        graph = experiment_graph(args.experiment)
+        rtf_graph = float(graph['rtf'])  # type: ignore[arg-type]
+        print(f'whole experiment graph ({args.experiment.name}: sim, gait, planner, recorder; unpaced): '
+              f'{rtf_graph:.2f}x real time, run {graph["status"]}; ratio to physics alone '
+              f'{rtf_graph / rtf_physics:.3f}')
+        for topic, n in graph['expected'].items():  # type: ignore[union-attr]
+            print(f'  {topic}: recorded {graph["received"][topic]} of {n}')  # type: ignore[index]
+        print(f'goal >= 3x real time for the whole graph: {"met" if rtf_graph >= 3.0 else "NOT met"}')
     return 0
 
 
