@@ -28,9 +28,9 @@ def register(subparsers: Any) -> None:
 
 
 def load_robot(path: Path | None) -> Any:
-    """RobotParams from a config/robot.yaml-style params file (ROS 2 format, key robot.*)."""
-    import yaml
-
+    """RobotParams (mass, geometry, k_t) from config/robot.yaml or another params file with the
+    same robot.* keys, read by the simulator's own reader so both see the same robot."""
+    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
     from tdrslip_core.params import RobotParams
 
     if path is None:
@@ -38,22 +38,13 @@ def load_robot(path: Path | None) -> Any:
             return RobotParams()
         path = DEFAULT_ROBOT
     try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        msg = f'--robot: cannot read {path}: {exc.strerror}'
+        cfg = load_robot_config(path)
+    except (ConfigError, OSError) as exc:
+        msg = f'--robot: {exc}'
         raise CliError(msg) from None
-    except yaml.YAMLError as exc:
-        msg = f'--robot: {path} is not valid YAML ({exc})'
-        raise CliError(msg) from None
-    try:
-        robot = next(iter(doc.values()))['ros__parameters']['robot']
-        r, l = float(robot['leg_r']), float(robot['leg_l'])
-        phi0 = math.radians(float(robot['phi0_deg']))
-        return RobotParams(mass=float(robot['mass']), l0=l + r * (1 - math.cos(phi0)), r=r, phi0=phi0,
-                           k_t=float(robot['k_t']), c_t=0.0, tau=0.0)
-    except (AttributeError, KeyError, TypeError, StopIteration, ValueError) as exc:
-        msg = f'--robot: {path} has no usable robot.* parameters ({exc})'
-        raise CliError(msg) from None
+    phi0 = math.radians(cfg.phi0_deg)
+    return RobotParams(mass=cfg.mass, l0=cfg.leg_l + cfg.leg_r * (1 - math.cos(phi0)), r=cfg.leg_r,
+                       phi0=phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
 
 
 def plan_json(plan: Any) -> dict[str, Any]:
