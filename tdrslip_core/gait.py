@@ -99,6 +99,19 @@ def _array(name: str, value: ArrayLike) -> FloatArray:
     return a
 
 
+def _set_sample_arrays(obj: object, names: tuple[str, ...]) -> None:
+    """Validate the frozen dataclass fields ``names`` as 1-D sample arrays of one length (that
+    of the first) and store them back as read-only float arrays."""
+    n = None
+    for name in names:
+        a = _array(name, getattr(obj, name))
+        if n is not None and a.size != n:
+            msg = f'{name} has {a.size} samples, {names[0]} has {n}'
+            raise GaitError(msg)
+        n = a.size
+        object.__setattr__(obj, name, a)
+
+
 def _finite(name: str, value: float, *, positive: bool = False, nonnegative: bool = False) -> float:
     try:
         x = float(value)
@@ -139,14 +152,7 @@ class ModelPlan:
             msg = f'plan_id must be an integer, got {self.plan_id!r}'
             raise GaitError(msg)
         object.__setattr__(self, 'plan_id', int(self.plan_id))
-        n = None
-        for name in ('t', 'theta', 'theta_dot', 'phi', 'phi_dot'):
-            a = _array(name, getattr(self, name))
-            if n is not None and a.size != n:
-                msg = f'{name} has {a.size} samples, t has {n}'
-                raise GaitError(msg)
-            n = a.size
-            object.__setattr__(self, name, a)
+        _set_sample_arrays(self, ('t', 'theta', 'theta_dot', 'phi', 'phi_dot'))
         object.__setattr__(self, 'stance_s', _finite('stance_s', self.stance_s, positive=True))
         object.__setattr__(self, 'flight_s', _finite('flight_s', self.flight_s, positive=True))
         object.__setattr__(self, 'beta', _finite('beta', self.beta))
@@ -224,14 +230,7 @@ class StridePrediction:
     CHANNELS = ('t_s', 'vx_mps', 'vz_mps', 'fx_n', 'fz_n')
 
     def __post_init__(self) -> None:
-        n = None
-        for name in ('t', 'vx', 'vz', 'fx', 'fz'):
-            a = _array(name, getattr(self, name))
-            if n is not None and a.size != n:
-                msg = f'{name} has {a.size} samples, t has {n}'
-                raise GaitError(msg)
-            n = a.size
-            object.__setattr__(self, name, a)
+        _set_sample_arrays(self, ('t', 'vx', 'vz', 'fx', 'fz'))
         if np.any(np.diff(self.t) < 0.0):
             msg = 't must not decrease'
             raise GaitError(msg)
