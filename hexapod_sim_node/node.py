@@ -52,6 +52,10 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
   ERROR): 'fell over: ...', 'non-finite physics state', 'command timeout', 'left the runway ...'.
+  Other values: sim_time_s, steps, real_time_factor, process_cpu_s, commands_received / _rejected,
+  uncovered_s, command_waits and command_wait_wall_s (how often and how long, in wall time, the
+  loop waited for the gait node's next window: time the real-time factor does not count against
+  the simulator), seed, damper.
 Sensor topics are KEEP_LAST 2000, RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf (tf2_msgs is not among the dependencies).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
@@ -149,6 +153,8 @@ class HexapodSimNode(Node):
         self.rejected_commands = 0
         self.end_reason = ''
         self.wall_elapsed = 0.0
+        self.command_waits = 0  # times the loop waited for the gait node's next window, and how long
+        self.command_wait_s = 0.0
         self._cpu0 = time.process_time()
 
         # Deep history: a reliable KEEP_LAST writer overwrites samples a lagging reader has not
@@ -273,6 +279,8 @@ class HexapodSimNode(Node):
                   'commands_received': str(self.received_commands),
                   'commands_rejected': str(self.rejected_commands),
                   'uncovered_s': f'{self.commander.uncovered_for(self.world.time):.6f}',
+                  'command_waits': str(self.command_waits),
+                  'command_wait_wall_s': f'{self.command_wait_s:.3f}',
                   'seed': str(self.sim_cfg.seed), 'damper': self.robot_cfg.damper}
         if end_reason:
             values['end_reason'] = end_reason
@@ -285,7 +293,8 @@ class HexapodSimNode(Node):
 
     def _wait_for_window(self, executor: SingleThreadedExecutor, timeout: float) -> None:
         """Spin until a window covers the current sim time or `timeout` s of wall time pass."""
-        deadline = time.monotonic() + timeout
+        start = time.monotonic()
+        deadline = start + timeout
         last_clock = 0.0
         t = self.world.time
         while not self.commander.trajectory.covers(t) and time.monotonic() < deadline:
@@ -294,6 +303,8 @@ class HexapodSimNode(Node):
                 self.pub_clock.publish(self._cdr_clock.data())
                 last_clock = time.monotonic()
             executor.spin_once(timeout_sec=0.02)
+        self.command_waits += 1
+        self.command_wait_s += time.monotonic() - start
 
     def run(self, executor: SingleThreadedExecutor) -> int:
         s, w, cmd = self.sim_cfg, self.world, self.commander
@@ -301,6 +312,7 @@ class HexapodSimNode(Node):
         end_steps = round(s.duration_s / s.physics_step_s) if s.duration_s > 0 else -1
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
+        self.command_waits, self.command_wait_s = 0, 0.0  # count waits inside the run only
         self._publish(0)  # the initial state, after the wait so that waiting subscribers get it
         wall0 = time.monotonic()
         self._cpu0 = time.process_time()
@@ -336,7 +348,8 @@ class HexapodSimNode(Node):
         self._publish_diagnostics(level, f'run ended: {self.end_reason}', w.steps, self.end_reason)
         rtf = w.time / self.wall_elapsed if self.wall_elapsed > 0 else float('nan')
         self.get_logger().info(f'run ended at t = {w.time:.3f} s: {self.end_reason} '
-                               f'(real-time factor {rtf:.2f})')
+                               f'(real-time factor {rtf:.2f}; waited {self.command_wait_s:.3f} s wall '
+                               f'for commands {self.command_waits} times)')
         for pub in (self.pub_diag, self.pub_joints, self.pub_odom, *self.pub_plates):
             pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
         return EXIT_FAULT if reason else EXIT_OK

@@ -41,6 +41,8 @@ class HipTrajectory:
         self._v = np.empty((0, N_HIPS))
         self._e = np.empty((0, N_HIPS))
         self._i = 0
+        self._rows: list[tuple[float, list[float], list[float], list[float]]] = []
+        self._t0, self._t1 = math.inf, -math.inf
 
     def __len__(self) -> int:
         return len(self._t)
@@ -78,33 +80,46 @@ class HipTrajectory:
         self._v = np.concatenate([self._v[keep], v])
         self._e = np.concatenate([self._e[keep], e])
         self._i = 0
+        self._cache_rows()
+
+    def _cache_rows(self) -> None:
+        # Python floats for the per-step sampling: numpy's per-call overhead on arrays of 6
+        # costs more than the arithmetic (about 3x slower here).
+        self._rows = list(zip(self._t.tolist(), self._q.tolist(), self._v.tolist(), self._e.tolist(),
+                              strict=True))
+        self._t0 = float(self._t[0]) if len(self._t) else math.inf
+        self._t1 = float(self._t[-1]) if len(self._t) else -math.inf
 
     def covers(self, t: float) -> bool:
-        return len(self._t) > 0 and self._t[0] <= t <= self._t[-1]
+        return self._t0 <= t <= self._t1
 
     def sample(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """Position, velocity and effort at time t, or None where no window covers t."""
-        ts = self._t
-        n = len(ts)
-        if n == 0 or t < ts[0] or t > ts[-1]:
+        rows = self._rows
+        n = len(rows)
+        if n == 0 or t < self._t0 or t > self._t1:
             return None
         if n == 1:
             return self._q[0].copy(), self._v[0].copy(), self._e[0].copy()
         i = self._i
-        if not (ts[i] <= t <= ts[i + 1] if i + 1 < n else False):
-            i = int(np.searchsorted(ts, t, side='right')) - 1
+        if not (i + 1 < n and rows[i][0] <= t <= rows[i + 1][0]):
+            i = int(np.searchsorted(self._t, t, side='right')) - 1
             i = min(max(i, 0), n - 2)
             self._i = i
-        h = float(ts[i + 1] - ts[i])
-        s = (t - float(ts[i])) / h
+        ta, q0, v0, e0 = rows[i]
+        tb, q1, v1, e1 = rows[i + 1]
+        h = tb - ta
+        s = (t - ta) / h
         s2 = s * s
         s3 = s2 * s
-        q0, q1, v0, v1 = self._q[i], self._q[i + 1], self._v[i], self._v[i + 1]
-        q = (2 * s3 - 3 * s2 + 1) * q0 + ((s3 - 2 * s2 + s) * h) * v0 + (3 * s2 - 2 * s3) * q1 \
-            + ((s3 - s2) * h) * v1
-        v = ((6 * s2 - 6 * s) / h) * (q0 - q1) + (3 * s2 - 4 * s + 1) * v0 + (3 * s2 - 2 * s) * v1
-        e = (1.0 - s) * self._e[i] + s * self._e[i + 1]
-        return q, v, e
+        # Cubic Hermite basis (position) and its derivative (velocity); linear effort.
+        a, b, c, d = 2 * s3 - 3 * s2 + 1, (s3 - 2 * s2 + s) * h, 3 * s2 - 2 * s3, (s3 - s2) * h
+        g, m, k = (6 * s2 - 6 * s) / h, 3 * s2 - 4 * s + 1, 3 * s2 - 2 * s
+        r = 1.0 - s
+        q = [a * x0 + b * w0 + c * x1 + d * w1 for x0, w0, x1, w1 in zip(q0, v0, q1, v1, strict=True)]
+        v = [g * (x0 - x1) + m * w0 + k * w1 for x0, w0, x1, w1 in zip(q0, v0, q1, v1, strict=True)]
+        e = [r * f0 + s * f1 for f0, f1 in zip(e0, e1, strict=True)]
+        return np.array(q), np.array(v), np.array(e)
 
     def prune(self, t: float) -> None:
         """Forget points no longer needed at times >= t (keeps the one at or before t)."""
@@ -112,6 +127,7 @@ class HipTrajectory:
         if k > 0:
             self._t, self._q, self._v, self._e = self._t[k:], self._q[k:], self._v[k:], self._e[k:]
             self._i = 0
+            self._cache_rows()
 
 
 class HipCommander:

@@ -210,6 +210,7 @@ class World:
         self.knee_velocity = np.zeros(6)
         self.knee_effort = np.zeros(6)
         self.rim_in_contact = np.zeros(6, dtype=bool)
+        self._pos, self._vel, self._in_contact = [0.0] * 12, [0.0] * 12, [False] * 6
         self.body_in_contact = False
         self._contacts: list[Any] = []
         self._hip_target = (np.array(sim.initial_hip_positions, dtype=float), np.zeros(6), np.zeros(6))
@@ -326,7 +327,8 @@ class World:
     def set_hip_targets(self, position: np.ndarray, velocity: np.ndarray, effort: np.ndarray,
                         torque_limit: float | None = None) -> None:
         """Set points for the hip PD (order of HIP_JOINTS); `torque_limit` lowers the motors' limit."""
-        self._hip_target = (position, velocity, effort)
+        self._hip_target = (np.asarray(position, dtype=float), np.asarray(velocity, dtype=float),
+                            np.asarray(effort, dtype=float))
         self._hip_torque_limit = torque_limit
 
     def lock_hips(self) -> None:
@@ -342,26 +344,32 @@ class World:
                            physicsClientId=self.client)
         self._read_state()
 
-    def _hip_torques(self) -> np.ndarray:
+    def _hip_torques(self) -> list[float]:
+        # Python floats, not numpy: on 6 numbers numpy's per-call overhead is most of the cost
+        # (this and _knee_torques ran ~3x slower with arrays). Same operations, same results.
         r = self.robot_cfg
         q_ref, v_ref, ff = self._hip_target
-        w = self.hip_velocity
-        tau = r.hip_kp * (q_ref - self.hip_position) + r.hip_kd * (v_ref - w) + ff
-        t_max = r.hip_torque_limit
-        u = w * (1.0 / r.hip_speed_limit)
-        # np.minimum / np.maximum: np.clip's overhead on 6 numbers is several microseconds.
-        hi = t_max * np.minimum(np.maximum(1.0 - u, 0.0), 1.0)
-        lo = -t_max * np.minimum(np.maximum(1.0 + u, 0.0), 1.0)
-        if self._hip_torque_limit is not None:
-            lim = self._hip_torque_limit
-            hi = np.minimum(hi, lim)
-            lo = np.maximum(lo, -lim)
-        return np.minimum(np.maximum(tau, lo), hi)
+        kp, kd, t_max = r.hip_kp, r.hip_kd, r.hip_torque_limit
+        inv_speed = 1.0 / r.hip_speed_limit
+        lim = self._hip_torque_limit
+        out = []
+        for qr, vr, f, q, w in zip(q_ref.tolist(), v_ref.tolist(), ff.tolist(), self._pos[:6], self._vel[:6],
+                                   strict=True):
+            tau = kp * (qr - q) + kd * (vr - w) + f
+            u = w * inv_speed
+            hi = t_max * min(max(1.0 - u, 0.0), 1.0)  # the motor's torque-speed envelope
+            lo = -t_max * min(max(1.0 + u, 0.0), 1.0)
+            if lim is not None:
+                hi = min(hi, lim)
+                lo = max(lo, -lim)
+            out.append(min(max(tau, lo), hi))
+        return out
 
-    def _knee_torques(self) -> np.ndarray:
-        k = np.where(self.rim_in_contact, self.robot_cfg.k_t, self._k_free)
-        c = np.where(self.rim_in_contact, self.robot_cfg.c_t, self._c_free)
-        return -k * self.knee_position - c * self.knee_velocity
+    def _knee_torques(self) -> list[float]:
+        r = self.robot_cfg
+        k_c, c_c, k_f, c_f = r.k_t, r.c_t, self._k_free, self._c_free
+        return [-(k_c if touching else k_f) * q - (c_c if touching else c_f) * w
+                for touching, q, w in zip(self._in_contact, self._pos[6:], self._vel[6:], strict=True)]
 
     # ------------------------------------------------------------------ stepping
 
@@ -371,15 +379,15 @@ class World:
         if self.robot >= 0:
             knee = self._knee_torques()
             if self._locked_hips:
-                hip = np.zeros(6)
+                hip = [0.0] * 6
                 pb.setJointMotorControlArray(self.robot, self.knee_ids, pb.TORQUE_CONTROL,
-                                             forces=knee.tolist(), physicsClientId=c)
+                                             forces=knee, physicsClientId=c)
             else:
                 hip = self._hip_torques()
                 pb.setJointMotorControlArray(self.robot, self.joint_ids, pb.TORQUE_CONTROL,
-                                             forces=hip.tolist() + knee.tolist(), physicsClientId=c)
-            self.hip_effort = hip
-            self.knee_effort = knee
+                                             forces=hip + knee, physicsClientId=c)
+            self.hip_effort = np.array(hip)
+            self.knee_effort = np.array(knee)
         pb.stepSimulation(physicsClientId=c)
         self.steps += 1
         self.time = self.steps * self.h
@@ -389,16 +397,18 @@ class World:
 
     def _read_state(self) -> None:
         c = self.client
-        states = pb.getJointStates(self.robot, self.joint_ids, physicsClientId=c)
-        pos = np.array([s[0] for s in states])
-        vel = np.array([s[1] for s in states])
-        self.hip_position, self.knee_position = pos[:6], pos[6:]
-        self.hip_velocity, self.knee_velocity = vel[:6], vel[6:]
         rob = self.robot
+        states = pb.getJointStates(rob, self.joint_ids, physicsClientId=c)
+        self._pos = [s[0] for s in states]
+        self._vel = [s[1] for s in states]
+        pv = np.array((self._pos, self._vel))
+        self.hip_position, self.knee_position = pv[0, :6], pv[0, 6:]
+        self.hip_velocity, self.knee_velocity = pv[1, :6], pv[1, 6:]
         self.base_position, self.base_orientation = pb.getBasePositionAndOrientation(rob, physicsClientId=c)
         self.base_linear_velocity, self.base_angular_velocity = pb.getBaseVelocity(rob, physicsClientId=c)
-        in_contact = np.zeros(6, dtype=bool)
+        in_contact = [False] * 6
         body = False
+        rim_leg = self._rim_leg
         for cp in self._contacts:
             if cp[1] == rob:
                 link = cp[3]
@@ -409,10 +419,11 @@ class World:
             if link == -1:
                 body = True
             else:
-                leg = self._rim_leg.get(link)
+                leg = rim_leg.get(link)
                 if leg is not None:
                     in_contact[leg] = True
-        self.rim_in_contact = in_contact
+        self._in_contact = in_contact
+        self.rim_in_contact = np.array(in_contact)
         self.body_in_contact = body
 
     # ------------------------------------------------------------------ measurement

@@ -16,10 +16,11 @@ Arguments
 
 Every node loads config/robot.yaml, config/sim.yaml and the experiment file, in that order, plus
 node-scoped overrides (``-p hexapod_sim:seed:=S``; an unscoped ``-p`` would lose against
-sim.yaml's own ``hexapod_sim:`` section); use_sim_time:=true for all but the simulator, which
-owns /clock. The launch ends when the simulator exits (duration reached or a fault); launch
-then stops the other nodes with SIGINT, so the recorder closes its bag. Needs a ROS 2
-installation with launch_ros (not on PyPI); without it use `tdrslip experiment run`.
+sim.yaml's own ``hexapod_sim:`` section); use_sim_time:=true for the gait node and the recorder,
+false for the simulator, which owns /clock, and for the planner (as `tdrslip experiment run`).
+The launch ends when the simulator exits (duration reached or a fault); launch then stops the
+other nodes with SIGINT, so the recorder closes its bag. Needs a ROS 2 installation with
+launch_ros (not on PyPI); without it use `tdrslip experiment run`.
 """
 
 from pathlib import Path
@@ -45,6 +46,8 @@ START_LAST = ('planner_node',)
 
 # The node that publishes /clock; it must not itself wait for /clock, and the run ends with it.
 CLOCK_SOURCE = 'hexapod_sim_node'
+# Nodes that follow /clock (as tdrslip_ros.experiment.SIM_TIME_NODES; the planner has no timing).
+SIM_TIME_NODES = ('tripod_gait_node', 'recorder_node')
 
 
 def _experiment_file(share: Path, value: str) -> Path:
@@ -72,7 +75,7 @@ def _nodes(context: LaunchContext) -> list[object]:
     later: list[object] = []
     for exe in wanted:
         name = NODE_NAMES[exe]
-        overrides = {'use_sim_time': 'false' if exe == CLOCK_SOURCE else 'true'}
+        overrides = {'use_sim_time': 'true' if exe in SIM_TIME_NODES else 'false'}
         if exe == CLOCK_SOURCE:
             overrides.update(seed=seed, duration_s=duration)
         if exe == 'recorder_node' and output:

@@ -11,7 +11,8 @@ runs there are, the simulator seed of each run and which executables to start. P
    ``--ros-args --params-file config/robot.yaml --params-file config/sim.yaml --params-file
    CONFIG`` and per-run overrides scoped to their node (``-p hexapod_sim:seed:=S``: an
    unscoped ``-p`` loses against a node's own section of a params file, e.g. sim.yaml's
-   ``hexapod_sim: seed: 0``); ``use_sim_time:=true`` for all but the simulator;
+   ``hexapod_sim: seed: 0``); ``use_sim_time:=true`` for the gait node and the recorder
+   (`SIM_TIME_NODES`), false for the simulator (it owns /clock) and the planner;
 2. waits (with an rclpy node of its own) until every node is on the graph and the recorder
    has subscribed to each recorded topic that has a publisher, then starts the planner and
    waits for it. The planner comes last because the gait node publishes its first windows
@@ -63,6 +64,10 @@ NODE_NAMES = {
     'planner_node': 'planner',
 }
 CLOCK_SOURCE = 'hexapod_sim_node'  # publishes /clock; the run ends when it exits
+#: follow /clock (use_sim_time:=true). Not the planner: nothing it does depends on time (a plan
+#: is stamped with the wall time it was made; the recorder logs it in sim time), and following
+#: /clock through its MultiThreadedExecutor cost it ~1.4 ms of CPU a tick (0.4-1 core at 3x).
+SIM_TIME_NODES = ('tripod_gait_node', 'recorder_node')
 START_LAST = ('planner_node',)  # started once the rest of the graph is up (see the module docstring)
 SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
 DIAGNOSTICS_NAME = 'hexapod_sim'
@@ -281,7 +286,7 @@ def node_command(config: ExperimentConfig, exe: str, *, seed: int, bag: Path,
     if exe == CLOCK_SOURCE:
         overrides = {'use_sim_time': 'false', 'seed': str(seed), 'duration_s': repr(config.duration_s)}
     else:
-        overrides = {'use_sim_time': 'true'}
+        overrides = {'use_sim_time': 'true' if exe in SIM_TIME_NODES else 'false'}
     if exe == 'recorder_node':
         overrides['output'] = str(bag)
     for key, value in overrides.items():

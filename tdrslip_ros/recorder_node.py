@@ -8,9 +8,10 @@ publisher is best effort. The publishers' offered QoS profiles are stored in the
 topics replay latched. Log times come from the node clock: with ``use_sim_time:=true`` they
 are simulation times (discovery and flushing run on wall time, so they go on while /clock waits).
 
-Throughput: each subscription callback drains its queue (up to DRAIN_MAX messages) with
-take_message instead of returning to the executor per message; benchmarks/recorder.py records
-15-20k msg/s (JointState + WrenchStamped) with zero drops, against ~6k msg/s one per callback.
+Throughput: each subscription callback drains the queues of every recorded topic (up to
+DRAIN_MAX messages a topic, DRAIN_ROUNDS rounds) with take_message instead of returning to the
+executor per message; benchmarks/recorder.py records 15-20k msg/s (JointState + WrenchStamped)
+with zero drops, against ~6k msg/s one per callback.
 
 Parameters (all read-only; bad values stop the node at start-up with a one-line error):
   topics              string[]  topics to record; empty = every topic of the graph, re-discovered
@@ -22,6 +23,10 @@ Parameters (all read-only; bad values stop the node at start-up with a one-line 
   flush_period_s      double    close the open chunk at least this often; 0 = only when full
   compression         string    chunk compression: none, lz4 or zstd
   queue_depth         int       subscription queue depth (KEEP_LAST)
+  batch_wait_s        double    after a message, wait this long (wall time) and then drain every
+                                queue; the sensor topics trickle in a message at a time, and one
+                                executor wake-up per message (~0.1-0.3 ms of CPU) cost the recorder
+                                half a core at the experiment's 3x real time; 0 = no wait
 
 Stopping: SIGINT and SIGTERM close the bag cleanly (MCAP summary and footer, metadata.yaml,
 exit code 0). A SIGKILL cannot be caught: the MCAP file is left without summary or footer
@@ -61,7 +66,8 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
-DRAIN_MAX = 256  # messages taken per callback before other topics get their turn
+DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
+DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
 
 
 def _offered(profile: QoSProfile) -> OfferedQos:
@@ -126,6 +132,9 @@ class RecorderNode(Node):
         self.declare_parameter('queue_depth', 10000, ParameterDescriptor(
             description='subscription queue depth (KEEP_LAST)',
             integer_range=[IntegerRange(from_value=1, to_value=1_000_000)], **ro))
+        self.declare_parameter('batch_wait_s', 0.002, ParameterDescriptor(
+            description='wait this long after a message before draining every queue [s]; 0 = no wait',
+            floating_point_range=[FloatingPointRange(from_value=0.0, to_value=0.1)], **ro))
 
         try:
             topics = list(self.get_parameter('topics').value)
@@ -134,6 +143,7 @@ class RecorderNode(Node):
         self._topics = {_topic_name(t) for t in topics}
         self._exclude = {_topic_name(t) for t in self.get_parameter('exclude').value}
         self._depth = int(self.get_parameter('queue_depth').value)
+        self._batch_wait = float(self.get_parameter('batch_wait_s').value)
         output = str(self.get_parameter('output').value)
         if not output:
             output = os.path.join('results', 'bags', time.strftime('%Y%m%d-%H%M%S'))
@@ -151,6 +161,7 @@ class RecorderNode(Node):
 
     def _start(self) -> None:
         self._recording: dict[str, object] = {}
+        self._drains: list[tuple[Any, Any, Any]] = []  # (subscription, message class, bag channel)
         self._skipped: set[str] = set()
         self._clock = self.get_clock()
         # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
@@ -218,26 +229,39 @@ class RecorderNode(Node):
         qos = subscription_qos(offered, self._depth)
         write = self._writer.write
         clock = self._clock
-        taken_by: list[Any] = []
 
         def on_message(data: bytes) -> None:
             write(channel, clock.now().nanoseconds, data)
-            # Drain what else is queued here, without a trip through the executor per message
-            # (its wait-set rebuild and coroutine wrapping cost ~3x the write).
-            handle = taken_by[0].handle
-            with handle:
-                for _ in range(DRAIN_MAX):
-                    taken = handle.take_message(msg_class, True)
-                    if taken is None:
-                        break
-                    write(channel, clock.now().nanoseconds, taken[0])
+            if self._batch_wait > 0.0:
+                time.sleep(self._batch_wait)  # let more arrive: one executor wake-up for many
+            self._drain()
 
         subscription = self.create_subscription(msg_class, topic, on_message, qos, raw=True)
-        taken_by.append(subscription)
+        self._drains.append((subscription, msg_class, channel))
         self._recording[topic] = subscription
         self.get_logger().info(
             f'recording {topic} [{msgtype}] {qos.reliability.name.lower()} {qos.durability.name.lower()}'
         )
+
+    def _drain(self) -> None:
+        """Write what else is queued on every recorded topic, without a trip through the executor
+        per message (its wait-set rebuild and coroutine wrapping cost ~3x the write; the sensor
+        topics arrive interleaved, so draining only the woken topic still cost a wake-up each)."""
+        write = self._writer.write
+        clock = self._clock
+        for _ in range(DRAIN_ROUNDS):
+            taken_any = False
+            for subscription, msg_class, channel in self._drains:
+                handle = subscription.handle
+                with handle:
+                    for _ in range(DRAIN_MAX):
+                        taken = handle.take_message(msg_class, True)
+                        if taken is None:
+                            break
+                        taken_any = True
+                        write(channel, clock.now().nanoseconds, taken[0])
+            if not taken_any:
+                return
 
     def close(self) -> None:
         """Close the bag (summary, footer, metadata.yaml). Idempotent."""

@@ -20,6 +20,7 @@ import yaml
 
 from tdrslip_ros.experiment import (
     NODE_NAMES,
+    SIM_TIME_NODES,
     ExperimentConfigError,
     load_experiment,
     node_command,
@@ -110,7 +111,7 @@ def test_six_paper_experiments_load_as_ros_params_files(tmp_path: Path, ros_doma
             finally:
                 rclpy.try_shutdown(context=ctx)
             assert value['robot.damper'] == damper, (stem, exe)  # the experiment's /** beats robot.yaml's
-            assert value['use_sim_time'] is (exe != 'hexapod_sim_node'), (stem, exe)
+            assert value['use_sim_time'] is (exe in SIM_TIME_NODES), (stem, exe)
             if exe == 'planner_node':
                 assert value['speed'] == speed and value['damper'] == damper
             if exe == 'hexapod_sim_node':  # the per-run -p beats sim.yaml's hexapod_sim section

@@ -7,7 +7,7 @@
 # Later files override earlier ones per parameter (this file's robot.damper wins over robot.yaml's);
 # a node's own section wins over /**, and so does a -p scoped to the node over every file (an
 # unscoped -p key:=value counts as /** and loses against e.g. sim.yaml's hexapod_sim: seed). Per node
-# and run `tdrslip experiment run` adds use_sim_time (true for all but the simulator), hexapod_sim:seed
+# and run `tdrslip experiment run` adds use_sim_time (true for the gait node and the recorder), hexapod_sim:seed
 # and :duration_s (from the experiment section) and recorder:output (DIR/run_k/bag).
 # launch/experiment.launch.py starts the same graph.
 
@@ -21,7 +21,6 @@
 # planner_node: plans the stable fixed point at the requested speed, latched on /plan/*.
 planner:
   ros__parameters:
-    use_sim_time: true
     speed: 2.0                             # m/s, requested average forward speed
     damper: 'none'                         # none | 500k | 1M | a c_t value; same leg setting as robot.damper
     atlas: ''                              # atlas file (tdrslip atlas); '' = search afresh (~30-60 s a plan)
@@ -34,9 +33,11 @@ hexapod_sim:
                                            # recorder lost 1-20 % of the 1 kHz plate wrenches in gaps of
                                            # up to 0.12 s with a KEEP_LAST 100 history, and still one
                                            # 0.175 s gap with 2000 (mid-run, cause not found)
-    clock_rate: 250.0                      # Hz of sim time: three nodes follow /clock (use_sim_time); 1 kHz
-                                           # cost them ~20 % of the run's CPU. The motion does not depend on
-                                           # it (same bag at 100, 250, 1000 Hz); the sensors keep their rates.
+    clock_rate: 100.0                      # Hz of sim time: the gait node and the recorder follow /clock
+                                           # (use_sim_time); rclpy's executor costs each ~0.5 ms of CPU a tick
+                                           # (at 250 Hz and 3x real time, 0.4 of a core each). The motion does
+                                           # not depend on it (same bag at 100, 250, 1000 Hz; the recorder's log
+                                           # times step by 10 ms); the sensors keep their rates.
     wait_for_first_command_s: 300.0        # s wall: the simulator holds t = 0 until the planner's first
                                            # plan reaches the gait node (planning afresh takes ~30-60 s)
     # Run-to-run variation, all drawn from the run's seed (config/sim.yaml has none, so every
