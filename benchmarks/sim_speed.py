@@ -12,7 +12,7 @@ threads included) are printed too, since the wall-clock figures depend on other 
 Goal: >= 3x real time at a 1 kHz physics step.
 
     .venv/bin/python benchmarks/sim_speed.py [--duration 5] [--record | --record-only]
-        [--experiment config/experiments/tdr_1m_2p0mps.yaml]
+        [--experiment config/experiments/tdr_1m_2p0mps.yaml [--repeat 3]]
 """
 
 from __future__ import annotations
@@ -188,13 +188,18 @@ def experiment_graph(config: Path) -> dict[str, object]:
                         '--runs', '1', '--out', str(out), '-p', f'planner:atlas:={atlas}',
                         '-p', 'hexapod_sim:real_time_factor:=0.0'],
                        capture_output=True, text=True, timeout=900, check=False)
+        run = yaml.safe_load((out / 'run_1' / 'run.json').read_text())
+        if run['status'] != 'ok':  # keep the logs of a failed run to look at
+            kept = Path(tempfile.mkdtemp(prefix='sim_speed_failed_run_'))
+            shutil.copytree(out / 'run_1', kept, dirs_exist_ok=True)
+            return {'rtf': float('nan'), 'status': f'{run["status"]}: {run.get("reason")} (logs in {kept})',
+                    'received': {}, 'expected': {}}
         log = (out / 'run_1' / 'hexapod_sim_node.log').read_text()
         found = re.findall(r'real-time factor ([0-9.]+)', log)
         counts: Counter[str] = Counter()
         with AnyReader([out / 'run_1' / 'bag']) as reader:
             for conn, _, _ in reader.messages():
                 counts[conn.topic] += 1
-        run = yaml.safe_load((out / 'run_1' / 'run.json').read_text())
         duration = float(run['sim_time_s'])
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -213,7 +218,9 @@ def main() -> int:
                         help='the graph of an experiment: simulator + recorder_node only (no listener '
                              'in this process); messages counted in the bag')
     parser.add_argument('--experiment', type=Path, default=None,
-                        help='also time one unpaced run of this experiment config (the whole graph)')
+                        help='also time unpaced runs of this experiment config (the whole graph)')
+    parser.add_argument('--repeat', type=int, default=3,
+                        help='runs of the whole graph with --experiment (the median is the figure)')
     args = parser.parse_args()
     if args.record_only:
         args.record = True
@@ -235,14 +242,24 @@ def main() -> int:
           f'{cpu_rtf_node / cpu_rtf_physics:.3f} (CPU time; less sensitive to other load on the machine)')
     print(f'goal >= 3x real time for the node: {"met" if rtf_node >= 3.0 else "NOT met"}')
     if args.experiment is not None:
-        graph = experiment_graph(args.experiment)
-        rtf_graph = float(graph['rtf'])  # type: ignore[arg-type]
-        print(f'whole experiment graph ({args.experiment.name}: sim, gait, planner, recorder; unpaced): '
-              f'{rtf_graph:.2f}x real time, run {graph["status"]}; ratio to physics alone '
-              f'{rtf_graph / rtf_physics:.3f}')
-        for topic, n in graph['expected'].items():  # type: ignore[union-attr]
-            print(f'  {topic}: recorded {graph["received"][topic]} of {n}')  # type: ignore[index]
-        print(f'goal >= 3x real time for the whole graph: {"met" if rtf_graph >= 3.0 else "NOT met"}')
+        rtfs = []
+        for k in range(max(1, args.repeat)):
+            graph = experiment_graph(args.experiment)
+            rtf_graph = float(graph['rtf'])  # type: ignore[arg-type]
+            if math.isfinite(rtf_graph):
+                rtfs.append(rtf_graph)
+            print(f'whole experiment graph, run {k + 1} ({args.experiment.name}: sim, gait, planner, '
+                  f'recorder; unpaced): {rtf_graph:.2f}x real time, run {graph["status"]}')
+            for topic, n in graph['expected'].items():  # type: ignore[union-attr]
+                print(f'  {topic}: recorded {graph["received"][topic]} of {n}')  # type: ignore[index]
+        if not rtfs:
+            print('goal >= 3x real time for the whole graph: no run succeeded')
+            return 1
+        median = float(np.median(rtfs))
+        print(f'whole experiment graph: median {median:.2f}x real time over {len(rtfs)} runs '
+              f'(min {min(rtfs):.2f}, max {max(rtfs):.2f}); ratio to physics alone '
+              f'{median / rtf_physics:.3f}')
+        print(f'goal >= 3x real time for the whole graph: {"met" if median >= 3.0 else "NOT met"} (median)')
     return 0
 
 

@@ -23,6 +23,9 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
   alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
   feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
+The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
+experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
+following /clock through its MultiThreadedExecutor cost ~1.4 ms of CPU a tick).
 
 Parameters (declared with descriptors; validated by a callback registered before declaring, so a
 bad params file stops the node at start-up with a one-line error naming the key, exit 2)
