@@ -1,4 +1,5 @@
-"""Pre-serialized (CDR) messages that the sim loop updates in place and publishes as bytes.
+"""Pre-serialized (CDR) messages that the sim loop updates in place and publishes as bytes, and a
+reader for the /hip_trajectory windows it takes as bytes.
 
 Publishing a Python message from rclpy converts it field by field (~11 us for a WrenchStamped
 here); publishing ready CDR bytes costs ~4 us. Each template is laid out once (little-endian
@@ -100,3 +101,84 @@ def odometry_template(frame_id: str, child_frame_id: str) -> tuple[CdrTemplate, 
     t.doubles(7).doubles(36).doubles(6).doubles(36)
     pose, _, twist, _ = t.finish()
     return t, pose, twist
+
+
+# ---------------------------------------------------------------------- reading
+
+_U32 = struct.Struct('<I')
+
+
+class CdrReadError(ValueError):
+    """Bytes that are not the expected message (truncated, wrong encoding, bad lengths)."""
+
+
+class _Reader:
+    def __init__(self, data: bytes) -> None:
+        if len(data) < 4 or data[:2] != _ENCAPSULATION[:2]:
+            raise CdrReadError('not little-endian CDR (encapsulation header)')
+        self.data = data
+        self.off = 4
+
+    def _align(self, n: int) -> None:
+        self.off += (-(self.off - 4)) % n
+
+    def u32(self) -> int:
+        self._align(4)
+        try:
+            (value,) = _U32.unpack_from(self.data, self.off)
+        except struct.error:
+            raise CdrReadError(f'truncated at byte {self.off}') from None
+        self.off += 4
+        return int(value)
+
+    def time_ns(self) -> int:
+        self._align(4)
+        try:
+            sec, nanosec = _STAMP.unpack_from(self.data, self.off)
+        except struct.error:
+            raise CdrReadError(f'truncated at byte {self.off}') from None
+        self.off += 8
+        return int(sec) * 1_000_000_000 + int(nanosec)
+
+    def string(self) -> str:
+        n = self.u32()
+        raw = self.data[self.off:self.off + n]
+        if n == 0 or len(raw) != n or raw[-1] != 0:
+            raise CdrReadError(f'bad string at byte {self.off}')
+        self.off += n
+        return raw[:-1].decode()
+
+    def doubles(self) -> np.ndarray:
+        n = self.u32()
+        if n == 0:
+            return np.empty(0)
+        self._align(8)
+        end = self.off + 8 * n
+        if end > len(self.data):
+            raise CdrReadError(f'sequence of {n} doubles runs past the end (byte {self.off})')
+        out = np.frombuffer(self.data, dtype='<f8', count=n, offset=self.off)
+        self.off = end
+        return out
+
+
+Point = tuple[np.ndarray, np.ndarray, np.ndarray, int]
+
+
+def read_joint_trajectory(data: bytes) -> tuple[int, list[str], list[Point]]:
+    """trajectory_msgs/JointTrajectory from CDR bytes: header stamp (ns), joint names and, per point,
+    (positions, velocities, effort, time_from_start ns); accelerations are skipped.
+
+    About 10x faster than rclpy's deserialization into message objects for a 125-point window;
+    test_sim_cdr.py checks it against rclpy's serialize_message. Arrays are read-only views.
+    """
+    r = _Reader(data)
+    stamp = r.time_ns()
+    r.string()  # header.frame_id
+    names = [r.string() for _ in range(r.u32())]
+    points = []
+    for _ in range(r.u32()):
+        positions, velocities = r.doubles(), r.doubles()
+        r.doubles()  # accelerations
+        effort = r.doubles()
+        points.append((positions, velocities, effort, r.time_ns()))
+    return stamp, names, points

@@ -89,9 +89,11 @@ from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
 from hexapod_sim_node.cdr import (
+    CdrReadError,
     clock_template,
     joint_state_template,
     odometry_template,
+    read_joint_trajectory,
     wrench_stamped_template,
 )
 from hexapod_sim_node.robot_model import (
@@ -178,8 +180,10 @@ class HexapodSimNode(Node):
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
         self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
+        # Raw: the window's CDR bytes are read by cdr.read_joint_trajectory (rclpy's conversion to
+        # message objects cost ~3-5 ms a 125-point window, ~7 % of an unpaced run's loop).
         self._command_sub = self.create_subscription(JointTrajectory, '/hip_trajectory', self._on_trajectory,
-                                                     _COMMAND_QOS)
+                                                     _COMMAND_QOS, raw=True)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
 
     # ------------------------------------------------------------------ parameters and commands
@@ -189,41 +193,49 @@ class HexapodSimNode(Node):
             return SetParametersResult(successful=False, reason='hexapod_sim parameters are read-only')
         return SetParametersResult(successful=True)
 
-    def _on_trajectory(self, msg: JointTrajectory) -> None:
+    def _on_trajectory(self, data: bytes) -> None:
         try:
-            self._insert(msg)
+            self._insert(data)
             self.received_commands += 1
         except TrajectoryError as exc:
             self.rejected_commands += 1
             self.get_logger().warning(f'/hip_trajectory rejected: {exc}')
 
-    def _insert(self, msg: JointTrajectory) -> None:
-        names = list(msg.joint_names)
+    def _insert(self, data: bytes) -> None:
+        """Check one window (CDR bytes of a JointTrajectory) and store it."""
+        try:
+            stamp_ns, names, points = read_joint_trajectory(data)
+        except CdrReadError as exc:
+            raise TrajectoryError(f'unreadable JointTrajectory: {exc}') from None
         if sorted(names) != sorted(HIP_JOINTS):
             raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}')
-        n = len(msg.points)
+        n = len(points)
         if n == 0:
             raise TrajectoryError('the window has no points')
+        for i, point in enumerate(points):
+            if len(point[0]) != 6:
+                raise TrajectoryError(f'point {i} has {len(point[0])} positions, expected 6')
         cols = [self._hip_order[name] for name in names]
-        t0 = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        t = np.empty(n)
-        q = np.empty((n, 6))
-        v = np.empty((n, 6)) if len(msg.points[0].velocities) else None
-        e = np.empty((n, 6)) if len(msg.points[0].effort) else None
-        for i, p in enumerate(msg.points):
-            t[i] = (t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec) * 1e-9
-            if len(p.positions) != 6:
-                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6')
-            q[i, cols] = p.positions
-            for name, arr, values in (('velocities', v, p.velocities), ('effort', e, p.effort)):
-                if arr is None:
-                    if len(values):
-                        raise TrajectoryError(f'point {i}: {name} must be empty in all points or 6 in all')
-                elif len(values) != 6:
-                    raise TrajectoryError(f'point {i} has {len(values)} {name}, expected 6 (as point 0)')
-                else:
-                    arr[i, cols] = values
-        self.commander.trajectory.insert(t, q, v, e)
+        arrays = []
+        for k, name in ((1, 'velocities'), (2, 'effort')):
+            given = len(points[0][k]) > 0
+            for i, point in enumerate(points):
+                m = len(point[k])
+                if not given and m:
+                    raise TrajectoryError(f'point {i}: {name} must be empty in all points or 6 in all')
+                if given and m != 6:
+                    raise TrajectoryError(f'point {i} has {m} {name}, expected 6 (as point 0)')
+            arrays.append(self._columns([point[k] for point in points], cols) if given else None)
+        t = (stamp_ns + np.array([point[3] for point in points], dtype=np.int64)) * 1e-9
+        q = self._columns([point[0] for point in points], cols)
+        self.commander.trajectory.insert(t, q, arrays[0], arrays[1])
+
+    @staticmethod
+    def _columns(rows: list[np.ndarray], cols: list[int]) -> np.ndarray:
+        """(n, 6) in HIP_JOINTS order from per-point rows in the message's joint order."""
+        out = np.empty((len(rows), 6))
+        out[:, cols] = np.array(rows)
+        return out
 
     # ------------------------------------------------------------------ publishing
 
