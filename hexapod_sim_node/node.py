@@ -56,7 +56,7 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   uncovered_s, command_waits and command_wait_wall_s (how often and how long, in wall time, the
   loop waited for the gait node's next window: time the real-time factor does not count against
   the simulator), seed, damper.
-Sensor topics are KEEP_LAST 2000, RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
+Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf (tf2_msgs is not among the dependencies).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
@@ -109,6 +109,7 @@ from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_f
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
+SENSOR_HISTORY_DEPTH = 10000  # KEEP_LAST depth of the sensor topics: 10 s at 1 kHz (see __init__)
 _LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 _DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
@@ -160,9 +161,12 @@ class HexapodSimNode(Node):
         self._cpu0 = time.process_time()
 
         # Deep history: a reliable KEEP_LAST writer overwrites samples a lagging reader has not
-        # acknowledged yet; 2000 samples is 2 s at the fastest rate (the recorder lost 1-20 % of
-        # the 1 kHz topics with depth 100 when the simulator ran faster than real time).
-        sensor_qos = QoSProfile(depth=2000, history=HistoryPolicy.KEEP_LAST,
+        # acknowledged yet, and a sample lost in transport (e.g. a full shared-memory port of a busy
+        # reader) is repaired only after the next heartbeat. With 2000 samples (0.5 s of wall time
+        # for a 1 kHz topic at 4x real time) one unpaced campaign run lost a contiguous 0.5 s (sim
+        # time) of both plates' wrenches while the 500 Hz joint states, with twice the history in
+        # time, were complete: most likely a transport loss that outlived the plates' history.
+        sensor_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
                                 reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
                                 else ReliabilityPolicy.BEST_EFFORT)
         self.pub_clock = self.create_publisher(Clock, '/clock', 10)

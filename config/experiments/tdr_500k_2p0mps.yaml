@@ -29,9 +29,9 @@ planner:
 # per run; everything else from config/sim.yaml except what is set here.
 hexapod_sim:
   ros__parameters:
-    real_time_factor: 0.0                  # as fast as it can: 2.2-4.1x real time on 2 shared cores (18-run
-                                           # campaign, median 2.8x), every message recorded. 1.0 paces it at
-                                           # real time (an older, slower recorder lost plate samples unpaced).
+    real_time_factor: 0.0                  # as fast as it can: 2.75-4.55x real time on 2 shared cores (two
+                                           # 18-run campaigns, median 4.0x), every message recorded. 1.0 paces
+                                           # it at real time.
     clock_rate: 100.0                      # Hz of sim time: the gait node and the recorder follow /clock
                                            # (use_sim_time); rclpy's executor costs each ~0.5 ms of CPU a tick
                                            # (at 250 Hz and 3x real time, 0.4 of a core each). The motion does
