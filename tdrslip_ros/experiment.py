@@ -500,7 +500,7 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
         while not observer.final and time.monotonic() < end:
             observer.spin(0.05)
         _check_alive(procs, exclude=CLOCK_SOURCE)
-        result.end_reason = observer.final.get('end_reason') or _end_reason_from_log(sim.log)
+        result.end_reason = observer.final.get('end_reason') or _end_from_log(sim.log)[0]
         if code == SIM_EXIT_FAULT:
             reason = result.end_reason or f'{sim.exe} exited with code 3 (fault)'
             raise _RunFailed('sim_fault', reason, sim.exe)
@@ -522,6 +522,10 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
                     result.sim_time_s = float(observer.final.get('sim_time_s', 'nan'))
                 except ValueError:
                     pass
+            else:
+                clock = next((p for p in procs if p.exe == CLOCK_SOURCE), None)
+                if clock is not None and clock.popen.poll() is not None:
+                    result.sim_time_s = _end_from_log(clock.log)[1]
             result.plan = dict(observer.plan)
             observer.close()
         result.wall_time_s = round(time.monotonic() - wall0, 3)
@@ -568,17 +572,22 @@ def _check_stopped(result: RunResult, procs: Sequence[_Proc]) -> None:
             return
 
 
-def _end_reason_from_log(log: Path) -> str | None:
-    """Fallback: the simulator logs 'run ended at t = ... s: <reason> (real-time factor ...)'."""
+def _end_from_log(log: Path) -> tuple[str | None, float | None]:
+    """Fallback when the final /diagnostics status was missed: the simulator logs
+    'run ended at t = <sim time> s: <reason> (real-time factor ...)'. (reason, sim time) or Nones."""
     try:
         text = log.read_text(errors='replace')
     except OSError:
-        return None
+        return None, None
     for line in reversed(text.splitlines()):
         if 'run ended at t = ' in line and ': ' in line.split('run ended at t = ', 1)[1]:
-            tail = line.split('run ended at t = ', 1)[1].split(': ', 1)[1]
-            return tail.rsplit(' (real-time factor', 1)[0]
-    return None
+            when, tail = line.split('run ended at t = ', 1)[1].split(': ', 1)
+            try:
+                sim_time: float | None = float(when.removesuffix(' s'))
+            except ValueError:
+                sim_time = None
+            return tail.rsplit(' (real-time factor', 1)[0], sim_time
+    return None, None
 
 
 # ---------------------------------------------------------------------- a whole experiment

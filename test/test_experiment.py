@@ -279,3 +279,17 @@ def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> N
     assert_processes_gone(record)
     assert (out / 'run_1' / 'bag' / 'metadata.yaml').is_file()  # the recorder closed its bag on SIGINT
     assert not (out / 'run_2').exists()
+
+
+def test_end_of_run_is_read_from_the_simulator_log_when_the_final_status_is_missed(tmp_path: Path) -> None:
+    from tdrslip_ros.experiment import _end_from_log
+
+    log = tmp_path / 'hexapod_sim_node.log'
+    log.write_text('[INFO] [1.0] [hexapod_sim]: started\n'
+                   '[INFO] [2.0] [hexapod_sim]: run ended at t = 1.234 s: fell over: roll 61.0 deg, '
+                   'pitch 2.0 deg (limit 60) (real-time factor 3.10; waited 0.000 s wall for '
+                   'commands 0 times)\n')
+    assert _end_from_log(log) == ('fell over: roll 61.0 deg, pitch 2.0 deg (limit 60)', 1.234)
+    log.write_text('[INFO] [1.0] [hexapod_sim]: started\n')
+    assert _end_from_log(log) == (None, None)
+    assert _end_from_log(tmp_path / 'missing.log') == (None, None)
