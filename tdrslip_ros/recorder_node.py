@@ -64,6 +64,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
+from tdrslip_ros import spinning
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
@@ -274,14 +275,14 @@ class RecorderNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    spinning.init(args)
     node: RecorderNode | None = None
     status = 0
     try:
         node = RecorderNode()
         # rclpy.experimental.EventsExecutor would be ~3x faster, but in this rclpy (7.1.x) it
         # busy-waits, never fires timers and ignores SIGINT; the default executor is used.
-        rclpy.spin(node)
+        spinning.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (rclpy.exceptions.ParameterException, BagError, ValueError) as exc:

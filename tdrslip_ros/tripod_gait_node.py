@@ -62,6 +62,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
+from tdrslip_ros import spinning
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     SUMMARY_TOPIC,
@@ -275,7 +276,7 @@ class TripodGaitNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    spinning.init(args)
     node: TripodGaitNode | None = None
     code = 0
     try:
@@ -284,7 +285,7 @@ def main(args: list[str] | None = None) -> int:
         except (rclpy.exceptions.ParameterException, ValueError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        rclpy.spin(node)
+        spinning.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -215,8 +215,9 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     finally:
         proc.terminate()
         try:
-            # Generous: once in a warm `make test` on a busy 2-core machine the node took > 10 s
-            # to leave after SIGTERM (it then exits 0 / -15; a kill fails the assertion below).
+            # It must leave on SIGTERM (exit 0 / -15; a kill fails the assertion below): with
+            # rclpy's own signal handlers it once in a while stayed blocked in rcl_wait on a busy
+            # machine; tdrslip_ros.spinning handles the signal in Python now.
             _, err = proc.communicate(timeout=30)
         except subprocess.TimeoutExpired:
             proc.kill()

@@ -1,0 +1,53 @@
+"""Start-up and spinning for the single-threaded nodes, with stop signals handled in Python.
+
+rclpy installs C-level handlers for SIGINT and SIGTERM that wake the executor from another thread.
+On a loaded 2-core machine the gait node, blocked in rcl_wait, sometimes never woke after a
+SIGTERM (once in CI and in 1 of 12 runs of its DDS test with both cores loaded: still waiting
+30 s later, py-spy showed it in rcl_wait). Here rclpy installs no handlers: a Python handler notes SIGINT and
+SIGTERM, the executor waits at most `period_s` at a time, and `spin` raises KeyboardInterrupt
+between callbacks once a signal came (never in the middle of one, e.g. of a bag write).
+
+    init(args)              # instead of rclpy.init(args=args)
+    spin(node)              # instead of rclpy.spin(node); KeyboardInterrupt after a signal
+"""
+
+from __future__ import annotations
+
+import signal
+from types import FrameType
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+SPIN_PERIOD_S = 0.1  # longest wait in rcl_wait before a pending stop signal is seen
+
+_stop: list[str] = []  # names of the stop signals received
+
+
+def _on_signal(signum: int, frame: FrameType | None) -> None:
+    # Only note it: raising here could interrupt a callback half-way (e.g. a bag write).
+    _stop.append(signal.Signals(signum).name)
+
+
+def init(args: list[str] | None = None) -> None:
+    """rclpy.init without rclpy's signal handlers; SIGINT and SIGTERM stop `spin`."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    signal.signal(signal.SIGINT, _on_signal)
+    signal.signal(signal.SIGTERM, _on_signal)
+
+
+def spin(node: Node, period_s: float = SPIN_PERIOD_S) -> None:
+    """Spin `node` until a stop signal (then KeyboardInterrupt, between callbacks) or the
+    context shuts down."""
+    executor = SingleThreadedExecutor(context=node.context)
+    executor.add_node(node)
+    try:
+        while node.context.ok() and not _stop:
+            executor.spin_once(timeout_sec=period_s)
+    finally:
+        executor.remove_node(node)
+        executor.shutdown(timeout_sec=0.0)
+    if _stop:
+        raise KeyboardInterrupt(_stop[0])
