@@ -273,7 +273,12 @@ def _record_real_run(out: Path, domain: int, duration: float = 4.0) -> Path:
         while hips.get_subscription_count() == 0:
             assert time.monotonic() < deadline and sim.poll() is None, 'the simulator never subscribed'
             time.sleep(0.05)
-        time.sleep(1.5)  # let the recorder discover the simulator's topics before the run starts
+        # The run must not start before the recorder subscribed to the simulator's topics (it
+        # subscribes once it sees their publishers; DDS discovery took ~4 s once on a busy machine).
+        sensors = ('/joint_states', '/odom', '/force_plate_1/wrench', '/force_plate_2/wrench')
+        while not all(node.count_subscribers(topic) for topic in sensors):
+            assert time.monotonic() < deadline + 60.0 and rec.poll() is None, 'the recorder never subscribed'
+            time.sleep(0.05)
         cmd = JointTrajectory(joint_names=list(HIP_JOINTS))
         for ti, qi in zip(tt, qq, strict=True):
             ns = round(ti * 1e9)
