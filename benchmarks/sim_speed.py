@@ -165,24 +165,28 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
             'received': dict(counts), 'expected': expected}
 
 
-def experiment_graph(config: Path) -> dict[str, object]:
+def small_atlas(path: Path) -> Path:
+    """An atlas just big enough for the 1M plans at 1.5 and 2 m/s (a few seconds to compute)."""
+    from tdrslip_core.atlas import AtlasSpec
+    from tdrslip_core.sweep import run_sweep
+
+    run_sweep(AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8, 0.9),
+                        beta_values=tuple(math.radians(b) for b in range(85, 90)),
+                        rslip_v_values=(1.6,)), path, workers=1)
+    return path
+
+
+def experiment_graph(config: Path, atlas: Path) -> dict[str, object]:
     """One unpaced run of an experiment's whole graph (sim, gait, planner, recorder) through
     `tdrslip experiment run`; the simulator's real-time factor from its log, counts from the bag."""
     import re
 
     from rosbags.highlevel import AnyReader
 
-    from tdrslip_core.atlas import AtlasSpec
-    from tdrslip_core.sweep import run_sweep
-
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     tmp = Path(tempfile.mkdtemp(prefix='sim_speed_graph_'))
     try:
-        atlas = tmp / 'atlas.json'  # small, enough for the 1M plans at 1.5 and 2 m/s
-        run_sweep(AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8, 0.9),
-                            beta_values=tuple(math.radians(b) for b in range(85, 90)),
-                            rslip_v_values=(1.6,)), atlas, workers=1)
         out = tmp / 'out'
         subprocess.run([str(Path(sys.executable).parent / 'tdrslip'), 'experiment', 'run', str(config),
                         '--runs', '1', '--out', str(out), '-p', f'planner:atlas:={atlas}',
@@ -243,8 +247,10 @@ def main() -> int:
     print(f'goal >= 3x real time for the node: {"met" if rtf_node >= 3.0 else "NOT met"}')
     if args.experiment is not None:
         rtfs = []
+        atlas_dir = Path(tempfile.mkdtemp(prefix='sim_speed_atlas_'))
+        atlas = small_atlas(atlas_dir / 'atlas.json')
         for k in range(max(1, args.repeat)):
-            graph = experiment_graph(args.experiment)
+            graph = experiment_graph(args.experiment, atlas)
             rtf_graph = float(graph['rtf'])  # type: ignore[arg-type]
             if math.isfinite(rtf_graph):
                 rtfs.append(rtf_graph)
@@ -252,6 +258,7 @@ def main() -> int:
                   f'recorder; unpaced): {rtf_graph:.2f}x real time, run {graph["status"]}')
             for topic, n in graph['expected'].items():  # type: ignore[union-attr]
                 print(f'  {topic}: recorded {graph["received"][topic]} of {n}')  # type: ignore[index]
+        shutil.rmtree(atlas_dir, ignore_errors=True)
         if not rtfs:
             print('goal >= 3x real time for the whole graph: no run succeeded')
             return 1

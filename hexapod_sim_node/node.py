@@ -89,11 +89,9 @@ from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
 from hexapod_sim_node.cdr import (
-    CdrReadError,
     clock_template,
     joint_state_template,
     odometry_template,
-    read_joint_trajectory,
     wrench_stamped_template,
 )
 from hexapod_sim_node.robot_model import (
@@ -184,10 +182,8 @@ class HexapodSimNode(Node):
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
         self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
-        # Raw: the window's CDR bytes are read by cdr.read_joint_trajectory (rclpy's conversion to
-        # message objects cost ~3-5 ms a 125-point window, ~7 % of an unpaced run's loop).
         self._command_sub = self.create_subscription(JointTrajectory, '/hip_trajectory', self._on_trajectory,
-                                                     _COMMAND_QOS, raw=True)
+                                                     _COMMAND_QOS)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
 
     # ------------------------------------------------------------------ parameters and commands
@@ -197,45 +193,44 @@ class HexapodSimNode(Node):
             return SetParametersResult(successful=False, reason='hexapod_sim parameters are read-only')
         return SetParametersResult(successful=True)
 
-    def _on_trajectory(self, data: bytes) -> None:
+    def _on_trajectory(self, msg: JointTrajectory) -> None:
         try:
-            self._insert(data)
+            self._insert(msg)
             self.received_commands += 1
         except TrajectoryError as exc:
             self.rejected_commands += 1
             self.get_logger().warning(f'/hip_trajectory rejected: {exc}')
 
-    def _insert(self, data: bytes) -> None:
-        """Check one window (CDR bytes of a JointTrajectory) and store it."""
-        try:
-            stamp_ns, names, points = read_joint_trajectory(data)
-        except CdrReadError as exc:
-            raise TrajectoryError(f'unreadable JointTrajectory: {exc}') from None
+    def _insert(self, msg: JointTrajectory) -> None:
+        """Check one window and store it (per field one array of all points, not a loop per point)."""
+        names = list(msg.joint_names)
         if sorted(names) != sorted(HIP_JOINTS):
             raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}')
-        n = len(points)
-        if n == 0:
+        points = msg.points
+        if len(points) == 0:
             raise TrajectoryError('the window has no points')
-        for i, point in enumerate(points):
-            if len(point[0]) != 6:
-                raise TrajectoryError(f'point {i} has {len(point[0])} positions, expected 6')
+        for i, p in enumerate(points):
+            if len(p.positions) != 6:
+                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6')
         cols = [self._hip_order[name] for name in names]
         arrays = []
-        for k, name in ((1, 'velocities'), (2, 'effort')):
-            given = len(points[0][k]) > 0
-            for i, point in enumerate(points):
-                m = len(point[k])
-                if not given and m:
+        for name in ('velocities', 'effort'):
+            rows = [getattr(p, name) for p in points]
+            given = len(rows[0]) > 0
+            for i, row in enumerate(rows):
+                if not given and len(row):
                     raise TrajectoryError(f'point {i}: {name} must be empty in all points or 6 in all')
-                if given and m != 6:
-                    raise TrajectoryError(f'point {i} has {m} {name}, expected 6 (as point 0)')
-            arrays.append(self._columns([point[k] for point in points], cols) if given else None)
-        t = (stamp_ns + np.array([point[3] for point in points], dtype=np.int64)) * 1e-9
-        q = self._columns([point[0] for point in points], cols)
+                if given and len(row) != 6:
+                    raise TrajectoryError(f'point {i} has {len(row)} {name}, expected 6 (as point 0)')
+            arrays.append(self._columns(rows, cols) if given else None)
+        t0 = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        t = (t0 + np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
+                            for p in points], dtype=np.int64)) * 1e-9
+        q = self._columns([p.positions for p in points], cols)
         self.commander.trajectory.insert(t, q, arrays[0], arrays[1])
 
     @staticmethod
-    def _columns(rows: list[np.ndarray], cols: list[int]) -> np.ndarray:
+    def _columns(rows: list[Any], cols: list[int]) -> np.ndarray:
         """(n, 6) in HIP_JOINTS order from per-point rows in the message's joint order."""
         out = np.empty((len(rows), 6))
         out[:, cols] = np.array(rows)

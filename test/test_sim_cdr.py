@@ -1,15 +1,11 @@
-"""The simulator's pre-serialized messages decode to the intended messages, same size as rclpy's;
-its JointTrajectory reader reads what rclpy serializes.
+"""The simulator's pre-serialized messages decode to the intended messages, same size as rclpy's.
 
 (rclpy leaves alignment padding uninitialised, so the bytes are compared through decoding.)
 """
 
 from __future__ import annotations
 
-import struct
-
 import numpy as np
-import pytest
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message, serialize_message
@@ -17,11 +13,9 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 from hexapod_sim_node.cdr import (
-    CdrReadError,
     clock_template,
     joint_state_template,
     odometry_template,
-    read_joint_trajectory,
     wrench_stamped_template,
 )
 from hexapod_sim_node.robot_model import HIP_JOINTS, KNEE_JOINTS
@@ -73,48 +67,3 @@ def test_odometry():
     assert m.child_frame_id == 'base_link' and m.pose.pose.orientation.w == 0.8
     assert m.twist.twist.angular.z == 0.6
     _same(t.data(), m)
-
-
-def _window(n: int, velocities: bool, effort: bool, seed: int):
-    from builtin_interfaces.msg import Duration
-    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
-
-    rng = np.random.default_rng(seed)
-    msg = JointTrajectory()
-    msg.header.stamp.sec, msg.header.stamp.nanosec = 7, 123_456_789
-    msg.header.frame_id = 'base_link' * seed  # '' for seed 0: shifts every later alignment
-    msg.joint_names = [str(name) for name in rng.permutation(HIP_JOINTS)]
-    for i in range(n):
-        p = JointTrajectoryPoint(positions=rng.normal(size=6).tolist(),
-                                 accelerations=rng.normal(size=i % 3).tolist())
-        if velocities:
-            p.velocities = rng.normal(size=6).tolist()
-        if effort:
-            p.effort = rng.normal(size=6).tolist()
-        p.time_from_start = Duration(sec=i // 7, nanosec=(i * 2_000_003) % 1_000_000_000)
-        msg.points.append(p)
-    return msg
-
-
-def test_joint_trajectory_reader_matches_rclpy():
-    for seed, (n, velocities, effort) in enumerate([(125, True, True), (3, False, True), (1, True, False),
-                                                    (0, False, False), (40, False, False)]):
-        msg = _window(n, velocities, effort, seed)
-        stamp, names, points = read_joint_trajectory(serialize_message(msg))
-        assert stamp == 7 * 1_000_000_000 + 123_456_789
-        assert names == list(msg.joint_names)
-        assert len(points) == n
-        for (pos, vel, eff, tfs), ref in zip(points, msg.points, strict=True):
-            assert pos.tolist() == list(ref.positions)
-            assert vel.tolist() == list(ref.velocities) and eff.tolist() == list(ref.effort)
-            assert tfs == ref.time_from_start.sec * 1_000_000_000 + ref.time_from_start.nanosec
-
-
-def test_joint_trajectory_reader_rejects_broken_bytes():
-    data = serialize_message(_window(10, True, True, 1))
-    for bad in (data[:len(data) // 2], data[:3], b'\x00\x00' + data[2:]):
-        with pytest.raises(CdrReadError):
-            read_joint_trajectory(bad)
-    # a sequence length pointing past the end
-    with pytest.raises(CdrReadError):
-        read_joint_trajectory(data[:12] + struct.pack('<I', 10**9) + data[16:])
