@@ -28,6 +28,7 @@ A = np.ascontiguousarray(_dop.A[:N_STAGES, :N_STAGES], dtype=np.float64)
 B = np.ascontiguousarray(_dop.B, dtype=np.float64)
 E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
 E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
+C = np.ascontiguousarray(_dop.C[:N_STAGES], dtype=np.float64)  # stage times (torque profile)
 
 NSTATE = 6  # theta, phi, theta_dot, phi_dot, work of tau, damper dissipation
 
@@ -52,8 +53,9 @@ O_X_TD, O_FRICTION, O_REVERSE, O_STEPS = 16, 17, 18, 19
 O_E_TD, O_E_LO, O_FY_TD = 20, 21, 22
 NOUT = 23
 
-# Params row: l, r, phi0, k, c, q_theta.
-P_L, P_R, P_PHI0, P_K, P_C, P_Q = 0, 1, 2, 3, 4, 5
+# Params row: l, r, phi0, k, c, q_theta (at full torque), tau_rise.
+P_L, P_R, P_PHI0, P_K, P_C, P_Q, P_TR = 0, 1, 2, 3, 4, 5, 6
+NPARAM = 7
 
 FRICTION_MIN_FY = 0.1  # friction demand |Fx|/Fy is reported where Fy >= 0.1 m g
 MAX_STEPS = 20000  # accepted + rejected steps per stance, then give up
@@ -61,27 +63,41 @@ MAX_STEPS = 20000  # accepted + rejected steps per stance, then give up
 SINGULAR_TOL = 2e-2
 
 _acc = njit(cache=True, inline='always', error_model='numpy')(_dyn.accelerations)
+_ramp = njit(cache=True, inline='always', error_model='numpy')(_dyn.torque_ramp)
 
 
 @njit(cache=True, inline='always', error_model='numpy')
-def _rhs(y: Any, p: Any, out: Any) -> None:
-    thdd, phdd, _, _ = _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])
+def _q(t: float, p: Any) -> Any:
+    """Q_theta at time t after touchdown (``dynamics.q_theta_at``, with the jitted ramp):
+    p[P_Q] itself when tau_rise = 0, the paper's constant torque, so that path is unchanged."""
+    tr = p[P_TR]
+    if tr > 0.0 and t < tr:
+        return p[P_Q] * _ramp(t / tr)
+    return p[P_Q]
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _rhs(t: float, y: Any, p: Any, out: Any) -> None:
+    q = _q(t, p)
+    thdd, phdd, _, _ = _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], q)
     out[0] = y[2]
     out[1] = y[3]
     out[2] = thdd
     out[3] = phdd
-    out[4] = p[5] * y[2]          # dW/dt = Q_theta theta_dot
+    out[4] = q * y[2]             # dW/dt = Q_theta(t) theta_dot
     out[5] = p[4] * y[3] * y[3]   # dD/dt = c phi_dot^2
 
 
 @njit(cache=True, error_model='numpy')
-def _fy(y: Any, p: Any) -> float:
-    return _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])[3]
+def _fy(t: float, y: Any, p: Any) -> float:
+    return _acc(y[0], y[1], y[2], y[3], p[0], p[1], p[2], p[3], p[4], _q(t, p))[3]
 
 
 @njit(cache=True, error_model='numpy')
-def _step(y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any, ytmp: Any) -> None:
-    """One DOP853 step from y (with f0 = f(y)); fills ynew, fnew = f(ynew) and stages K."""
+def _step(t: float, y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any,
+          ytmp: Any) -> None:
+    """One DOP853 step from (t, y) (with f0 = f(t, y)); fills ynew, fnew = f(t + h, ynew) and
+    stages K."""
     n = NSTATE
     for j in range(n):
         K[0, j] = f0[j]
@@ -91,13 +107,13 @@ def _step(y: Any, f0: Any, h: float, p: Any, K: Any, ynew: Any, fnew: Any, ytmp:
             for m in range(s):
                 acc += A[s, m] * K[m, j]
             ytmp[j] = y[j] + h * acc
-        _rhs(ytmp, p, K[s])
+        _rhs(t + C[s] * h, ytmp, p, K[s])
     for j in range(n):
         acc = 0.0
         for m in range(N_STAGES):
             acc += B[m] * K[m, j]
         ynew[j] = y[j] + h * acc
-    _rhs(ynew, p, fnew)
+    _rhs(t + h, ynew, p, fnew)
     for j in range(n):
         K[N_STAGES, j] = fnew[j]
 
@@ -122,8 +138,9 @@ def _error_norm(K: Any, h: float, y: Any, ynew: Any, rtol: float, atol: float) -
 
 
 @njit(cache=True, error_model='numpy')
-def _hermite_fy(y: Any, f: Any, ynew: Any, fnew: Any, h: float, s: float, p: Any, tmp: Any) -> float:
-    """Fy on the cubic Hermite interpolant of a step at s in [0, h]."""
+def _hermite_fy(t: float, y: Any, f: Any, ynew: Any, fnew: Any, h: float, s: float, p: Any,
+                tmp: Any) -> float:
+    """Fy on the cubic Hermite interpolant of a step from t, at t + s, s in [0, h]."""
     x = s / h
     h00 = (1.0 + 2.0 * x) * (1.0 - x) ** 2
     h10 = x * (1.0 - x) ** 2
@@ -131,12 +148,12 @@ def _hermite_fy(y: Any, f: Any, ynew: Any, fnew: Any, h: float, s: float, p: Any
     h11 = x * x * (x - 1.0)
     for j in range(4):
         tmp[j] = h00 * y[j] + h10 * h * f[j] + h01 * ynew[j] + h11 * h * fnew[j]
-    return _fy(tmp, p)
+    return _fy(t + s, tmp, p)
 
 
 @njit(cache=True, error_model='numpy')
-def _hermite_root(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb: float, p: Any,
-                  tmp: Any) -> tuple[float, float]:
+def _hermite_root(t: float, y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb: float,
+                  p: Any, tmp: Any) -> tuple[float, float]:
     """Root of Fy on the step's Hermite interpolant (Illinois) and the slope there."""
     a = 0.0
     b = h
@@ -146,7 +163,7 @@ def _hermite_root(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb:
         m = (a * fb - b * fa) / (fb - fa)
         if not (a < m < b):
             m = 0.5 * (a + b)
-        fm = _hermite_fy(y, f, ynew, fnew, h, m, p, tmp)
+        fm = _hermite_fy(t, y, f, ynew, fnew, h, m, p, tmp)
         if fm > 0.0:
             a = m
             fa = fm
@@ -164,16 +181,16 @@ def _hermite_root(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb:
     ds = 1e-6 * h
     lo = max(m - ds, 0.0)
     hi = min(m + ds, h)
-    slope = (_hermite_fy(y, f, ynew, fnew, h, hi, p, tmp)
-             - _hermite_fy(y, f, ynew, fnew, h, lo, p, tmp)) / (hi - lo)
+    slope = (_hermite_fy(t, y, f, ynew, fnew, h, hi, p, tmp)
+             - _hermite_fy(t, y, f, ynew, fnew, h, lo, p, tmp)) / (hi - lo)
     if not slope < 0.0:
         slope = (fb - fa) / h if fb != fa else -1.0
     return m, slope
 
 
 @njit(cache=True, error_model='numpy')
-def _friction_at_crossing(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float, fb: float,
-                          p: Any, tmp: Any) -> float:
+def _friction_at_crossing(t: float, y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: float,
+                          fb: float, p: Any, tmp: Any) -> float:
     """|Fx|/Fy where Fy crosses FRICTION_MIN_FY inside a step (Hermite interpolant, bisection).
 
     With a hip torque the friction demand grows as Fy falls, so its maximum over the loaded
@@ -184,14 +201,15 @@ def _friction_at_crossing(y: Any, f: Any, ynew: Any, fnew: Any, h: float, fa: fl
     ga = fa - FRICTION_MIN_FY
     for _ in range(50):
         m = 0.5 * (a + b)
-        gm = _hermite_fy(y, f, ynew, fnew, h, m, p, tmp) - FRICTION_MIN_FY
+        gm = _hermite_fy(t, y, f, ynew, fnew, h, m, p, tmp) - FRICTION_MIN_FY
         if (gm > 0.0) == (ga > 0.0):
             a = m
             ga = gm
         else:
             b = m
-    _hermite_fy(y, f, ynew, fnew, h, 0.5 * (a + b), p, tmp)
-    _, _, fx, fyv = _acc(tmp[0], tmp[1], tmp[2], tmp[3], p[0], p[1], p[2], p[3], p[4], p[5])
+    s = 0.5 * (a + b)
+    _hermite_fy(t, y, f, ynew, fnew, h, s, p, tmp)
+    _, _, fx, fyv = _acc(tmp[0], tmp[1], tmp[2], tmp[3], p[0], p[1], p[2], p[3], p[4], _q(t + s, p))
     return abs(fx) / max(fyv, FRICTION_MIN_FY)
 
 
@@ -214,10 +232,10 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
     ytmp = np.empty(n)
     yl = np.empty(n)
     fl = np.empty(n)
-    _rhs(y, p, f)
+    _rhs(0.0, y, p, f)
     l, r = p[P_L], p[P_R]
 
-    fy0 = _fy(y, p)
+    fy0 = _fy(0.0, y, p)
     out[O_FY_TD] = fy0
     if not fy0 > -1e-12:
         out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
@@ -225,8 +243,8 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
     if fy0 <= 1e-12:
         # Fy = 0 at touchdown (R-SLIP: spring at rest, no torque): its sign just after
         # touchdown decides, before any step could step over a short negative dip.
-        _step(y, f, 1e-7, p, K, ynew, fnew, ytmp)
-        if not _fy(ynew, p) > 0.0:
+        _step(0.0, y, f, 1e-7, p, K, ynew, fnew, ytmp)
+        if not _fy(1e-7, ynew, p) > 0.0:
             out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
             return 0
     n_samp = t_samples.shape[0]
@@ -259,7 +277,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
         if (h_try < 1e-12 * (1.0 + t) and not hit_sample) or steps + rejects > MAX_STEPS + n_samp:
             status = FAIL_NONFINITE  # step size underflow or runaway step count
             break
-        _step(y, f, h_try, p, K, ynew, fnew, ytmp)
+        _step(t, y, f, h_try, p, K, ynew, fnew, ytmp)
         err = _error_norm(K, h_try, y, ynew, rtol, atol)
         if not math.isfinite(err):
             rejects += 1
@@ -276,7 +294,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
         else:
             fac = min(10.0, max(0.2, 0.9 * err ** (-1.0 / 8.0)))
         h_next = h_try * fac
-        fy_new = _fy(ynew, p)
+        fy_new = _fy(t + h_try, ynew, p)
         if fy_new <= 0.0:
             a_h = 0.0
             fa_root = fy_prev
@@ -284,19 +302,20 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
                 # Only at touchdown (R-SLIP has Fy = 0 exactly there): look just after it.
                 # If the force is already negative the leg would pull on the ground.
                 h_probe = 1e-6 * h_try
-                _step(y, f, h_probe, p, K, ytmp, fl, yl)
-                fa_root = _fy(ytmp, p)
+                _step(t, y, f, h_probe, p, K, ytmp, fl, yl)
+                fa_root = _fy(t + h_probe, ytmp, p)
                 if not fa_root > 0.0:
                     status = FAIL_NEGATIVE_FORCE_TD
                     break
                 a_h = h_probe
             b_h = h_try
-            m_h, slope = _hermite_root(y, f, ynew, fnew, h_try, max(fy_prev, fa_root), fy_new, p, ytmp)
+            m_h, slope = _hermite_root(t, y, f, ynew, fnew, h_try, max(fy_prev, fa_root), fy_new, p,
+                                       ytmp)
             for _ in range(60):
                 if not (a_h < m_h < b_h):
                     m_h = 0.5 * (a_h + b_h)
-                _step(y, f, m_h, p, K, ytmp, fl, yl)
-                fm = _fy(ytmp, p)
+                _step(t, y, f, m_h, p, K, ytmp, fl, yl)
+                fm = _fy(t + m_h, ytmp, p)
                 if fm > 0.0:
                     a_h = m_h
                 else:
@@ -311,7 +330,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             status = OK
         else:
             if (fy_prev - FRICTION_MIN_FY) * (fy_new - FRICTION_MIN_FY) < 0.0:
-                dem = _friction_at_crossing(y, f, ynew, fnew, h_try, fy_prev, fy_new, p, ytmp)
+                dem = _friction_at_crossing(t, y, f, ynew, fnew, h_try, fy_prev, fy_new, p, ytmp)
                 if dem > friction:
                     friction = dem
             t = t + h_try
@@ -330,7 +349,7 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             thd_max = y[2]
         th = y[0]
         ph = y[1]
-        _, _, fx, fyv = _acc(th, ph, y[2], y[3], p[0], p[1], p[2], p[3], p[4], p[5])
+        _, _, fx, fyv = _acc(th, ph, y[2], y[3], p[0], p[1], p[2], p[3], p[4], _q(t, p))
         if fyv >= FRICTION_MIN_FY:
             dem = abs(fx) / fyv
             if dem > friction:
@@ -452,7 +471,7 @@ def stride_one(p: Any, beta: float, v: float, alpha: float, rtol: float, atol: f
 @njit(cache=True, parallel=True, error_model='numpy')
 def stride_batch(params: Any, beta: Any, v: Any, alpha: Any, rtol: float, atol: float,
                  t_max: float) -> Any:
-    """Strides for N states; params (N, 6), beta/v/alpha (N,). Returns (N, NOUT)."""
+    """Strides for N states; params (N, NPARAM), beta/v/alpha (N,). Returns (N, NOUT)."""
     n = v.shape[0]
     out = np.empty((n, NOUT))
     for i in prange(n):

@@ -61,6 +61,30 @@ def joint_rates(theta: float, phi: float, xdot: float, ydot: float, l: float,
     return (a22 * xdot - a12 * ydot) / det, (-a21 * xdot + a11 * ydot) / det
 
 
+def torque_ramp(s: float) -> float:
+    """The torque profile's shape at s = t / tau_rise: 3 s^2 - 2 s^3 on [0, 1], 1 after.
+
+    Why this shape: the paper's model builds the torque instantly at touchdown, "yielding the
+    nonzero forces during leg touchdown", while the robot's ground forces "rise gradually"
+    (robot experiments). Starting from 0 removes that force step; zero slope at both ends (C1) keeps
+    the torque rate continuous, so the adaptive integrators see no kink where the ramp starts
+    or ends, and the full torque is reached exactly at tau_rise (no tail, unlike a lag).
+    """
+    if s >= 1.0:
+        return 1.0
+    if s <= 0.0:
+        return 0.0
+    return s * s * (3.0 - 2.0 * s)
+
+
+def q_theta_at(t: float, q_full: float, tau_rise: float) -> float:
+    """Q_theta at time t after touchdown, eq. (6) with the torque profile: q_full times the
+    ramp over tau_rise. tau_rise = 0 (and t >= tau_rise) return q_full itself, untouched."""
+    if tau_rise > 0.0 and t < tau_rise:
+        return q_full * torque_ramp(t / tau_rise)
+    return q_full
+
+
 def generalized_forces(phi: float, phi_dot: float, phi0: float, k: float, c: float,
                        q_theta: float) -> tuple[float, float]:
     """Non-inertial, non-gravity generalized forces: eq. (6) plus spring (4) and damper (5)."""

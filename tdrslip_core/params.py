@@ -9,12 +9,20 @@ l0 = l + r (1 - cos phi0)), m = 1 and g = 1. The dimensionless groups (Section I
 Torque sign: ``tau`` is positive when it does positive work on forward running. Forward
 running has theta decreasing in stance, so the generalized force of eq. (6) is
 Q_theta = -tau (see ``ModelParams.q_theta``).
+
+Torque profile (the paper's future work, Conclusion: "modifying the input torque profile"):
+with ``tau_rise`` > 0 the hip torque rises from 0 at touchdown to ``tau`` over ``tau_rise``
+after touchdown as a C1 smoothstep and stays at ``tau`` (``dynamics.torque_ramp``);
+``tau_rise`` = 0 is the paper's constant torque, built instantly at touchdown. ``RobotParams.tau_rise_s``
+is the same in seconds; ``to_model`` / ``from_model`` are the one place it is converted.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+
+from tdrslip_core import dynamics as _dyn
 
 G_EARTH = 9.80665
 
@@ -42,7 +50,8 @@ class ModelParams:
     """Dimensionless TDR-SLIP parameters (l0 = m = g = 1).
 
     l: upper segment length; r: rim radius; phi0: spring rest angle (rad);
-    k, c, tau: torsional stiffness, damping and hip torque (tau > 0 does positive work).
+    k, c, tau: torsional stiffness, damping and hip torque (tau > 0 does positive work);
+    tau_rise: time over which the torque rises from 0 to tau after touchdown (0: a step).
     R-SLIP is c = tau = 0.
     """
 
@@ -52,6 +61,7 @@ class ModelParams:
     k: float = 5.0
     c: float = 1.0
     tau: float = 0.3
+    tau_rise: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, 'l', _check('l', self.l, low=0.0, low_open=True))
@@ -61,11 +71,17 @@ class ModelParams:
         object.__setattr__(self, 'k', _check('k', self.k, low=0.0, low_open=True))
         object.__setattr__(self, 'c', _check('c', self.c))
         object.__setattr__(self, 'tau', _check('tau', self.tau))
+        object.__setattr__(self, 'tau_rise', _check('tau_rise', self.tau_rise))
 
     @property
     def q_theta(self) -> float:
-        """Generalized force on theta, eq. (6), in the paper's coordinates: Q_theta = -tau."""
+        """Generalized force on theta, eq. (6), in the paper's coordinates: Q_theta = -tau
+        (at full torque, i.e. from ``tau_rise`` after touchdown on)."""
         return -self.tau
+
+    def q_theta_at(self, t: float) -> float:
+        """Q_theta at time ``t`` after touchdown: -tau(t), eq. (6) with the torque profile."""
+        return _dyn.q_theta_at(t, -self.tau, self.tau_rise)
 
     @property
     def is_conservative(self) -> bool:
@@ -79,13 +95,13 @@ class ModelParams:
 
     def replace(self, **changes: float) -> ModelParams:
         values = {'l': self.l, 'r': self.r, 'phi0': self.phi0, 'k': self.k, 'c': self.c,
-                  'tau': self.tau}
+                  'tau': self.tau, 'tau_rise': self.tau_rise}
         values.update(changes)
         return ModelParams(**values)
 
     @classmethod
     def from_geometry(cls, *, r_over_l0: float, phi0: float, k: float, c: float,
-                      tau: float) -> ModelParams:
+                      tau: float, tau_rise: float = 0.0) -> ModelParams:
         """Model with l0 = 1 exactly: l = 1 - r (1 - cos phi0)."""
         r = _check('r_over_l0', r_over_l0, low=0.0, low_open=True)
         p0 = _check('phi0', phi0, low=0.0, high=math.pi, low_open=True)
@@ -94,14 +110,14 @@ class ModelParams:
             msg = (f'r_over_l0 = {r_over_l0!r} with phi0 = {math.degrees(p0):g} deg leaves no upper '
                    f'segment (l = {l:g}); need r (1 - cos phi0) < 1')
             raise ValueError(msg)
-        return cls(l=l, r=r, phi0=p0, k=k, c=c, tau=tau)
+        return cls(l=l, r=r, phi0=p0, k=k, c=c, tau=tau, tau_rise=tau_rise)
 
 
 @dataclass(frozen=True)
 class RobotParams:
     """Dimensional robot (SI units). Spring, damper and torque are PER LEG; a tripod of
     ``legs_in_stance`` legs is the model's single leg, so the model's k, c, tau are that many
-    legs' worth.
+    legs' worth. ``tau_rise_s``: the torque's rise time after touchdown (s).
     """
 
     mass: float = 2.9
@@ -113,6 +129,7 @@ class RobotParams:
     tau: float = 0.0
     legs_in_stance: int = 3
     g: float = field(default=G_EARTH)
+    tau_rise_s: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ('mass', 'l0', 'r', 'k_t', 'g'):
@@ -121,6 +138,7 @@ class RobotParams:
                                                 low_open=True))
         object.__setattr__(self, 'c_t', _check('c_t', self.c_t))
         object.__setattr__(self, 'tau', _check('tau', self.tau))
+        object.__setattr__(self, 'tau_rise_s', _check('tau_rise_s', self.tau_rise_s))
         if isinstance(self.legs_in_stance, bool) or not isinstance(self.legs_in_stance, int) \
                 or self.legs_in_stance < 1:
             msg = f'legs_in_stance = {self.legs_in_stance!r} must be an integer >= 1'
@@ -165,6 +183,7 @@ class RobotParams:
             k=n * self.k_t / mgl,
             c=n * self.c_t / (self.mass * self.l0 * math.sqrt(self.g * self.l0)),
             tau=n * self.tau / mgl,
+            tau_rise=self.tau_rise_s / self.time_scale,
         )
 
     @classmethod
@@ -177,6 +196,7 @@ class RobotParams:
         mass = _check('mass', mass, low=0.0, low_open=True)
         l0 = _check('l0', l0, low=0.0, low_open=True)
         scale = l0 / model.l0  # metres per model length unit
+        seconds = math.sqrt(scale / g)  # seconds per model time unit
         n = legs_in_stance
         mgl = mass * g * l0
         return cls(
@@ -184,5 +204,5 @@ class RobotParams:
             k_t=model.k * mgl / n / model.l0,
             c_t=model.c * mass * l0 * math.sqrt(g * l0) / n / model.l0 ** 1.5,
             tau=model.tau * mgl / n / model.l0,
-            legs_in_stance=n, g=g,
+            legs_in_stance=n, g=g, tau_rise_s=model.tau_rise * seconds,
         )

@@ -138,9 +138,9 @@ def _check_state(beta: float, v: float, alpha: float) -> None:
 
 
 def params_row(params: ModelParams) -> FloatArray:
-    """The kernel's parameter row (l, r, phi0, k, c, Q_theta)."""
-    return np.array([params.l, params.r, params.phi0, params.k, params.c, params.q_theta],
-                    dtype=np.float64)
+    """The kernel's parameter row (l, r, phi0, k, c, Q_theta at full torque, tau_rise)."""
+    return np.array([params.l, params.r, params.phi0, params.k, params.c, params.q_theta,
+                     params.tau_rise], dtype=np.float64)
 
 
 def _trajectory(params: ModelParams, beta: float, t: FloatArray, q: FloatArray) -> StanceTrajectory:
@@ -157,7 +157,8 @@ def _trajectory(params: ModelParams, beta: float, t: FloatArray, q: FloatArray) 
         th, ph, thd, phd = (float(q[i, 0]), float(q[i, 1]), float(q[i, 2]), float(q[i, 3]))
         x[i], y[i] = dyn.mass_position(th, ph, p.l, p.r, p.phi0, beta)
         xd[i], yd[i] = dyn.mass_velocity(th, ph, thd, phd, p.l, p.r)
-        fx[i], fy[i] = dyn.ground_force(th, ph, phd, p.l, p.r, p.phi0, p.k, p.c, p.q_theta)
+        fx[i], fy[i] = dyn.ground_force(th, ph, phd, p.l, p.r, p.phi0, p.k, p.c,
+                                        p.q_theta_at(float(t[i])))
     return StanceTrajectory(t=t.copy(), theta=q[:, 0].copy(), phi=q[:, 1].copy(),
                             theta_dot=q[:, 2].copy(), phi_dot=q[:, 3].copy(),
                             x=x, y=y, xdot=xd, ydot=yd, fx=fx, fy=fy)
@@ -252,16 +253,16 @@ def _reference_stride(params: ModelParams, beta: float, v: float, alpha: float, 
     y_td = dyn.touchdown_height(beta, p.l, p.r, p.phi0)
     row[K.O_X_TD] = dyn.mass_position(th0, ph0, p.l, p.r, p.phi0, beta)[0]
     row[K.O_E_TD] = 0.5 * v * v + y_td
-    fy0 = dyn.ground_force(th0, ph0, phd0, p.l, p.r, p.phi0, p.k, p.c, p.q_theta)[1]
+    fy0 = dyn.ground_force(th0, ph0, phd0, p.l, p.r, p.phi0, p.k, p.c, p.q_theta_at(0.0))[1]
     row[K.O_FY_TD] = fy0
 
-    def rhs(_t: float, s: FloatArray) -> list[float]:
-        thdd, phdd, _, _ = dyn.accelerations(s[0], s[1], s[2], s[3], p.l, p.r, p.phi0, p.k, p.c,
-                                             p.q_theta)
-        return [s[2], s[3], thdd, phdd, p.q_theta * s[2], p.c * s[3] * s[3]]
+    def rhs(t: float, s: FloatArray) -> list[float]:
+        q = p.q_theta_at(t)  # eq. (6) with the torque profile
+        thdd, phdd, _, _ = dyn.accelerations(s[0], s[1], s[2], s[3], p.l, p.r, p.phi0, p.k, p.c, q)
+        return [s[2], s[3], thdd, phdd, q * s[2], p.c * s[3] * s[3]]
 
-    def liftoff(_t: float, s: FloatArray) -> float:
-        return dyn.ground_force(s[0], s[1], s[3], p.l, p.r, p.phi0, p.k, p.c, p.q_theta)[1]
+    def liftoff(t: float, s: FloatArray) -> float:
+        return dyn.ground_force(s[0], s[1], s[3], p.l, p.r, p.phi0, p.k, p.c, p.q_theta_at(t))[1]
 
     def rim(_t: float, s: FloatArray) -> float:
         return math.cos(s[1] - s[0])
@@ -296,7 +297,7 @@ def _reference_stride(params: ModelParams, beta: float, v: float, alpha: float, 
         t_end = float(sol.t[-1])
         s_end = sol.y[:, -1]
     th, ph, thd, phd = (float(s_end[0]), float(s_end[1]), float(s_end[2]), float(s_end[3]))
-    if code == 0 and liftoff(0.0, sol.y[:, 1]) <= 0.0 and fy0 <= 1e-12:
+    if code == 0 and liftoff(float(sol.t[1]), sol.y[:, 1]) <= 0.0 and fy0 <= 1e-12:
         code = 1
     x, y = dyn.mass_position(th, ph, p.l, p.r, p.phi0, beta)
     xd, yd = dyn.mass_velocity(th, ph, thd, phd, p.l, p.r)
