@@ -6,10 +6,10 @@ each over all landing angles - computed independently by ``compute_cell`` (a pur
 picklable function), so local worker processes or a Dask cluster can share the work.
 ``run_sweep`` (in ``tdrslip_core.sweep``) does the scheduling, resuming and file writing.
 
-File format (JSON, ``format: tdrslip-atlas``, ``version: 1``)::
+File format (JSON, ``format: tdrslip-atlas``, ``version: 2``)::
 
-    {"format": "tdrslip-atlas", "version": 1,
-     "spec": {"l", "r", "phi0", "k", "c_values", "tau_values", "beta_values",
+    {"format": "tdrslip-atlas", "version": 2,
+     "spec": {"l", "r", "phi0", "k", "tau_rise", "c_values", "tau_values", "beta_values",
               "rslip_v_values", "grid": {"v_min", "v_max", "n_v", "alpha_min",
               "alpha_max", "n_alpha"}},
      "points": [{"kind": "tdr" | "rslip", "c", "tau", "beta", "v", "alpha",
@@ -21,6 +21,8 @@ File format (JSON, ``format: tdrslip-atlas``, ``version: 1``)::
 
 All values are dimensionless (l0 = m = g = 1), angles in radians; floats are written with
 Python's shortest round-trip repr, so a loaded atlas equals the computed one exactly.
+Version 2 added ``spec.tau_rise`` (the torque's rise time, one per atlas); a version-1 file
+has none and reads as ``tau_rise = 0``, the constant torque it was computed with.
 """
 
 from __future__ import annotations
@@ -38,7 +40,9 @@ from tdrslip_core.params import ModelParams, RobotParams
 from tdrslip_core.return_map import FixedPoint, SearchGrid, find_fixed_points
 
 ATLAS_FORMAT = 'tdrslip-atlas'
-ATLAS_VERSION = 1
+ATLAS_VERSION = 2
+#: Versions this module reads: 1 (before tau_rise) loads as tau_rise = 0.
+READABLE_VERSIONS = (1, 2)
 
 
 class AtlasError(ValueError):
@@ -56,7 +60,8 @@ ATLAS_GRID = SearchGrid(n_v=32, n_alpha=45)
 
 @dataclass(frozen=True)
 class AtlasSpec:
-    """What a sweep covers. Geometry l, r, phi0 and stiffness k are common to all cells."""
+    """What a sweep covers. Geometry l, r, phi0, stiffness k and the torque's rise time
+    tau_rise are common to all cells."""
 
     l: float = ModelParams().l
     r: float = ModelParams().r
@@ -67,9 +72,15 @@ class AtlasSpec:
     beta_values: tuple[float, ...] = tuple(math.radians(b) for b in range(60, 90))
     rslip_v_values: tuple[float, ...] = tuple(round(0.6 + 0.05 * i, 10) for i in range(49))
     grid: SearchGrid = ATLAS_GRID
+    tau_rise: float = 0.0
 
     def __post_init__(self) -> None:
-        ModelParams(l=self.l, r=self.r, phi0=self.phi0, k=self.k, c=0.0, tau=0.0)  # validates
+        try:
+            ModelParams(l=self.l, r=self.r, phi0=self.phi0, k=self.k, c=0.0, tau=0.0,
+                        tau_rise=self.tau_rise)  # validates
+        except ValueError as exc:
+            raise AtlasError(str(exc)) from None
+        object.__setattr__(self, 'tau_rise', float(self.tau_rise))
         for name in ('c_values', 'tau_values', 'beta_values', 'rslip_v_values'):
             values = tuple(float(x) for x in getattr(self, name))
             object.__setattr__(self, name, values)
@@ -84,7 +95,8 @@ class AtlasSpec:
             raise AtlasError(msg)
 
     def model(self, c: float, tau: float) -> ModelParams:
-        return ModelParams(l=self.l, r=self.r, phi0=self.phi0, k=self.k, c=c, tau=tau)
+        return ModelParams(l=self.l, r=self.r, phi0=self.phi0, k=self.k, c=c, tau=tau,
+                           tau_rise=self.tau_rise)
 
     def cells(self) -> list[Cell]:
         """TDR-SLIP rows (c, tau) with c > 0 or tau > 0, then R-SLIP speeds."""
@@ -107,7 +119,7 @@ class AtlasSpec:
                        c_values=tuple(d['c_values']), tau_values=tuple(d['tau_values']),
                        beta_values=tuple(d['beta_values']),
                        rslip_v_values=tuple(d['rslip_v_values']),
-                       grid=_grid_from_json(d['grid']))
+                       grid=_grid_from_json(d['grid']), tau_rise=float(d.get('tau_rise', 0.0)))
         except (KeyError, TypeError) as exc:
             msg = f'atlas spec is missing or has a malformed field: {exc}'
             raise AtlasError(msg) from None
@@ -240,8 +252,9 @@ class Atlas:
         if not isinstance(d, Mapping) or d.get('format') != ATLAS_FORMAT:
             msg = f'{source}: not a tdrslip atlas (format field is not {ATLAS_FORMAT!r})'
             raise AtlasError(msg)
-        if d.get('version') != ATLAS_VERSION:
-            msg = f'{source}: atlas version {d.get("version")!r} is not supported (need {ATLAS_VERSION})'
+        if d.get('version') not in READABLE_VERSIONS:
+            msg = (f'{source}: atlas version {d.get("version")!r} is not supported (need one of '
+                   f'{", ".join(map(str, READABLE_VERSIONS))})')
             raise AtlasError(msg)
         try:
             spec = AtlasSpec.from_json(d['spec'])

@@ -133,7 +133,8 @@ class ModelPlan:
     theta, theta_dot, phi, phi_dot: the model's coordinates (rad) and rates (rad/s) at t;
     stance_s, flight_s: model stance and flight times (s); beta: landing angle (rad, = theta[0]);
     tau_per_leg: hip torque of one leg (N m, > 0 does positive work on forward running; the
-    model's tripod torque is TRIPOD_LEGS times this); plan_id: increments per new plan.
+    model's tripod torque is TRIPOD_LEGS times this; it rises over tau_rise_s after touchdown,
+    ``effort_at``); plan_id: increments per new plan.
     """
 
     plan_id: int
@@ -146,6 +147,7 @@ class ModelPlan:
     flight_s: float
     beta: float
     tau_per_leg: float
+    tau_rise_s: float = 0.0
 
     def __post_init__(self) -> None:
         if isinstance(self.plan_id, bool) or not isinstance(self.plan_id, (int, np.integer)):
@@ -157,6 +159,7 @@ class ModelPlan:
         object.__setattr__(self, 'flight_s', _finite('flight_s', self.flight_s, positive=True))
         object.__setattr__(self, 'beta', _finite('beta', self.beta))
         object.__setattr__(self, 'tau_per_leg', _finite('tau_per_leg', self.tau_per_leg))
+        object.__setattr__(self, 'tau_rise_s', _finite('tau_rise_s', self.tau_rise_s, nonnegative=True))
         t = self.t
         if t[0] != 0.0 or np.any(np.diff(t) <= 0.0):
             msg = 't must start at 0 (touchdown) and strictly increase'
@@ -201,6 +204,14 @@ class ModelPlan:
     @property
     def qdot_liftoff(self) -> float:
         return -float(self.theta_dot[-1])
+
+    def effort_at(self, s: ArrayLike) -> FloatArray:
+        """Hip torque of one leg (N m) at times s from touchdown: the model's torque profile."""
+        s = np.asarray(s, dtype=np.float64)
+        if self.tau_rise_s == 0.0:
+            return np.full(s.shape, self.tau_per_leg)
+        x = np.clip(s / self.tau_rise_s, 0.0, 1.0)
+        return self.tau_per_leg * x * x * (3.0 - 2.0 * x)  # dynamics.torque_ramp, vectorized
 
     def theta_at(self, s: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """theta and theta_dot at times s from touchdown (clipped to the stance), cubic Hermite
@@ -266,7 +277,8 @@ def plan_from_fixed_point(fp: FixedPoint, robot: RobotParams, *, plan_id: int, s
     tau_leg = fp.params.tau * force * length / TRIPOD_LEGS
     plan = ModelPlan(plan_id=plan_id, t=st.t * time, theta=st.theta, theta_dot=st.theta_dot / time,
                      phi=st.phi, phi_dot=st.phi_dot / time, stance_s=stride.stance_time * time,
-                     flight_s=stride.flight_time * time, beta=fp.beta, tau_per_leg=tau_leg)
+                     flight_s=stride.flight_time * time, beta=fp.beta, tau_per_leg=tau_leg,
+                     tau_rise_s=fp.params.tau_rise * time)
     nf = flight_samples or max(2, round(samples * stride.flight_time / stride.stance_time))
     tf = np.linspace(0.0, stride.flight_time, nf)[1:]
     lo = stride.liftoff
@@ -531,7 +543,6 @@ class TripodGait:
         VTD = np.array([e.plan.qdot_touchdown for e in epochs])
         QLO = np.array([e.plan.q_liftoff for e in epochs])
         VLO = np.array([e.plan.qdot_liftoff for e in epochs])
-        TAU = np.array([e.plan.tau_per_leg for e in epochs])
 
         turns = TWO_PI * (k // 2)
         td = W0[e_of_k] + (k - K0[e_of_k]) * T[e_of_k]
@@ -547,7 +558,7 @@ class TripodGait:
                 th, thd = e.plan.theta_at(w[sel] - td[sel])
                 q[sel] = math.pi / 2.0 - th + turns[sel]
                 v[sel] = -thd
-                effort[sel] = TAU[i]
+                effort[sel] = e.plan.effort_at(w[sel] - td[sel])
 
         rec = ~stance
         if np.any(rec):

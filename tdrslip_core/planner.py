@@ -117,13 +117,17 @@ def robustness(fp: FixedPoint) -> float:
     return 1.0 - max(mags)
 
 
-def _continue_in_c(model: ModelParams, pt: AtlasPoint, c_target: float) -> tuple[float, float] | None:
-    """Newton continuation of an atlas fixed point from its c to ``c_target`` at fixed beta, tau."""
-    steps = max(1, math.ceil(abs(c_target - pt.c) / 0.05))
+def _continue_in_c(model: ModelParams, pt: AtlasPoint, c_target: float,
+                   tau_rise_from: float) -> tuple[float, float] | None:
+    """Newton continuation of an atlas fixed point from its c (and the atlas' tau_rise) to
+    ``c_target`` (and ``model.tau_rise``) at fixed beta, tau."""
+    tr0, tr1 = tau_rise_from, model.tau_rise
+    steps = max(1, math.ceil(abs(c_target - pt.c) / 0.05), math.ceil(abs(tr1 - tr0) / 0.05))
     v, a = pt.v, pt.alpha
     for i in range(1, steps + 1):
         c = pt.c + (c_target - pt.c) * i / steps
-        res = newton_refine(model.replace(c=c), pt.beta, v, a)
+        tr = tr1 if i == steps else tr0 + (tr1 - tr0) * i / steps
+        res = newton_refine(model.replace(c=c, tau_rise=tr), pt.beta, v, a)
         if res is None:
             return None
         v, a = res[0], res[1]
@@ -158,7 +162,7 @@ def _candidates(model_c: ModelParams, taus: Sequence[float], betas: Sequence[flo
                 for p in tdr:
                     if p.c != c_near:
                         continue
-                    got = _continue_in_c(model, p, model.c)
+                    got = _continue_in_c(model, p, model.c, atlas.spec.tau_rise)
                     if got is not None:
                         seeds.append((p.beta, got[0], got[1]))
         else:
@@ -335,12 +339,14 @@ def _pairs_with_free(cands: list[_Candidate], conservative: bool
 
 def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
                  atlas: Atlas | None = None, taus: Sequence[float] | None = None,
-                 betas: Sequence[float] | None = None) -> Plan:
+                 betas: Sequence[float] | None = None, tau_rise: float = 0.0) -> Plan:
     """The most robust stable fixed point running at ``speed_mps`` with ``damper``.
 
     ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
-    c_t and the planned torque. Raises ValueError only for malformed input (NaN, negative
-    speed, unknown damper); an infeasible request returns ``ok=False`` with a reason.
+    c_t and the planned torque, which rises over ``tau_rise`` seconds after touchdown
+    (``RobotParams.tau_rise_s``; 0: full torque at touchdown). Raises ValueError only for
+    malformed input (NaN, negative speed, unknown damper); an infeasible request returns
+    ``ok=False`` with a reason.
     """
     if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
         msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
@@ -348,7 +354,8 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     c_t = resolve_damper(damper)
     label = damper if isinstance(damper, str) else f'{float(damper):g}'
     base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.r, phi0=robot.phi0, k_t=robot.k_t,
-                       c_t=c_t, tau=0.0, legs_in_stance=robot.legs_in_stance, g=robot.g)
+                       c_t=c_t, tau=0.0, legs_in_stance=robot.legs_in_stance, g=robot.g,
+                       tau_rise_s=tau_rise)
     model_c = base.to_model()
     conservative = model_c.c == 0.0
     if atlas is not None:

@@ -5,10 +5,12 @@ Three topics, all RELIABLE + TRANSIENT_LOCAL, depth 1 (``PLAN_QOS``):
 - ``/plan/trajectory`` trajectory_msgs/JointTrajectory, frame_id 'tdrslip_model', joint_names
   ['theta', 'phi']: one model stance from touchdown (time_from_start 0) to liftoff (= stance
   time), positions [theta, phi] (rad), velocities [theta_dot, phi_dot] (rad/s), effort
-  [tau_tripod] (N m, the model's hip torque, a whole tripod; > 0 does positive work).
+  [tau_tripod(t)] (N m, the model's hip torque, a whole tripod; > 0 does positive work; it
+  rises over 'tau_rise_s' after touchdown, constant when that is 0).
 - ``/plan/summary`` diagnostic_msgs/DiagnosticStatus name 'tdrslip_plan', KeyValue strings:
   from the plan 'plan_id', 'period_s', 'stance_s', 'flight_s', 'beta_deg', 'tau_per_leg_nm',
-  'tau_tripod_nm', 'duty_factor', 'flight_fraction', 'trajectory_points', 'trajectory_crc32';
+  'tau_tripod_nm' (full torque), 'tau_rise_s', 'duty_factor', 'flight_fraction', 'trajectory_points',
+  'trajectory_crc32';
   from the planner (``extra``, at least REQUIRED_EXTRA) 'speed_mps' (requested),
   'average_speed_mps', 'stability', and anything else it wants to report. Floats are written
   with repr(), so they parse back exactly.
@@ -109,11 +111,12 @@ def make_plan_messages(plan: ModelPlan, prediction: StridePrediction, extra: Map
     if stamp is not None:
         traj.header.stamp = stamp
     tau = plan.tau_tripod
+    effort = TRIPOD_LEGS * plan.effort_at(plan.t)
     for i in range(plan.t.size):
         traj.points.append(JointTrajectoryPoint(
             positions=[float(plan.theta[i]), float(plan.phi[i])],
             velocities=[float(plan.theta_dot[i]), float(plan.phi_dot[i])],
-            effort=[tau], time_from_start=_duration(float(plan.t[i]))))
+            effort=[float(effort[i])], time_from_start=_duration(float(plan.t[i]))))
     values = {
         'plan_id': str(plan.plan_id),
         'period_s': repr(plan.period_s),
@@ -122,6 +125,7 @@ def make_plan_messages(plan: ModelPlan, prediction: StridePrediction, extra: Map
         'beta_deg': repr(math.degrees(plan.beta)),
         'tau_per_leg_nm': repr(plan.tau_per_leg),
         'tau_tripod_nm': repr(tau),
+        'tau_rise_s': repr(plan.tau_rise_s),
         'duty_factor': repr(plan.duty_factor),
         'flight_fraction': repr(plan.flight_fraction),
         'trajectory_points': str(plan.t.size),
@@ -186,19 +190,25 @@ def parse_plan(traj: JointTrajectory, summary: DiagnosticStatus) -> ModelPlan:
         msg = f"{SUMMARY_TOPIC}: value 'plan_id' = {values.get('plan_id')!r} is not an integer"
         raise PlanMessageError(msg) from None
     tau_leg = _number(values, 'tau_per_leg_nm')
-    if not np.allclose(eff, eff[0], rtol=0.0, atol=1e-12) or not math.isclose(
-            float(eff[0]), TRIPOD_LEGS * tau_leg, rel_tol=1e-9, abs_tol=1e-12):
-        msg = (f'{TRAJECTORY_TOPIC}: effort is not the constant {TRIPOD_LEGS} x tau_per_leg_nm = '
-               f'{TRIPOD_LEGS * tau_leg!r} N m')
-        raise PlanMessageError(msg)
+    # A summary from before the torque profile has no tau_rise_s: full torque at touchdown.
+    tau_rise = _number(values, 'tau_rise_s') if 'tau_rise_s' in values else 0.0
     try:
-        return ModelPlan(plan_id=plan_id, t=ns * 1e-9, theta=pos[:, 0], theta_dot=vel[:, 0], phi=pos[:, 1],
+        plan = ModelPlan(plan_id=plan_id, t=ns * 1e-9, theta=pos[:, 0], theta_dot=vel[:, 0], phi=pos[:, 1],
                          phi_dot=vel[:, 1], stance_s=_number(values, 'stance_s'),
                          flight_s=_number(values, 'flight_s'),
-                         beta=math.radians(_number(values, 'beta_deg')), tau_per_leg=tau_leg)
+                         beta=math.radians(_number(values, 'beta_deg')), tau_per_leg=tau_leg,
+                         tau_rise_s=tau_rise)
     except ValueError as exc:
         msg = f'plan {plan_id}: {exc}'
         raise PlanMessageError(msg) from None
+    # Times came through as whole ns: allow the ramp's slope times half a ns.
+    expected = TRIPOD_LEGS * plan.effort_at(plan.t)
+    if not np.allclose(eff, expected, rtol=0.0, atol=1e-12 + 1e-5 * abs(TRIPOD_LEGS * tau_leg)):
+        what = 'the constant' if tau_rise == 0.0 else f'the profile (tau_rise_s = {tau_rise!r}) of'
+        msg = (f'{TRAJECTORY_TOPIC}: effort is not {what} {TRIPOD_LEGS} x tau_per_leg_nm = '
+               f'{TRIPOD_LEGS * tau_leg!r} N m')
+        raise PlanMessageError(msg)
+    return plan
 
 
 def parse_prediction(msg: Float64MultiArray) -> StridePrediction:

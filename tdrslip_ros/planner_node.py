@@ -20,8 +20,8 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
   eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
-  model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
-  alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
+  model_r, model_phi0_rad, model_k, model_c, model_tau_rise (the dimensionless model: with
+  beta_rad, v_star and alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
   feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
 The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
 experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
@@ -36,6 +36,8 @@ bad params file stops the node at start-up with a one-line error naming the key,
 - damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number;
   default '1M').
 - atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
+- tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
+  (the model's torque profile); an atlas of another tau_rise is continued to it.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
 Latency and responsiveness: a request takes ~1-2 s with an atlas and ~30-60 s without (the
@@ -144,6 +146,12 @@ class PlannerNode(Node):
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
+        self.declare_parameter('tau_rise', 0.0, ParameterDescriptor(
+            type=ParameterType.PARAMETER_DOUBLE, read_only=True,
+            description='hip torque rise time after touchdown [s], C1 smoothstep from 0 to the planned '
+                        'torque; 0 = full torque at touchdown',
+            floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
+        self._tau_rise = float(self.get_parameter('tau_rise').value)
 
         self._robot = self._robot_params()
         path = str(self.get_parameter('atlas').value)
@@ -153,7 +161,7 @@ class PlannerNode(Node):
         speed = float(self.get_parameter('speed').value)
         damper = self.get_parameter('damper').value
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        plan = plan_running(self._robot, speed, damper, atlas=self._atlas, tau_rise=self._tau_rise)
         self._remember(plan, damper)
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
@@ -261,7 +269,7 @@ class PlannerNode(Node):
             self.get_logger().warning(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        plan = plan_running(self._robot, speed, damper, atlas=self._atlas, tau_rise=self._tau_rise)
         self._remember(plan, damper)
         if not plan.ok:
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
@@ -319,6 +327,7 @@ class PlannerNode(Node):
             'alpha_star_rad': _num(fp.alpha),
             'beta_rad': _num(fp.beta),
             'tau': _num(m.tau),
+            'model_tau_rise': _num(m.tau_rise),
             'model_l': _num(m.l),
             'model_r': _num(m.r),
             'model_phi0_rad': _num(m.phi0),

@@ -59,7 +59,26 @@ def test_file_round_trip_is_exact(small_atlas: Atlas, tmp_path: Path) -> None:
     assert loaded == small_atlas  # same spec, same points to the last bit
     assert all(isinstance(p, AtlasPoint) for p in loaded.points)
     doc = json.loads(path.read_text())
-    assert doc['format'] == 'tdrslip-atlas' and doc['version'] == 1
+    assert doc['format'] == 'tdrslip-atlas' and doc['version'] == 2
+    assert doc['spec']['tau_rise'] == 0.0
+
+
+def test_version_1_atlas_reads_as_tau_rise_zero(small_atlas: Atlas, tmp_path: Path) -> None:
+    """An atlas written before the torque profile (version 1, no spec.tau_rise) still loads,
+    as the constant torque it was computed with; a tau_rise atlas keeps its value."""
+    doc = small_atlas.to_json()
+    doc['version'] = 1
+    del doc['spec']['tau_rise']
+    old = tmp_path / 'v1.json'
+    old.write_text(json.dumps(doc))
+    loaded = Atlas.load(old)
+    assert loaded.spec.tau_rise == 0.0 and loaded == small_atlas
+    ramped = Atlas(spec=AtlasSpec(**{**vars(SMALL), 'tau_rise': 0.1}), points=small_atlas.points)
+    ramped.save(tmp_path / 'v2.json')
+    assert Atlas.load(tmp_path / 'v2.json').spec.tau_rise == 0.1
+    assert ramped.spec.model(1.0, 0.3).tau_rise == 0.1
+    with pytest.raises(AtlasError, match='tau_rise'):
+        AtlasSpec(tau_rise=-1.0)
 
 
 def test_bad_atlas_files(tmp_path: Path) -> None:

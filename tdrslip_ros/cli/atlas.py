@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from tdrslip_ros.cli import CliError
-from tdrslip_ros.cli.model import _split_floats, parse_range
+from tdrslip_ros.cli.model import _non_negative, _split_floats, parse_range
 
 DEFAULT_ATLAS = Path('results/atlas.json')
 
@@ -24,6 +24,9 @@ def register(subparsers: Any) -> None:
     p.add_argument('--tau', default=None, help='torque values tau~, comma list (default 0.1,...,1.0)')
     p.add_argument('--k', type=float, default=None,
                    help='stiffness k~ (default: the robot of config/robot.yaml, 3 legs of 7 N m/rad)')
+    p.add_argument('--tau-rise', type=_non_negative('--tau-rise'), default=None,
+                   help='torque rise time after touchdown, dimensionless (default 0: full torque at '
+                        'touchdown); one value per atlas, stored in it')
     p.add_argument('--beta-deg', default=None, help='START:STOP:STEP in degrees (default 60:89:1)')
     p.add_argument('--rslip-v', default=None, help='R-SLIP touchdown speeds (default 0.6:3.0:0.05)')
     p.add_argument('--workers', type=int, default=None, help='local worker processes (default: cores)')
@@ -48,6 +51,8 @@ def spec_from_args(args: argparse.Namespace) -> Any:
                                      else _split_floats(args.rslip_v, '--rslip-v'))
     if args.k is not None:
         kw['k'] = args.k
+    if args.tau_rise is not None:
+        kw['tau_rise'] = args.tau_rise
     return AtlasSpec(l=d.l, r=d.r, phi0=d.phi0, **kw)
 
 

@@ -30,6 +30,18 @@ def _finite(name: str):  # type: ignore[no-untyped-def]
     return parse
 
 
+def _non_negative(name: str):  # type: ignore[no-untyped-def]
+    finite = _finite(name)
+
+    def parse(text: str) -> float:
+        value = finite(text)
+        if value < 0.0:
+            msg = f'{name}: {text!r} must be >= 0'
+            raise argparse.ArgumentTypeError(msg)
+        return value
+    return parse
+
+
 def parse_range(text: str, name: str = '--beta-deg') -> list[float]:
     """START:STOP:STEP (inclusive of STOP within STEP/1000) or a single value."""
     parts = text.split(':')
@@ -62,6 +74,9 @@ def _add_model_args(p: argparse.ArgumentParser) -> None:
     p.add_argument('--c', type=_finite('--c'), required=True, help='dimensionless damping c~')
     p.add_argument('--tau', type=_finite('--tau'), required=True,
                    help='dimensionless hip torque tau~ (> 0 does positive work)')
+    p.add_argument('--tau-rise', type=_non_negative('--tau-rise'), default=0.0,
+                   help='time (dimensionless, sqrt(l0/g)) over which the torque rises from 0 at '
+                        'touchdown to tau~, a C1 smoothstep; 0 (default): full torque at touchdown')
     p.add_argument('--l', type=_finite('--l'), default=None, help='upper segment length (default 111/146)')
     p.add_argument('--r', type=_finite('--r'), default=None, help='rim radius (default 70/146)')
     p.add_argument('--phi0-deg', type=_finite('--phi0-deg'), default=60.0, help='spring rest angle')
@@ -72,7 +87,8 @@ def _model(args: argparse.Namespace) -> Any:
 
     d = ModelParams()
     return ModelParams(l=d.l if args.l is None else args.l, r=d.r if args.r is None else args.r,
-                       phi0=math.radians(args.phi0_deg), k=args.k, c=args.c, tau=args.tau)
+                       phi0=math.radians(args.phi0_deg), k=args.k, c=args.c, tau=args.tau,
+                       tau_rise=args.tau_rise)
 
 
 def register(subparsers: Any) -> None:
@@ -209,7 +225,7 @@ def cmd_fixed_points(args: argparse.Namespace) -> int:
         bar.close()
     doc = {
         'model': {'l': model.l, 'r': model.r, 'phi0_deg': math.degrees(model.phi0), 'k': model.k,
-                  'c': model.c, 'tau': model.tau},
+                  'c': model.c, 'tau': model.tau, 'tau_rise': model.tau_rise},
         'fixed_points': [fixed_point_json(fp) for fp in fps],
     }
     if args.out is not None:

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from tdrslip_ros.cli import CliError
+from tdrslip_ros.cli.model import _non_negative
 
 DEFAULT_ROBOT = Path('config/robot.yaml')
 
@@ -21,6 +22,10 @@ def register(subparsers: Any) -> None:
     p.add_argument('--speed', type=float, required=True, help='average forward speed, m/s')
     p.add_argument('--damper', default='1M', help="none | 200k | 500k | 1M | a c_t value in N m s/rad")
     p.add_argument('--atlas', type=Path, default=None, help='atlas file (default: search afresh)')
+    p.add_argument('--tau-rise-s', type=_non_negative('--tau-rise-s'), default=0.0,
+                   help='hip torque rise time after touchdown, s (C1 smoothstep from 0 to the '
+                        "planned torque; default 0: full torque at touchdown). An atlas of another "
+                        "tau_rise is continued to this one")
     p.add_argument('--robot', type=Path, default=None,
                    help=f'robot params file (default {DEFAULT_ROBOT} if present, else Table I defaults)')
     p.add_argument('--json', action='store_true')
@@ -56,7 +61,7 @@ def plan_json(plan: Any) -> dict[str, Any]:
         'feasible_intervals_mps': [list(iv) for iv in plan.feasible_intervals_mps],
         'robot': {'mass': rb.mass, 'l0': rb.l0, 'r': rb.r, 'phi0_deg': math.degrees(rb.phi0),
                   'k_t': rb.k_t, 'c_t': rb.c_t, 'tau_per_leg': rb.tau, 'legs_in_stance': rb.legs_in_stance,
-                  'g': rb.g},
+                  'g': rb.g, 'tau_rise_s': rb.tau_rise_s},
     }
     fp = plan.fixed_point
     if fp is not None:
@@ -64,6 +69,7 @@ def plan_json(plan: Any) -> dict[str, Any]:
             'beta_deg': math.degrees(fp.beta), 'v': fp.v, 'alpha_deg': math.degrees(fp.alpha),
             'v_mps': fp.v * rb.speed_scale,
             'tau': fp.params.tau, 'k': fp.params.k, 'c': fp.params.c,
+            'tau_rise': fp.params.tau_rise, 'tau_rise_s': rb.tau_rise_s,
             'average_speed_mps': plan.average_speed_mps,
             'eigenvalues': [[e.real, e.imag] for e in fp.eigenvalues], 'stability': fp.stability,
             'stability_margin': fp.stability_margin, 'residual': fp.residual,
@@ -89,7 +95,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
             atlas = Atlas.load(args.atlas)
         except AtlasError as exc:
             raise CliError(f'--atlas: {exc}') from None
-    plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
+    plan = plan_running(robot, args.speed, args.damper, atlas=atlas, tau_rise=args.tau_rise_s)
     if args.json:
         print(json.dumps(plan_json(plan)))
         return 0 if plan.ok else 1
@@ -97,9 +103,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'no plan: {plan.reason}: {plan.message}')
         return 1
     d = plan_json(plan)
-    for key in ('damper', 'beta_deg', 'v', 'v_mps', 'alpha_deg', 'tau', 'average_speed_mps', 'stability',
-                'stability_margin', 'period_s', 'stance_s', 'flight_s', 'duty_factor', 'flight_fraction',
-                'peak_friction'):
+    for key in ('damper', 'beta_deg', 'v', 'v_mps', 'alpha_deg', 'tau', 'tau_rise_s', 'average_speed_mps',
+                'stability', 'stability_margin', 'period_s', 'stance_s', 'flight_s', 'duty_factor',
+                'flight_fraction', 'peak_friction'):
         val = d[key]
         print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
     print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
