@@ -551,3 +551,204 @@ def compute_findings(atlas: Atlas) -> list[Finding]:
     return [finding_i(atlas), finding_ii(atlas), finding_iii(atlas), finding_iv(atlas),
             conclusion_more_stable(atlas), conclusion_torque_range(atlas),
             conclusion_reverse_rotation(atlas), conclusion_count_grows(atlas)]
+
+
+# ----------------------------------------------------------------------------- torque profile
+
+#: Extra torque rise times (dimensionless, sqrt(l0/g)) the report continues the atlas to: about
+#: a fifth and a half of a typical stance (0.5), i.e. ~12 and ~30 ms on the robot.
+DEFAULT_TAU_RISES = (0.1, 0.25)
+#: Continuation step in tau_rise (as the planner's continuation in damping).
+_TAU_RISE_STEP = 0.05
+#: "At touchdown": the first quarter of the stance (before the mid-stance force peak of a
+#: landing without damper, and well before the friction blow-up near liftoff).
+TOUCHDOWN_PART = 0.25
+
+
+@dataclass(frozen=True)
+class ProfilePoint:
+    """One stable atlas fixed point at one tau_rise (None fields: continuation lost it)."""
+
+    c: float
+    tau: float
+    beta: float
+    tau_rise: float
+    v: float
+    alpha: float
+    max_abs_eig: float
+    stable: bool
+    average_speed: float
+    touchdown_force: float      # |F| at the touchdown instant (m g)
+    touchdown_friction: float   # max |Fx|/Fy over the first TOUCHDOWN_PART of stance, Fy >= 0.1
+    peak_friction: float        # the same over the whole stance (sampled)
+
+
+def _batched_newton(models: list[Any], beta: np.ndarray, v: np.ndarray, a: np.ndarray,
+                    max_iter: int = 30) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Newton on P(v, alpha | beta) = (v, alpha) for many fixed points at once (one batched map
+    call per iteration; central differences, step clipped as in ``newton_refine``).
+    Returns (v, alpha, converged)."""
+    from tdrslip_core.return_map import FIXED_POINT_TOL, evaluate_map
+
+    n = v.size
+    v, a = v.copy(), a.copy()
+    done = np.zeros(n, dtype=bool)
+    alive = np.ones(n, dtype=bool)
+    h = 1e-6
+    for _ in range(max_iter):
+        idx = np.flatnonzero(alive & ~done)
+        if idx.size == 0:
+            break
+        dv = np.array([0.0, h, -h, 0.0, 0.0])
+        da = np.array([0.0, 0.0, 0.0, h, -h])
+        vs = (v[idx, None] + dv).ravel()
+        als = (a[idx, None] + da).ravel()
+        m = evaluate_map([models[i] for i in idx for _ in range(5)], np.repeat(beta[idx], 5), vs, als)
+        pv, pa, ok = m.v.reshape(-1, 5), m.alpha.reshape(-1, 5), m.ok.reshape(-1, 5)
+        rv, ra = pv[:, 0] - v[idx], pa[:, 0] - a[idx]
+        conv = ok[:, 0] & (np.maximum(np.abs(rv), np.abs(ra)) < FIXED_POINT_TOL)
+        done[idx[conv]] = True
+        bad = ~ok.all(axis=1) & ~conv
+        alive[idx[bad]] = False
+        go = ~conv & ~bad
+        j11 = (pv[:, 1] - pv[:, 2]) / (2 * h) - 1.0
+        j12 = (pv[:, 3] - pv[:, 4]) / (2 * h)
+        j21 = (pa[:, 1] - pa[:, 2]) / (2 * h)
+        j22 = (pa[:, 3] - pa[:, 4]) / (2 * h) - 1.0
+        det = j11 * j22 - j12 * j21
+        with np.errstate(divide='ignore', invalid='ignore'):
+            sv = -(j22 * rv - j12 * ra) / det
+            sa = -(-j21 * rv + j11 * ra) / det
+            scale = np.minimum(1.0, np.minimum(0.25 / np.abs(sv), 0.1 / np.abs(sa)))
+        finite = np.isfinite(sv) & np.isfinite(sa) & (det != 0.0)
+        alive[idx[go & ~finite]] = False
+        step = go & finite
+        v[idx[step]] += scale[step] * sv[step]
+        a[idx[step]] += scale[step] * sa[step]
+        outside = (v[idx] <= 0.0) | (a[idx] <= 0.0) | (a[idx] >= math.pi / 2)
+        alive[idx[outside]] = False
+    return v, a, done & alive
+
+
+def _batched_stability(models: list[Any], beta: np.ndarray, v: np.ndarray, a: np.ndarray
+                       ) -> list[tuple[complex, complex] | None]:
+    """Eigenvalues of eq. (13) by central differences (as ``map_jacobian``), batched."""
+    from tdrslip_core.return_map import evaluate_map
+
+    if v.size == 0:
+        return []
+    hv, ha = 1e-5 * np.maximum(v, 1e-3), 1e-5 * np.maximum(a, 1e-2)
+    vs = np.stack([v + hv, v - hv, v, v], axis=1).ravel()
+    als = np.stack([a, a, a + ha, a - ha], axis=1).ravel()
+    m = evaluate_map([q for q in models for _ in range(4)], np.repeat(beta, 4), vs, als)
+    pv, pa, ok = m.v.reshape(-1, 4), m.alpha.reshape(-1, 4), m.ok.reshape(-1, 4)
+    out: list[tuple[complex, complex] | None] = []
+    for i in range(v.size):
+        if not ok[i].all():
+            out.append(None)
+            continue
+        jac = np.array([[(pv[i, 0] - pv[i, 1]) / (2 * hv[i]), (pv[i, 2] - pv[i, 3]) / (2 * ha[i])],
+                        [(pa[i, 0] - pa[i, 1]) / (2 * hv[i]), (pa[i, 2] - pa[i, 3]) / (2 * ha[i])]])
+        ev = np.linalg.eigvals(jac)
+        out.append((complex(ev[0]), complex(ev[1])))
+    return out
+
+
+def _profile_point(model: Any, beta: float, v: float, alpha: float,
+                   eig: tuple[complex, complex]) -> ProfilePoint | None:
+    """A fixed point with its eigenvalues, and its stance sampled for the friction demand."""
+    from tdrslip_core import _kernel as K
+    from tdrslip_core.return_map import classify
+    from tdrslip_core.stride import simulate_stride
+
+    st = simulate_stride(model, beta, v, alpha, samples=101)
+    if not st.ok or st.stance is None:
+        return None
+    s = st.stance
+    loaded = s.fy >= K.FRICTION_MIN_FY
+    early = loaded & (s.t <= TOUCHDOWN_PART * s.t[-1])
+    demand = np.abs(s.fx) / np.maximum(s.fy, K.FRICTION_MIN_FY)
+    return ProfilePoint(c=model.c, tau=model.tau, beta=beta, tau_rise=model.tau_rise, v=v, alpha=alpha,
+                        max_abs_eig=max(abs(e) for e in eig), stable=classify(eig) != 'unstable',
+                        average_speed=st.average_speed,
+                        touchdown_force=float(math.hypot(s.fx[0], s.fy[0])),
+                        touchdown_friction=float(demand[early].max()) if early.any() else math.nan,
+                        peak_friction=float(demand[loaded].max()) if loaded.any() else math.nan)
+
+
+def torque_profile_study(atlas: Atlas, tau_rises: Sequence[float] = DEFAULT_TAU_RISES,
+                         progress: Any = None) -> dict[float, list[ProfilePoint | None]]:
+    """Every stable TDR-SLIP fixed point of the atlas, continued (Newton, steps of 0.05, all
+    points in one batch) from the atlas' tau_rise to each of ``tau_rises`` in increasing order:
+    the same branch of running, with the torque ramped. Keyed by tau_rise (the atlas' own
+    first); entry i of every list is the same atlas point (None once the continuation lost it).
+    ``progress(done, total)`` is called per continuation step."""
+    base = atlas.spec.tau_rise
+    levels = sorted({float(t) for t in tau_rises if t > base})
+    pts = [p for p in atlas.select(kind='tdr') if p.is_stable]
+    models = [atlas.spec.model(p.c, p.tau) for p in pts]
+    beta = np.array([p.beta for p in pts])
+    v = np.array([p.v for p in pts])
+    a = np.array([p.alpha for p in pts])
+    alive = np.ones(len(pts), dtype=bool)
+    out: dict[float, list[ProfilePoint | None]] = {
+        base: [_profile_point(q, p.beta, p.v, p.alpha, p.eigenvalues)
+               for q, p in zip(models, pts, strict=True)]}
+    grid: list[float] = []
+    tr = base
+    for level in levels:
+        steps = max(1, math.ceil((level - tr) / _TAU_RISE_STEP))
+        grid += [level if i == steps else tr + (level - tr) * i / steps for i in range(1, steps + 1)]
+        tr = level
+    for n, x in enumerate(grid):
+        idx = np.flatnonzero(alive)
+        ms = [models[i].replace(tau_rise=x) for i in idx]
+        nv, na, conv = _batched_newton(ms, beta[idx], v[idx], a[idx])
+        v[idx], a[idx] = nv, na
+        alive[idx[~conv]] = False
+        if x in levels:
+            idx = np.flatnonzero(alive)
+            ms = [models[i].replace(tau_rise=x) for i in idx]
+            eigs = _batched_stability(ms, beta[idx], v[idx], a[idx])
+            row: list[ProfilePoint | None] = [None] * len(pts)
+            for j, i in enumerate(idx):
+                e = eigs[j]
+                row[i] = None if e is None else _profile_point(ms[j], float(beta[i]), float(v[i]),
+                                                               float(a[i]), e)
+            out[x] = row
+        if progress is not None:
+            progress(n + 1, len(grid))
+    return out
+
+
+def torque_profile_rows(study: dict[float, list[ProfilePoint | None]]) -> list[dict[str, Any]]:
+    """One summary row per tau_rise: counts, stability, speed and friction, paired with the
+    first level's points (the same fixed points before the ramp)."""
+    levels = sorted(study)
+    base = study[levels[0]]
+    rows = []
+    for level in levels:
+        pts = study[level]
+        kept = [(b, q) for b, q in zip(base, pts, strict=True) if b is not None and q is not None]
+        stable = [q for _, q in kept if q.stable]
+
+        def med(xs: list[float]) -> float:
+            xs = [x for x in xs if math.isfinite(x)]
+            return float(np.median(xs)) if xs else math.nan
+
+        rows.append({
+            'tau_rise': level,
+            'n_base': sum(b is not None for b in base),
+            'continued': len(kept),
+            'stable': len(stable),
+            'median_max_abs_eig': med([q.max_abs_eig for q in stable]),
+            'median_speed_change': med([q.average_speed / b.average_speed - 1.0 for b, q in kept]),
+            'median_touchdown_force': med([q.touchdown_force for _, q in kept]),
+            'median_touchdown_friction': med([q.touchdown_friction for _, q in kept]),
+            'max_touchdown_friction': max((q.touchdown_friction for _, q in kept
+                                           if math.isfinite(q.touchdown_friction)), default=math.nan),
+            'share_touchdown_friction_lower': float(np.mean([q.touchdown_friction < b.touchdown_friction
+                                                             for b, q in kept])) if kept else math.nan,
+            'median_peak_friction': med([q.peak_friction for _, q in kept]),
+        })
+    return rows

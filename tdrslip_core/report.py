@@ -27,7 +27,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tdrslip_core.atlas import Atlas, AtlasPoint
-from tdrslip_core.findings import Finding, compute_findings
+from tdrslip_core.findings import (
+    DEFAULT_TAU_RISES,
+    TOUCHDOWN_PART,
+    Finding,
+    compute_findings,
+    torque_profile_rows,
+    torque_profile_study,
+)
+from tdrslip_core.params import RobotParams
 from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, UNSTABLE, evaluate_map
 
 FloatArray = NDArray[np.float64]
@@ -502,8 +510,36 @@ def atlas_summary(atlas: Atlas) -> list[tuple[str, str]]:
     return rows
 
 
+def render_torque_profile(rows: Sequence[dict[str, Any]]) -> list[str]:
+    """The report's section on the torque profile: the atlas' stable points, continued in tau_rise."""
+    if not rows:
+        return []
+    ms = 1e3 * RobotParams().time_scale
+    lines = ['## Torque profile (tau_rise)', '',
+             'The paper builds the torque instantly at touchdown, "yielding the nonzero forces during leg '
+             'touchdown", and names modifying the torque profile as its next step. Here the torque rises '
+             'from 0 to tau over tau_rise after touchdown (C1 smoothstep). Every stable TDR-SLIP fixed '
+             'point of the atlas is continued by Newton in tau_rise (same branch, same c, tau, beta); '
+             f'ms are for the Table-I robot (time unit sqrt(l0/g) = {ms:.0f} ms). "At touchdown": the '
+             f'first {TOUCHDOWN_PART:.0%} of the stance, where Fy >= 0.1 m g.', '',
+             '| tau_rise | ms | continued | stable | median max abs(eig) (stable) | median speed change | '
+             'median abs(F) at touchdown (m g) | friction demand at touchdown, median (max) | '
+             'lower than at the first row | median stance peak friction |',
+             '|---|---|---|---|---|---|---|---|---|---|']
+    for r in rows:
+        lines.append(
+            f"| {r['tau_rise']:g} | {r['tau_rise'] * ms:.0f} | {r['continued']} of {r['n_base']} | "
+            f"{r['stable']} | {r['median_max_abs_eig']:.3f} | {100 * r['median_speed_change']:+.1f} % | "
+            f"{r['median_touchdown_force']:.2f} | {r['median_touchdown_friction']:.3f} "
+            f"({r['max_touchdown_friction']:.3f}) | {100 * r['share_touchdown_friction_lower']:.0f} % | "
+            f"{r['median_peak_friction']:.2f} |")
+    lines += ['', 'The numbers are in `torque_profile.json`; the robot run on ramped plans is in '
+              'docs/decisions.md ("Issue 11: torque profile").', '']
+    return lines
+
+
 def render_markdown(atlas: Atlas, findings: Sequence[Finding], data: ReturnMapData | None, *,
-                    source: str = '') -> str:
+                    source: str = '', torque_profile: Sequence[dict[str, Any]] = ()) -> str:
     lines = ['# TDR-SLIP fixed-point atlas: the paper\'s figures and findings', '']
     lines.append(f'Atlas: `{source}`.' if source else 'Atlas: (in memory).')
     lines += ['All quantities are dimensionless (l0 = m = g = 1); angles in degrees. A fixed point is '
@@ -521,6 +557,7 @@ def render_markdown(atlas: Atlas, findings: Sequence[Finding], data: ReturnMapDa
     lines += [f'- **{f.id}**: {f.method}' for f in findings]
     lines += ['', 'Trends over damping or torque are *increasing* when the sequence never decreases and its '
               'last value exceeds its first. The numbers behind every row are in `findings.json`.', '']
+    lines += render_torque_profile(torque_profile)
     lines += ['## Figures', '']
     if data is not None:
         lines += [f'### Fig. 3: return-map construction (c = {data.c:g}, tau = {data.tau:g})', '',
@@ -577,8 +614,11 @@ def _json_safe(x: Any) -> Any:
 
 
 def write_report(atlas: Atlas, out_dir: Path, *, source: str = '', fig3_c: float | None = None,
-                 fig3_tau: float | None = None, map_resolution: tuple[int, int] = (160, 120)) -> ReportFiles:
-    """Write report.md, findings.json and the figures into ``out_dir`` (created if missing)."""
+                 fig3_tau: float | None = None, map_resolution: tuple[int, int] = (160, 120),
+                 tau_rises: Sequence[float] = DEFAULT_TAU_RISES, progress: Any = None) -> ReportFiles:
+    """Write report.md, findings.json, torque_profile.json and the figures into ``out_dir``
+    (created if missing). ``tau_rises``: torque rise times to continue the atlas' stable points
+    to (empty: no torque-profile section)."""
     out_dir = Path(out_dir)
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -589,6 +629,8 @@ def write_report(atlas: Atlas, out_dir: Path, *, source: str = '', fig3_c: float
         msg = f'{out_dir}: is not a directory'
         raise ReportError(msg)
     findings = compute_findings(atlas)
+    study = torque_profile_study(atlas, tau_rises, progress=progress) if tau_rises else {}
+    profile_rows = torque_profile_rows(study) if study else []
     c, tau, betas = choose_return_map_case(atlas, fig3_c, fig3_tau)
     data = return_map_data(atlas, c, tau, betas, n_v=map_resolution[0], n_alpha=map_resolution[1])
     paths = tuple(out_dir / name for name in FIGURES)
@@ -599,7 +641,12 @@ def write_report(atlas: Atlas, out_dir: Path, *, source: str = '', fig3_c: float
         plot_stable_counts(atlas, paths[3])
         plot_speed(atlas, paths[4])
         report = out_dir / 'report.md'
-        report.write_text(render_markdown(atlas, findings, data, source=source) + '\n')
+        report.write_text(render_markdown(atlas, findings, data, source=source,
+                                          torque_profile=profile_rows) + '\n')
+        (out_dir / 'torque_profile.json').write_text(json.dumps(_json_safe({
+            'rows': profile_rows,
+            'points': {repr(k): [None if q is None else vars(q) for q in v] for k, v in study.items()},
+        }), indent=1) + '\n')
         fj = out_dir / 'findings.json'
         fj.write_text(json.dumps(_json_safe([{'id': f.id, 'statement': f.statement, 'verdict': f.verdict,
                                               'evidence': f.evidence, 'method': f.method,

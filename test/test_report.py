@@ -267,3 +267,35 @@ def test_cli_report_bad_options_exit_2(small_atlas: Atlas, tmp_path: Path,
     assert cli_main(['report', '--atlas', str(path), '--out', str(tmp_path / 'o'), '--fig3-c', '-1',
                      '--fig3-tau', '0.3']) == 2
     assert 'c = -1.0' in capsys.readouterr().err
+
+
+def test_torque_profile_section_continues_the_stable_points(small_atlas: Atlas, tmp_path: Path) -> None:
+    """The report's tau_rise study: continued points are fixed points of the ramped model (by
+    the scipy reference), the base row is the atlas itself, and the ramp shows in the physics."""
+    from tdrslip_core.findings import torque_profile_rows, torque_profile_study
+    from tdrslip_core.stride import simulate_stride
+
+    study = torque_profile_study(small_atlas, (0.1, 0.25))
+    assert sorted(study) == [0.0, 0.1, 0.25]
+    stable = small_atlas.select(kind='tdr', stable=True)
+    assert all(len(v) == len(stable) for v in study.values())
+    for p, q in zip(stable, study[0.0], strict=True):
+        assert q is not None and (q.v, q.alpha, q.beta) == (p.v, p.alpha, p.beta)
+    continued = [q for q in study[0.25] if q is not None]
+    assert len(continued) >= len(stable) // 2
+    for q in continued:
+        model = small_atlas.spec.model(q.c, q.tau).replace(tau_rise=0.25)
+        ref = simulate_stride(model, q.beta, q.v, q.alpha, samples=0, method='reference')
+        assert abs(ref.next_v - q.v) < 1e-7 and abs(ref.next_alpha - q.alpha) < 1e-7
+    rows = torque_profile_rows(study)
+    assert [r['tau_rise'] for r in rows] == [0.0, 0.1, 0.25]
+    assert rows[0]['continued'] == rows[0]['stable'] == len(stable)
+    # Less torque work early in stance: the same branch runs slower.
+    assert rows[2]['median_speed_change'] < rows[1]['median_speed_change'] < 0.0
+    files = write_report(small_atlas, tmp_path / 'r', map_resolution=(40, 30), tau_rises=(0.1,))
+    md = files.report.read_text()
+    assert '## Torque profile (tau_rise)' in md and '| 0.1 | 12 |' in md
+    back = json.loads((tmp_path / 'r' / 'torque_profile.json').read_text())
+    assert [r['tau_rise'] for r in back['rows']] == [0.0, 0.1]
+    none = write_report(small_atlas, tmp_path / 'n', map_resolution=(40, 30), tau_rises=())
+    assert '## Torque profile' not in none.report.read_text()
