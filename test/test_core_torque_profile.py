@@ -170,3 +170,28 @@ def test_the_ramp_removes_the_torque_from_the_touchdown_force() -> None:
                                   pr.q_theta)
         assert (fx, fy) == pytest.approx((s.fx[i], s.fy[i]), abs=1e-12)
     assert made == 3
+
+
+def _print_figures() -> None:
+    """The figures quoted in docs/decisions.md, from the strides of the tests above."""
+    from scipy.integrate import simpson
+
+    wq = bal = cmp = 0.0
+    for p, b, v, a in ramped_strides()[:20]:
+        r = simulate_stride(p, b, v, a, samples=4001, **REF)  # type: ignore[arg-type]
+        assert r.stance is not None
+        t = r.stance.t
+        w = float(simpson(p.tau * np.array([dyn.torque_ramp(float(x) / p.tau_rise) for x in t])
+                          * -r.stance.theta_dot, x=t))
+        wq = max(wq, abs(w - r.work_tau) / max(1.0, abs(r.work_tau)))
+        bal = max(bal, abs((r.energy_liftoff - r.energy_touchdown) - (w - r.dissipated)) / r.energy_touchdown)
+    for p, b, v, a in ramped_strides()[:30]:
+        c = simulate_stride(p, b, v, a, samples=0)
+        r = simulate_stride(p, b, v, a, samples=0, **REF)  # type: ignore[arg-type]
+        cmp = max(cmp, abs(c.next_v - r.next_v), abs(c.next_alpha - r.next_alpha))
+    print(f'W by quadrature vs integrated: {wq:.2e}; energy balance with it: {bal:.2e} of E_TD; '
+          f'compiled vs reference (v\', alpha\'): {cmp:.2e}')
+
+
+if __name__ == '__main__':  # .venv/bin/python test/test_core_torque_profile.py
+    _print_figures()

@@ -155,3 +155,24 @@ def test_gait_effort_and_plan_messages_follow_the_ramp() -> None:
             kv.value = str(trajectory_crc32(traj))
     with pytest.raises(PlanMessageError, match='tau_rise_s'):
         parse_plan(traj, summary)
+
+
+def test_robot_comparison_tool_runs_a_ramped_plan(atlases: dict[str, Path]) -> None:
+    """compare_tau_rise: the same-branch plan is the tau_rise-0 fixed point continued (slower,
+    same landing angle and torque), and the robot really runs it (one seed)."""
+    from hexapod_sim_node.compare_tau_rise import main, run_case
+
+    flat = Atlas.load(atlases['flat'])
+    probe = plan_running(RobotParams(), 100.0, '1M', atlas=flat)
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    speed = round(0.5 * (lo + hi), 2)
+    base = run_case(flat, speed, '1M', 0.0, 1, 'replanned')
+    ramped = run_case(flat, speed, '1M', 0.02, 1, 'same branch')
+    assert base['ok'] and ramped['ok'], (base.get('reason'), ramped.get('reason'))
+    assert ramped['beta_deg'] == base['beta_deg'] and ramped['tau'] == base['tau']
+    assert ramped['plan_speed_mps'] < base['plan_speed_mps'] == pytest.approx(speed, rel=1e-6)
+    for row in (base, ramped):
+        assert len(row['robot_speed_mps']) + len(row['faults']) == 1
+        for v, f in zip(row['robot_speed_mps'], row['robot_flight'], strict=True):
+            assert 0.3 * row['plan_speed_mps'] < v < 2.0 * row['plan_speed_mps'] and 0.0 <= f <= 1.0
+    assert main(['--atlas', '/nonexistent.json']) == 2
