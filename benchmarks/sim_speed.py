@@ -74,6 +74,8 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
     from sensor_msgs.msg import JointState
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+    from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
+
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     tmp = Path(tempfile.mkdtemp(prefix='sim_speed_'))
@@ -106,7 +108,7 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
     node.create_subscription(DiagnosticArray, '/diagnostics', on_diag,
                              QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                                         durability=DurabilityPolicy.TRANSIENT_LOCAL))
-    pub = node.create_publisher(JointTrajectory, '/hip_trajectory', 10)
+    pub = node.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
     exe = Path(sys.executable).parent / 'hexapod_sim_node'
     sim = subprocess.Popen([str(exe), '--ros-args', '--params-file', str(REPO / 'config' / 'robot.yaml'),
                             '--params-file', str(tmp / 'sim.yaml')],

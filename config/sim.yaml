@@ -51,4 +51,6 @@ hexapod_sim:
     hold_torque_limit: 1.5          # N m, hip torque limit while holding position without commands
     wait_for_first_command_s: 10.0  # s of wall time to wait at t = 0 for the first command
     command_wait_wall_s: 1.0        # s of wall time to wait for a new window when the stored one ends
+    command_horizon_s: 2.0          # s: windows starting further ahead of sim time are refused (a far-future
+                                    # window would count as covering the time until then)
     spin_period_steps: 5            # process incoming messages every this many physics steps

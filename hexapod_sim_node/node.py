@@ -2,8 +2,9 @@
 
 Run: ``hexapod_sim_node --ros-args --params-file config/robot.yaml --params-file config/sim.yaml``
 (both files are also the defaults: every parameter of config/robot.yaml (``robot.*``) and of
-config/sim.yaml is declared read-only with its value there; bad values stop the node at start-up
-with a one-line error naming the parameter, exit code 2).
+config/sim.yaml is declared read-only with its value there, its type, its comment there as the
+description and its range; bad values stop the node at start-up with a one-line error naming the
+parameter, exit code 2).
 
 The node is a thin loop around `world.World` and `trajectory.HipCommander`: it steps the physics
 as fast as it can (or at ``real_time_factor`` x wall time), publishes what is due at each step
@@ -11,7 +12,8 @@ straight from the loop, and processes incoming messages every ``spin_period_step
 
 Command contract (for the tripod gait node)
 -------------------------------------------
-Subscribes ``/hip_trajectory`` (trajectory_msgs/JointTrajectory, RELIABLE, KEEP_LAST 10):
+Subscribes ``/hip_trajectory`` (trajectory_msgs/JointTrajectory, `tdrslip_ros.graph.COMMAND_QOS`:
+RELIABLE + TRANSIENT_LOCAL, KEEP_LAST 10, so windows sent before the simulator joined still arrive):
 - ``joint_names``: the six hips 'L1_hip', 'L2_hip', 'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip', any order.
 - ``header.stamp``: the sim time at which ``time_from_start`` = 0; point times
   (stamp + time_from_start) must strictly increase.
@@ -33,7 +35,14 @@ window the run ends with a 'command timeout' fault. At t = 0 the simulator waits
 ``wait_for_first_command_s`` (wall) for the first window, publishing /clock at 0.
 With ``require_commands: false`` there is no waiting and no timeout (hips hold their initial
 angles: a standing robot). Hips track with PD + feedforward within the motor's torque-speed
-envelope (robot.hip_*). Rejected windows are logged with the reason and counted in /diagnostics.
+envelope (robot.hip_*). Refused, with the stored windows kept (`HipCommander.accept`): malformed
+windows, windows starting more than ``command_horizon_s`` after the current sim time, windows
+that would leave a gap after the stored ones, stale windows (ending before the current time) and
+hip speeds or positions outside the motor envelope; each is logged with its reason and counted in
+/diagnostics (``rejected_<reason>``). While it waits for a window the node logs "waiting for
+/hip_trajectory (N publishers)" every few seconds (wall time).
+SIGINT and SIGTERM end the run at once (any moment: start-up, waiting, running) with the final
+status 'stopped by SIGINT' (level WARN) and exit code 0.
 
 Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
 - ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, depth 10).
@@ -65,8 +74,15 @@ Deterministic: the same parameters (seed included) and commands give the same me
 
 from __future__ import annotations
 
+from tdrslip_ros import spinning
+
+spinning.note_stop_signals()  # before the slow imports, so a stop signal during start-up exits cleanly
+
+import dataclasses
+import re
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -78,7 +94,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -97,13 +113,16 @@ from hexapod_sim_node.cdr import (
 from hexapod_sim_node.robot_model import (
     HIP_JOINTS,
     KNEE_JOINTS,
+    ROBOT_NON_NEGATIVE,
+    ROBOT_POSITIVE,
     ConfigError,
     RobotConfig,
     default_config_dir,
     robot_config_from_params,
 )
 from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
-from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_from_params
+from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
+from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -112,7 +131,54 @@ _LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 _DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
-_COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
+_BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
+_KEY_LINE = re.compile(r'^(\s*)([A-Za-z_][\w.]*):\s*(.*?)\s*(?:#\s?(.*))?$')
+_COMMENT_LINE = re.compile(r'^(\s*)#\s?(.*)$')
+
+
+def _yaml_comments(path: Path) -> dict[str, str]:
+    """Parameter descriptions from a params file's comments (the files are the one place that
+    explains each value): a key's own comment with its continuation lines, else the block of
+    comment lines above it (e.g. the one over a group of keys)."""
+    out: dict[str, str] = {}
+    block: list[str] = []
+    key, key_indent, after_comment = '', -1, False
+    for line in path.read_text().splitlines():
+        comment = _COMMENT_LINE.match(line)
+        if comment:
+            text = comment.group(2).strip()
+            if key and len(comment.group(1)) > key_indent:  # continues the key's own comment
+                out[key] += ' ' + text
+            else:
+                block = [*block, text] if after_comment else [text]
+                key, after_comment = '', True
+            continue
+        after_comment = False
+        match = _KEY_LINE.match(line)
+        if not match or not match.group(3):  # not a key, or a section (robot:, ros__parameters:)
+            key, block = '', []
+            continue
+        name, text = match.group(2), (match.group(4) or '').strip()
+        if text:
+            out[name], key, key_indent = text, name, len(match.group(1))
+        else:
+            out[name], key = ' '.join(block) or f'see {path.name}', ''
+    return out
+
+
+def _descriptor(name: str, ftype: str, description: str, sign: str) -> ParameterDescriptor:
+    """Read-only descriptor with the field's type; floats take integers too (`-p duration_s:=2`).
+    `sign` ('> 0', '>= 0' or '') is the config classes' check, advertised as a range."""
+    numeric_float = ftype == 'float' or ftype.startswith('tuple[float')
+    d = ParameterDescriptor(description=description, read_only=True, dynamic_typing=numeric_float,
+                            additional_constraints=f'{sign}, finite' if sign else '')
+    if ftype == 'float' and sign:
+        d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=_BIG)]
+    if ftype == 'int':
+        low = 1 if name in ('solver_iterations', 'spin_period_steps') else 0
+        d.integer_range = [IntegerRange(from_value=low, to_value=2**31 - 1)]
+    return d
 
 
 def _default_params() -> tuple[dict[str, Any], dict[str, Any]]:
@@ -135,10 +201,20 @@ class HexapodSimNode(Node):
         self._started = False
         self.add_on_set_parameters_callback(self._on_set_parameters)
         robot_defaults, sim_defaults = _default_params()
-        descriptor = ParameterDescriptor(read_only=True, dynamic_typing=True)
-        robot_params = {k: self.declare_parameter(f'robot.{k}', v, descriptor).value
-                        for k, v in robot_defaults.items()}
-        sim_params = {k: self.declare_parameter(k, v, descriptor).value for k, v in sim_defaults.items()}
+        directory = default_config_dir()
+        robot_text = _yaml_comments(directory / 'robot.yaml')
+        sim_text = _yaml_comments(directory / 'sim.yaml')
+        robot_types = {f.name: str(f.type) for f in dataclasses.fields(RobotConfig)}
+        sim_types = {f.name: str(f.type) for f in dataclasses.fields(SimConfig)}
+        # One descriptor per parameter: rclpy mutates the one it is given (name, type).
+        robot_params = {k: self.declare_parameter(f'robot.{k}', v, _descriptor(
+            k, robot_types.get(k, ''), robot_text.get(k, ''),
+            '> 0' if k in ROBOT_POSITIVE else '>= 0' if k in ROBOT_NON_NEGATIVE else '')).value
+            for k, v in robot_defaults.items()}
+        sim_params = {k: self.declare_parameter(k, v, _descriptor(
+            k, sim_types.get(k, ''), sim_text.get(k, ''),
+            '> 0' if k == 'command_horizon_s' else '>= 0' if k in SIM_NON_NEGATIVE else '')).value
+            for k, v in sim_defaults.items()}
         self.robot_cfg: RobotConfig = robot_config_from_params(robot_params, 'parameter')
         self.sim_cfg: SimConfig = sim_config_from_params(sim_params, 'parameter')
         self._started = True
@@ -152,6 +228,8 @@ class HexapodSimNode(Node):
                      ('clock_rate', 'joint_state_rate', 'odom_rate', 'wrench_rate', 'diagnostics_rate')}
         self.received_commands = 0
         self.rejected_commands = 0
+        self.rejected_by_reason: dict[str, int] = {}
+        self._last_wait_log = -1e9
         self.end_reason = ''
         self.wall_elapsed = 0.0
         self.command_waits = 0  # times the loop waited for the gait node's next window, and how long
@@ -182,8 +260,8 @@ class HexapodSimNode(Node):
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
         self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
-        self._command_sub = self.create_subscription(JointTrajectory, '/hip_trajectory', self._on_trajectory,
-                                                     _COMMAND_QOS)
+        self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
+                                                     COMMAND_QOS)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
 
     # ------------------------------------------------------------------ parameters and commands
@@ -199,19 +277,21 @@ class HexapodSimNode(Node):
             self.received_commands += 1
         except TrajectoryError as exc:
             self.rejected_commands += 1
-            self.get_logger().warning(f'/hip_trajectory rejected: {exc}')
+            self.rejected_by_reason[exc.reason] = self.rejected_by_reason.get(exc.reason, 0) + 1
+            self.get_logger().warning(f'{COMMAND_TOPIC} rejected ({exc.reason}): {exc}')
 
     def _insert(self, msg: JointTrajectory) -> None:
         """Check one window and store it (per field one array of all points, not a loop per point)."""
         names = list(msg.joint_names)
         if sorted(names) != sorted(HIP_JOINTS):
-            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}')
+            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
+                                  'joint names')
         points = msg.points
         if len(points) == 0:
-            raise TrajectoryError('the window has no points')
+            raise TrajectoryError('the window has no points', 'no points')
         for i, p in enumerate(points):
             if len(p.positions) != 6:
-                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6')
+                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6', 'malformed')
         cols = [self._hip_order[name] for name in names]
         arrays = []
         for name in ('velocities', 'effort'):
@@ -227,7 +307,9 @@ class HexapodSimNode(Node):
         t = (t0 + np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
                             for p in points], dtype=np.int64)) * 1e-9
         q = self._columns([p.positions for p in points], cols)
-        self.commander.trajectory.insert(t, q, arrays[0], arrays[1])
+        self.commander.accept(t, q, arrays[0], arrays[1], now=self.world.time,
+                              horizon_s=self.sim_cfg.command_horizon_s,
+                              speed_limit=self.robot_cfg.hip_speed_limit)
 
     @staticmethod
     def _columns(rows: list[Any], cols: list[int]) -> np.ndarray:
@@ -289,6 +371,8 @@ class HexapodSimNode(Node):
                   'process_cpu_s': f'{time.process_time() - self._cpu0:.3f}',
                   'commands_received': str(self.received_commands),
                   'commands_rejected': str(self.rejected_commands),
+                  **{f'rejected_{reason.replace(" ", "_")}': str(n)
+                     for reason, n in sorted(self.rejected_by_reason.items())},
                   'uncovered_s': f'{self.commander.uncovered_for(self.world.time):.6f}',
                   'command_waits': str(self.command_waits),
                   'command_wait_wall_s': f'{self.command_wait_s:.3f}',
@@ -309,6 +393,14 @@ class HexapodSimNode(Node):
         last_clock = 0.0
         t = self.world.time
         while not self.commander.trajectory.covers(t) and time.monotonic() < deadline:
+            if spinning.stop_requested():
+                break
+            if time.monotonic() - self._last_wait_log > WAIT_LOG_PERIOD_S:
+                self._last_wait_log = time.monotonic()
+                self.get_logger().info(
+                    f'waiting for {COMMAND_TOPIC} ({self.count_publishers(COMMAND_TOPIC)} publishers) to '
+                    f'cover t = {t:.3f} s; {self.received_commands} windows taken, '
+                    f'{self.rejected_commands} refused')
             if time.monotonic() - last_clock > 0.1:
                 self._cdr_clock.set_stamp(self.world.steps * self._step_ns)
                 self.pub_clock.publish(self._cdr_clock.data())
@@ -334,6 +426,10 @@ class HexapodSimNode(Node):
                 self._take_commands()
             if steps % 100 == 0:
                 executor.spin_once(timeout_sec=0.0)  # parameter services and anything else
+                stop = spinning.stop_requested()
+                if stop:
+                    reason = f'stopped by {stop}'
+                    break
             t = w.time
             if (s.require_commands and s.command_wait_wall_s > 0 and self.received_commands
                     and not cmd.trajectory.covers(t) and cmd.uncovered_for(t) == 0.0):
@@ -355,15 +451,18 @@ class HexapodSimNode(Node):
                     time.sleep(ahead)
         self.wall_elapsed = time.monotonic() - wall0
         self.end_reason = reason or 'duration reached'
-        level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
+        stopped = reason.startswith('stopped by')
+        level = (DiagnosticStatus.WARN if stopped else DiagnosticStatus.ERROR if reason
+                 else DiagnosticStatus.OK)
         self._publish_diagnostics(level, f'run ended: {self.end_reason}', w.steps, self.end_reason)
         rtf = w.time / self.wall_elapsed if self.wall_elapsed > 0 else float('nan')
         self.get_logger().info(f'run ended at t = {w.time:.3f} s: {self.end_reason} '
                                f'(real-time factor {rtf:.2f}; waited {self.command_wait_s:.3f} s wall '
                                f'for commands {self.command_waits} times)')
+        wait = rclpy.duration.Duration(seconds=0.5 if stopped else 2.0)
         for pub in (self.pub_diag, self.pub_joints, self.pub_odom, *self.pub_plates):
-            pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
-        return EXIT_FAULT if reason else EXIT_OK
+            pub.wait_for_all_acked(wait)
+        return EXIT_OK if stopped or not reason else EXIT_FAULT
 
     def destroy_node(self) -> None:
         self.world.close()
@@ -371,7 +470,7 @@ class HexapodSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    spinning.init(args)
     node = None
     code = EXIT_OK
     try:
@@ -383,6 +482,8 @@ def main(args: list[str] | None = None) -> int:
         except rclpy.exceptions.InvalidParameterTypeException as exc:
             print(f'hexapod_sim: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
+        if spinning.stop_requested():
+            return EXIT_OK  # stopped during start-up
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         code = node.run(executor)

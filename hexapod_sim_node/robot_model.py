@@ -53,6 +53,12 @@ BEAM_THICKNESS = 0.010  # m, beam size along y (not in the paper)
 RIM_SEGMENTS = 48  # facets: circular to r (1 - cos(pi / 96)) ~ 37 um; contact cost grows with vertices
 
 
+#: RobotConfig fields that must be finite and > 0, and >= 0 (also the simulator's parameter ranges).
+ROBOT_POSITIVE = ('mass', 'hip_y', 'hip_y_middle', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width',
+                  'leg_mass', 'rim_mass', 'k_t', 'hip_torque_limit', 'hip_speed_limit')
+ROBOT_NON_NEGATIVE = ('hip_kp', 'hip_kd', 'friction', 'rolling_friction')
+
+
 class ConfigError(ValueError):
     """A parameter file or parameter value is unusable; the message names it."""
 
@@ -85,13 +91,11 @@ class RobotConfig:
     rolling_friction: float
 
     def __post_init__(self) -> None:
-        positive = ('mass', 'hip_y', 'hip_y_middle', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width',
-                    'leg_mass', 'rim_mass', 'k_t', 'hip_torque_limit', 'hip_speed_limit')
-        for name in positive:
+        for name in ROBOT_POSITIVE:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ConfigError(f'robot.{name} must be a finite number > 0, got {value!r}')
-        for name in ('hip_kp', 'hip_kd', 'friction', 'rolling_friction'):
+        for name in ROBOT_NON_NEGATIVE:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise ConfigError(f'robot.{name} must be a finite number >= 0, got {value!r}')

@@ -18,8 +18,22 @@ import numpy as np
 N_HIPS = 6
 
 
+#: Windows whose hip speeds exceed this multiple of the motor's no-load speed are refused. The
+#: plans' recirculation asks for up to ~1.7x (config/robot.yaml hip_speed_limit: the legs lag
+#: there), so the factor only refuses commands no motor of this kind could follow.
+ENVELOPE_SPEED_FACTOR = 4.0
+#: Slack on where a window's first point may lie (rad), beyond what the hips can reach at the
+#: envelope's speed from the current set point: a new plan may restart the gait's phase.
+REACH_MARGIN_RAD = math.pi
+GAP_TOLERANCE_S = 1e-6  # windows on the gait's ns grid meet exactly; this absorbs float rounding
+
+
 class TrajectoryError(ValueError):
-    """A command window is unusable; the message says why."""
+    """A command window is unusable; the message says why and `reason` is a short key for counting."""
+
+    def __init__(self, message: str, reason: str = 'malformed') -> None:
+        super().__init__(message)
+        self.reason = reason
 
 
 class HipSetpoint(NamedTuple):
@@ -62,9 +76,10 @@ class HipTrajectory:
         if q.shape != (n, N_HIPS):
             raise TrajectoryError(f'positions must be {n} x {N_HIPS}, got shape {q.shape}')
         if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
-            raise TrajectoryError('point times (header.stamp + time_from_start) must strictly increase')
+            raise TrajectoryError('point times (header.stamp + time_from_start) must strictly increase',
+                                  'non-monotonic')
         if not np.all(np.isfinite(q)):
-            raise TrajectoryError('positions must be finite')
+            raise TrajectoryError('positions must be finite', 'non-finite')
         if v is None:
             v = np.gradient(q, t, axis=0) if n > 1 else np.zeros_like(q)
         v = np.asarray(v, dtype=float)
@@ -73,7 +88,7 @@ class HipTrajectory:
             if a.shape != (n, N_HIPS):
                 raise TrajectoryError(f'{name} must be empty or {n} x {N_HIPS}, got shape {a.shape}')
             if not np.all(np.isfinite(a)):
-                raise TrajectoryError(f'{name} must be finite')
+                raise TrajectoryError(f'{name} must be finite', 'non-finite')
         keep = self._t < t[0]
         self._t = np.concatenate([self._t[keep], t])
         self._q = np.concatenate([self._q[keep], q])
@@ -89,6 +104,10 @@ class HipTrajectory:
                               strict=True))
         self._t0 = float(self._t[0]) if len(self._t) else math.inf
         self._t1 = float(self._t[-1]) if len(self._t) else -math.inf
+
+    @property
+    def start_time(self) -> float:
+        return self._t0
 
     def covers(self, t: float) -> bool:
         return self._t0 <= t <= self._t1
@@ -143,6 +162,58 @@ class HipCommander:
         self._zeros = np.zeros(N_HIPS)
         self._uncovered_since: float | None = 0.0
         self._steps = 0
+
+    def accept(self, t: np.ndarray, q: np.ndarray, v: np.ndarray | None, e: np.ndarray | None, *,
+               now: float, horizon_s: float, speed_limit: float) -> None:
+        """Check a window against the current sim time `now` and store it (`HipTrajectory.insert`).
+
+        Refused, with the stored windows kept: a window that ends before `now` (stale: it would
+        wipe the future windows), one that starts more than `horizon_s` ahead of `now` (it would
+        count as covering the time until then), one that starts after both `now` and the stored
+        windows' end (a gap), and hip speeds or a start position outside what a motor of no-load
+        speed `speed_limit` could follow (ENVELOPE_SPEED_FACTOR, REACH_MARGIN_RAD).
+        """
+        t = np.asarray(t, dtype=float)
+        q = np.asarray(q, dtype=float)
+        if len(t) and np.all(np.isfinite(t)):
+            if t[-1] < now:
+                raise TrajectoryError(f'stale: the window ends at t = {t[-1]:.6f} s, before the current '
+                                      f'sim time {now:.6f} s', 'stale')
+            if t[0] > now + horizon_s:
+                raise TrajectoryError(f'the window starts at t = {t[0]:.6f} s, more than command_horizon_s '
+                                      f'= {horizon_s:g} s after the current sim time {now:.6f} s',
+                                      'beyond horizon')
+            covered_until = max(self.trajectory.end_time, now)
+            if t[0] > covered_until + GAP_TOLERANCE_S:
+                raise TrajectoryError(f'gap: the window starts at t = {t[0]:.6f} s, after the stored windows '
+                                      f'and the current sim time ({covered_until:.6f} s)', 'gap')
+        max_speed = ENVELOPE_SPEED_FACTOR * speed_limit
+        if q.ndim == 2 and q.shape[1] == N_HIPS and np.all(np.isfinite(q)) and len(t) == len(q):
+            if v is not None and np.all(np.isfinite(v)) and np.max(np.abs(v), initial=0.0) > max_speed:
+                raise TrajectoryError(f'hip velocities up to {np.max(np.abs(v)):.4g} rad/s exceed '
+                                      f'{ENVELOPE_SPEED_FACTOR:g} x the motor no-load speed '
+                                      f'({speed_limit:g} rad/s)', 'motor envelope')
+            if len(t) > 1 and np.all(np.diff(t) > 0.0):
+                implied = np.max(np.abs(np.diff(q, axis=0)) / np.diff(t)[:, None])
+                if implied > max_speed:
+                    raise TrajectoryError(f'hip positions change at up to {implied:.4g} rad/s between '
+                                          'points, '
+                                          f'more than {ENVELOPE_SPEED_FACTOR:g} x the motor no-load speed '
+                                          f'({speed_limit:g} rad/s)', 'motor envelope')
+            ref = self._reference(float(t[0]))
+            reach = max_speed * max(float(t[0]) - now, 0.0) + REACH_MARGIN_RAD
+            jump = float(np.max(np.abs(q[0] - ref)))
+            if jump > reach:
+                raise TrajectoryError(f"the first point is {jump:.4g} rad from the hips' set point, more "
+                                      f'than they can reach by its time ({reach:.4g} rad)', 'motor envelope')
+        self.trajectory.insert(t, q, v, e)
+
+    def _reference(self, t: float) -> np.ndarray:
+        """Where the hips are meant to be at t: the stored windows' set point, else the hold position."""
+        sample = self.trajectory.sample(t)
+        if sample is not None:
+            return sample[0]
+        return self._hold
 
     def setpoint(self, t: float, measured_positions: np.ndarray) -> HipSetpoint:
         sample = self.trajectory.sample(t)

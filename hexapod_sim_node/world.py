@@ -52,6 +52,11 @@ from hexapod_sim_node.robot_model import (
 )
 
 SIM_NODE_NAME = 'hexapod_sim'
+#: SimConfig fields that must be finite and >= 0 (also the simulator's parameter ranges).
+SIM_NON_NEGATIVE = ('ground_friction_noise', 'ground_height_noise', 'plate_force_noise', 'plate_moment_noise',
+                    'initial_position_noise', 'initial_angle_noise_deg', 'duration_s', 'real_time_factor',
+                    'ground_friction', 'command_timeout_s', 'hold_torque_limit', 'wait_for_first_command_s',
+                    'command_wait_wall_s')
 
 
 @dataclass(frozen=True)
@@ -96,6 +101,7 @@ class SimConfig:
     hold_torque_limit: float
     wait_for_first_command_s: float
     command_wait_wall_s: float
+    command_horizon_s: float
     spin_period_steps: int
 
     def __post_init__(self) -> None:
@@ -112,16 +118,15 @@ class SimConfig:
         for name in ('runway_length', 'runway_width', 'tile_length'):
             if getattr(self, name) <= 0.0:
                 raise ConfigError(f'{name} must be > 0, got {getattr(self, name)}')
-        for name in ('ground_friction_noise', 'ground_height_noise', 'plate_force_noise',
-                     'plate_moment_noise', 'initial_position_noise', 'initial_angle_noise_deg', 'duration_s',
-                     'real_time_factor',
-                     'ground_friction', 'command_timeout_s', 'hold_torque_limit', 'wait_for_first_command_s',
-                     'command_wait_wall_s'):
+        for name in SIM_NON_NEGATIVE:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise ConfigError(f'{name} must be a finite number >= 0, got {value!r}')
         for name in ('clock_rate', 'joint_state_rate', 'odom_rate', 'wrench_rate', 'diagnostics_rate'):
             self.decimation(name)
+        if not (math.isfinite(self.command_horizon_s) and self.command_horizon_s > 0.0):
+            msg = f'command_horizon_s must be a finite number > 0, got {self.command_horizon_s!r}'
+            raise ConfigError(msg)
         if self.spin_period_steps < 1:
             raise ConfigError(f'spin_period_steps must be >= 1, got {self.spin_period_steps}')
 

@@ -43,6 +43,10 @@ closed chunk.
 
 from __future__ import annotations
 
+from tdrslip_ros import spinning
+
+spinning.note_stop_signals()  # before the slow imports, so a stop signal during start-up exits cleanly
+
 import importlib
 import os
 import sys
@@ -64,7 +68,6 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
-from tdrslip_ros import spinning
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn

@@ -46,6 +46,10 @@ one run per process (sim time is expected to start at 0 and only move forward).
 
 from __future__ import annotations
 
+from tdrslip_ros import spinning
+
+spinning.note_stop_signals()  # before the slow imports, so a stop signal during start-up exits cleanly
+
 import math
 import sys
 from typing import Any
@@ -55,6 +59,7 @@ import rclpy.exceptions
 from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -62,7 +67,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
-from tdrslip_ros import spinning
+from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     SUMMARY_TOPIC,
@@ -73,10 +78,9 @@ from tdrslip_ros.plan_msgs import (
 )
 
 NODE_NAME = 'tripod_gait'
-COMMAND_TOPIC = '/hip_trajectory'
 STATUS_TOPIC = '/gait/status'
 EXIT_BAD_PARAMS = 2
-COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
 STATUS_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
@@ -130,11 +134,30 @@ class TripodGaitNode(Node):
         self.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, self._on_summary, PLAN_QOS)
         period = min(p['lead_s'], p['window_s']) / 2.0
         self.create_timer(period, self._on_timer)
+        # Wall time: what the node waits for (a plan, or /clock) may be exactly what stops sim time.
+        self._waited_at_ns: int | None = None
+        self.create_timer(WAIT_LOG_PERIOD_S, self._log_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f'no plan yet: waiting for {TRAJECTORY_TOPIC} and {SUMMARY_TOPIC}; publishing nothing until then '
             f'(windows of {self._window_ns * 1e-9:g} s, points every {self._dt_ns * 1e-9:g} s, '
             f'{p["lead_s"]:g} s ahead)')
         self._publish_status()
+
+    def _log_wait(self) -> None:
+        """Say what the node waits for, every WAIT_LOG_PERIOD_S of wall time while it waits."""
+        if self._gait is None:
+            self.get_logger().info(
+                f'waiting for a plan: {TRAJECTORY_TOPIC} ({self.count_publishers(TRAJECTORY_TOPIC)} '
+                f'publishers), {SUMMARY_TOPIC} ({self.count_publishers(SUMMARY_TOPIC)} publishers)')
+            return
+        now = self._now_ns()
+        if now == self._waited_at_ns:
+            self.get_logger().info(
+                f'waiting for sim time to move: /clock ({self.count_publishers("/clock")} publishers) at '
+                f't = {now * 1e-9:.3f} s; windows published until '
+                f'{self._next_window * self._window_ns * 1e-9:.3f} s to '
+                f'{self.count_subscribers(COMMAND_TOPIC)} subscribers of {COMMAND_TOPIC}')
+        self._waited_at_ns = now
 
     # ------------------------------------------------------------------ parameters
 

@@ -212,7 +212,6 @@ def _record_real_run(out: Path, domain: int, duration: float = 4.0) -> Path:
     from builtin_interfaces.msg import Duration
     from diagnostic_msgs.msg import DiagnosticStatus
     from rclpy.context import Context
-    from rclpy.qos import QoSProfile, ReliabilityPolicy
     from rosgraph_msgs.msg import Clock
     from std_msgs.msg import Float64MultiArray
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -222,6 +221,7 @@ def _record_real_run(out: Path, domain: int, duration: float = 4.0) -> Path:
     from tdrslip_core.gait import plan_from_fixed_point
     from tdrslip_core.params import RobotParams
     from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, find_fixed_points
+    from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
     from tdrslip_ros.plan_msgs import PLAN_QOS, make_plan_messages
 
     base = RobotParams(c_t=0.1674)
@@ -255,8 +255,7 @@ def _record_real_run(out: Path, domain: int, duration: float = 4.0) -> Path:
                  (Float64MultiArray, '/plan/prediction'))]
         for p, m in zip(pubs, msgs, strict=True):
             p.publish(m)
-        hips = node.create_publisher(JointTrajectory, '/hip_trajectory',
-                                     QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        hips = node.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
         log = (out / 'nodes.log').open('wb')
         rec = subprocess.Popen([str(BIN / 'recorder_node'), '--ros-args', '-p', f'output:={bag}', '-p',
                                 'use_sim_time:=true', '-p', 'discovery_period_s:=0.2'],

@@ -52,6 +52,8 @@ class Listener:
         from std_msgs.msg import String
         from trajectory_msgs.msg import JointTrajectory
 
+        from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
+
         Listener.count += 1
         self.node = rclpy.create_node(f'sim_test_listener_{Listener.count}', context=context)
         self.executor = EventsExecutor(context=context)
@@ -70,8 +72,7 @@ class Listener:
         self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diagnostics.append, latched)
         self.node.create_subscription(String, '/robot_description', lambda m: self.description.append(m.data),
                                       latched)
-        self.pub = self.node.create_publisher(JointTrajectory, '/hip_trajectory',
-                                              QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        self.pub = self.node.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
 
     def _raw_cb(self, topic: str):
         def cb(data: bytes) -> None:
@@ -227,3 +228,100 @@ def test_same_seed_gives_the_same_messages(rclpy_context, tmp_path):
         assert len(a[topic]) == round(0.5 * RATES[topic]) + 1, topic
         assert a[topic] == b[topic], topic
     assert a['/force_plate_1/wrench'] != c['/force_plate_1/wrench']
+
+
+_PARAM_TYPES = {'float': 3, 'int': 2, 'bool': 1, 'str': 4, 'tuple[float, ...]': 8, 'tuple[str, ...]': 9,
+                'tuple[float, float, float]': 8}  # rcl_interfaces ParameterType of each field type
+
+
+def _check_descriptors(listener: Listener) -> None:
+    """DescribeParameters gives every simulator parameter its own name, type, text and range."""
+    import dataclasses
+
+    from rcl_interfaces.srv import DescribeParameters, ListParameters
+
+    from hexapod_sim_node.robot_model import RobotConfig
+    from hexapod_sim_node.world import SimConfig
+
+    def call(srv_type, name, request):
+        client = listener.node.create_client(srv_type, f'/hexapod_sim/{name}')
+        assert client.wait_for_service(timeout_sec=30.0), name
+        future = client.call_async(request)
+        deadline = time.monotonic() + 30.0
+        while not future.done() and time.monotonic() < deadline:
+            listener.executor.spin_once(timeout_sec=0.05)
+        assert future.done(), name
+        return future.result()
+
+    expected = {**{f'robot.{f.name}': str(f.type) for f in dataclasses.fields(RobotConfig)},
+                **{f.name: str(f.type) for f in dataclasses.fields(SimConfig)}}
+    names = [n for n in call(ListParameters, 'list_parameters', ListParameters.Request()).result.names
+             if n not in ('use_sim_time', 'start_type_description_service')]  # rclpy's own
+    assert sorted(names) == sorted(expected)
+    descriptors = call(DescribeParameters, 'describe_parameters', DescribeParameters.Request(names=names))
+    by_name = {d.name: d for d in descriptors.descriptors}
+    assert sorted(by_name) == sorted(names)  # each its own name (one shared descriptor gave the last)
+    for name, d in by_name.items():
+        assert d.type == _PARAM_TYPES[expected[name]], name
+        assert d.read_only and d.description, name
+    assert 'Hz' in by_name['clock_rate'].description
+    assert by_name['duration_s'].floating_point_range[0].from_value == 0.0
+    assert by_name['spin_period_steps'].integer_range[0].from_value == 1
+    assert 'no-load speed' in by_name['robot.hip_speed_limit'].description
+
+
+def test_windows_refused_by_reason_parameters_described_and_sigint_while_running(rclpy_context, tmp_path):
+    """Issue 12 items 4, 5, 10a and issue 13 items 2, 3 on one running simulator: a far-future,
+    a stale, a gap-leaving and a 1e300 window are refused and counted by reason in /diagnostics
+    while the stored gait goes on; then SIGINT stops it with exit 0 and no traceback."""
+    import os
+    import signal
+
+    from hexapod_sim_node.open_loop import tripod_trajectory
+    from hexapod_sim_node.robot_model import HIP_JOINTS
+
+    t = np.arange(0.0, 2.01, 0.01)
+    q, q0 = tripod_trajectory(t)
+    params = _params_file(tmp_path, duration_s=0.0, real_time_factor=1.0, wait_for_first_command_s=60.0,
+                          initial_hip_positions=[float(v) for v in q0], command_timeout_s=0.3)
+    listener = Listener(rclpy_context)
+    proc = _start(params)
+    names = list(HIP_JOINTS)
+
+    def sim_time() -> float:
+        stamps = listener.stamps['/clock']
+        return stamps[-1] * 1e-9 if stamps else 0.0
+
+    def spin_until(t_sim: float) -> None:
+        deadline = time.monotonic() + 60.0
+        while sim_time() < t_sim and proc.poll() is None and time.monotonic() < deadline:
+            listener.executor.spin_once(timeout_sec=0.02)
+        assert sim_time() >= t_sim, f'sim time {sim_time()} never reached {t_sim}'
+
+    try:
+        listener.wait_for_subscriber()
+        _check_descriptors(listener)
+        listener.pub.publish(_trajectory(names, np.array([30.0, 31.0]), np.zeros((2, 6))))  # beyond horizon
+        listener.pub.publish(_trajectory(names, t[:50], np.full((50, 6), 1e300)))  # motor envelope
+        listener.pub.publish(_trajectory(names, t, q))
+        spin_until(0.5)
+        listener.pub.publish(_trajectory(names, t[:20], q[:20]))  # stale: ends at 0.19 s
+        listener.pub.publish(_trajectory(names, t[:50] + 2.3, q[:50]))  # a gap after the stored 2 s
+        spin_until(1.5)
+        os.kill(proc.pid, signal.SIGINT)
+        listener.spin_while(proc, timeout=60.0)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        listener.close()
+    assert proc.returncode == 0, err
+    assert 'Traceback' not in err, err
+    status = listener.final_status()
+    assert status['end_reason'] == 'stopped by SIGINT', status
+    assert float(status['sim_time_s']) >= 1.5
+    assert float(status['uncovered_s']) == 0.0  # the stale window did not wipe the stored ones
+    assert status['commands_received'] == '1' and status['commands_rejected'] == '4'
+    for reason in ('beyond_horizon', 'motor_envelope', 'stale', 'gap'):
+        assert status[f'rejected_{reason}'] == '1', (reason, status)
+    assert 'waiting for /hip_trajectory (1 publishers)' in err

@@ -59,3 +59,34 @@ def test_commander_holds_then_times_out():
     assert not sp.covered and sp.position == pytest.approx(np.full(6, 0.9))
     assert not cmd.timed_out(0.7)
     assert cmd.timed_out(0.75)
+
+
+def _commander() -> HipCommander:
+    cmd = HipCommander(np.zeros(6), timeout_s=0.5, hold_torque_limit=1.5)
+    cmd.accept(np.array([0.0, 1.0]), np.zeros((2, 6)), None, None, now=0.0, horizon_s=2.0, speed_limit=40.0)
+    return cmd
+
+
+@pytest.mark.parametrize(('t', 'q', 'v', 'now', 'reason'), [
+    (np.array([0.0, 0.2]), np.zeros((2, 6)), None, 0.5, 'stale'),
+    (np.array([30.0, 31.0]), np.zeros((2, 6)), None, 0.5, 'beyond horizon'),
+    (np.array([1.5, 2.0]), np.zeros((2, 6)), None, 0.5, 'gap'),
+    (np.array([0.9, 1.5]), np.full((2, 6), 1e300), None, 0.5, 'motor envelope'),
+    (np.array([0.9, 1.5]), np.zeros((2, 6)), np.full((2, 6), 1e300), 0.5, 'motor envelope'),
+    (np.array([0.9, 1.5]), np.array([[0.0] * 6, [500.0] * 6]), None, 0.5, 'motor envelope'),
+])
+def test_commander_refuses_windows_and_keeps_the_stored_ones(t, q, v, now, reason):
+    cmd = _commander()
+    with pytest.raises(TrajectoryError) as info:
+        cmd.accept(t, q, v, None, now=now, horizon_s=2.0, speed_limit=40.0)
+    assert info.value.reason == reason
+    assert cmd.trajectory.start_time == 0.0 and cmd.trajectory.end_time == 1.0
+
+
+def test_commander_takes_a_window_that_continues_or_overlaps():
+    cmd = _commander()
+    cmd.accept(np.array([1.0, 1.5]), np.full((2, 6), 0.5), None, None, now=0.5, horizon_s=2.0,
+               speed_limit=40.0)
+    cmd.accept(np.array([0.4, 2.0]), np.full((2, 6), 0.5), None, None, now=0.5, horizon_s=2.0,
+               speed_limit=40.0)
+    assert cmd.trajectory.end_time == 2.0
