@@ -416,6 +416,8 @@ class HexapodSimNode(Node):
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
         self.command_waits, self.command_wait_s = 0, 0.0  # count waits inside the run only
+        self.get_logger().info(f'running from t = {w.time:.3f} s ({self.received_commands} windows taken, '
+                               f'{self.rejected_commands} refused)')
         self._publish(0)  # the initial state, after the wait so that waiting subscribers get it
         wall0 = time.monotonic()
         self._cpu0 = time.process_time()
