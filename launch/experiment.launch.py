@@ -10,9 +10,8 @@ Arguments
   ``experiment.duration_s``): the simulator's, for this run.
 - ``output``: the recorder's bag directory, must not exist ('' = results/bags/<timestamp>).
 - ``planner_delay_s`` (default 5.0): wall seconds between starting the other nodes and the
-  planner. The gait node publishes its first /hip_trajectory windows (not latched) as soon as
-  a plan arrives, so the simulator and the recorder must be on the graph by then;
-  `tdrslip experiment run` waits for the graph instead of a fixed delay.
+  planner. Any start order runs (/hip_trajectory and /plan/* are latched, test_start_order.py);
+  the delay only lets the recorder subscribe before the run starts, so the bag holds all of it.
 
 Every node loads config/robot.yaml, config/sim.yaml and the experiment file, in that order, plus
 node-scoped overrides (``-p hexapod_sim:seed:=S``; an unscoped ``-p`` would lose against

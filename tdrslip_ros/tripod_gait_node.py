@@ -16,7 +16,8 @@ Subscribes (RELIABLE + TRANSIENT_LOCAL, depth 1; see `tdrslip_ros.plan_msgs`)
 - ``/clock`` (via use_sim_time, set by the launcher): every time below is sim time.
 
 Publishes
-- ``/hip_trajectory`` trajectory_msgs/JointTrajectory (RELIABLE, KEEP_LAST 10): windows of
+- ``/hip_trajectory`` trajectory_msgs/JointTrajectory (`tdrslip_ros.graph.COMMAND_QOS`: RELIABLE +
+  TRANSIENT_LOCAL, KEEP_LAST 10, so a simulator started later still gets the first windows): windows of
   ``window_s`` (rounded to whole ``command_dt_s`` steps) with joint_names 'L1_hip', 'L2_hip',
   'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip'; header.stamp = sim time of point 0; points every
   ``command_dt_s`` at integer multiples of it (sim time 0 and the gait start are on the grid),
@@ -40,6 +41,9 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   recirculating legs; 0.5 s ramps failed even as a walk: hexapod_sim_node/run_offline.py); 0 = off;
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
+While it waits (for a plan, or for sim time to move once it has published) it says so every few
+seconds of wall time, with the publisher and subscriber counts. SIGINT and SIGTERM stop it with
+exit code 0 at any moment (`tdrslip_ros.spinning`).
 The gait node assumes the robot stands with all hips at q = 0 until the gait starts, and serves
 one run per process (sim time is expected to start at 0 and only move forward).
 """

@@ -1,0 +1,171 @@
+"""Any start order runs the robot: the four nodes started by hand one after another.
+
+Issue 13: with a volatile /hip_trajectory, a gait node that had its plan before the simulator
+matched published its first windows to nobody and the run never started. Now /hip_trajectory is
+transient local (tdrslip_ros.graph.COMMAND_QOS) and every node waits for what it needs.
+
+Orders: sim, gait, recorder, planner and its reverse hold every one of the 12 ordered pairs of
+nodes (each pair once each way), so every "X before Y" is run; gait, planner, sim, recorder adds
+the case that failed most (a plan and windows published before the simulator exists), with the
+recorder joining a running simulator. Each node is started once the previous one is on the graph.
+Each run: the simulator reaches the duration, the robot moves forward (/odom received here), the
+bag is readable with the latched topics in it; then the gait node and the recorder, running, are
+stopped with SIGINT or SIGTERM (alternating) and exit 0 without a traceback.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.planner import plan_running
+from tdrslip_core.sweep import run_sweep
+from tdrslip_ros.cli.plan import load_robot
+from tdrslip_ros.experiment import NODE_NAMES, load_experiment, node_command, with_params
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+REPO = Path(__file__).resolve().parent.parent
+EXPERIMENT = REPO / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml'
+DURATION_S = 2.0
+SIM, GAIT, REC, PLAN = 'hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node'
+ORDERS = [(SIM, GAIT, REC, PLAN), (PLAN, REC, GAIT, SIM), (GAIT, PLAN, SIM, REC)]
+
+
+@pytest.fixture(scope='module')
+def planner_params(tmp_path_factory: pytest.TempPathFactory) -> list[str]:
+    """A small atlas (as test_planner_node.py) and a feasible speed of the 1M legs in it."""
+    spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8), beta_values=tuple(math.radians(b) for b in
+                                                                               range(85, 90)),
+                     rslip_v_values=(1.6,))
+    atlas = tmp_path_factory.mktemp('start_order') / 'atlas.json'
+    run_sweep(spec, atlas, workers=1)
+    probe = plan_running(load_robot(REPO / 'config' / 'robot.yaml'), 100.0, '1M', atlas=Atlas.load(atlas))
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    return [f'planner:atlas:={atlas}', f'planner:speed:={lo + 0.5 * (hi - lo)!r}']
+
+
+class Observer:
+    """Watches the graph, /odom and the simulator's final status."""
+
+    def __init__(self, context: Any) -> None:
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from nav_msgs.msg import Odometry
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+        self.node = rclpy.create_node('start_order_observer', context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.x: list[float] = []
+        self.finals: list[dict[str, str]] = []
+        self.node.create_subscription(Odometry, '/odom', lambda m: self.x.append(m.pose.pose.position.x),
+                                      QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+        self.node.create_subscription(DiagnosticArray, '/diagnostics', self._on_diag, QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+
+    def _on_diag(self, msg: Any) -> None:
+        for s in msg.status:
+            values = {v.key: v.value for v in s.values}
+            if 'end_reason' in values:
+                self.finals.append(values)
+
+    def spin(self, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def wait_for_node(self, name: str, proc: subprocess.Popen[bytes], timeout: float = 60.0) -> None:
+        deadline = time.monotonic() + timeout
+        while name not in self.node.get_node_names() and time.monotonic() < deadline:
+            assert proc.poll() is None, f'{name} exited with {proc.returncode} at start-up'
+            self.spin(0.05)
+        assert name in self.node.get_node_names(), f'{name} never joined the graph'
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=0.0)
+        self.node.destroy_node()
+
+
+@pytest.fixture
+def observer(rclpy_context: Any) -> Iterator[Observer]:
+    obs = Observer(rclpy_context)
+    yield obs
+    obs.close()
+
+
+def _run_in_order(order: tuple[str, ...], k: int, observer: Observer, out: Path,
+                  extra: list[str]) -> tuple[list[str], dict[str, str], Path]:
+    """Start the nodes in `order`, wait for the simulator's end, stop the rest; failures, logs, bag."""
+    config = with_params(load_experiment(EXPERIMENT), [f'experiment:duration_s:={DURATION_S}',
+                                                        'hexapod_sim:real_time_factor:=1.0', *extra])
+    bag = out / 'bag'
+    procs: dict[str, subprocess.Popen[bytes]] = {}
+    logs = {exe: out / f'{exe}.log' for exe in order}
+    failures: list[str] = []
+    try:
+        for exe in order:
+            with logs[exe].open('wb') as log:
+                procs[exe] = subprocess.Popen(node_command(config, exe, seed=1, bag=bag), stdout=log,
+                                              stderr=subprocess.STDOUT)
+            observer.wait_for_node(NODE_NAMES[exe], procs[exe])
+        deadline = time.monotonic() + 120.0
+        while procs[SIM].poll() is None and time.monotonic() < deadline:
+            observer.spin(0.1)
+        observer.spin(0.5)
+        if procs[SIM].poll() is None:
+            failures.append('the simulator did not end within 120 s')
+        signals = {GAIT: (signal.SIGINT, signal.SIGTERM)[k % 2], REC: (signal.SIGTERM, signal.SIGINT)[k % 2],
+                   PLAN: signal.SIGINT}
+        for exe, sig in signals.items():
+            if procs[exe].poll() is None:
+                os.kill(procs[exe].pid, sig)
+            else:
+                failures.append(f'{exe} exited ({procs[exe].returncode}) before it was stopped')
+        for exe in (GAIT, REC, PLAN):
+            procs[exe].wait(timeout=60)
+    finally:
+        for proc in procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+    texts = {exe: log.read_text(errors='replace') for exe, log in logs.items()}
+    for exe in (SIM, GAIT, REC):
+        if procs[exe].returncode != 0 or 'Traceback' in texts[exe]:
+            failures.append(f'{exe} exit {procs[exe].returncode}:\n{texts[exe][-1500:]}')
+    return failures, texts, bag
+
+
+@pytest.mark.parametrize('k', range(len(ORDERS)), ids=['-'.join(NODE_NAMES[e] for e in o) for o in ORDERS])
+def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_params: list[str],
+                                        tmp_path: Path) -> None:
+    from rosbags.highlevel import AnyReader
+
+    order = ORDERS[k]
+    failures, texts, bag = _run_in_order(order, k, observer, tmp_path, planner_params)
+    assert not failures, '\n'.join(failures)
+    final = observer.finals[-1] if observer.finals else {}
+    assert final.get('end_reason') == 'duration reached', (final, texts[SIM][-2000:])
+    assert float(final['sim_time_s']) >= DURATION_S
+    assert int(final['commands_received']) >= 8 and final['commands_rejected'] == '0', final
+    assert observer.x and observer.x[-1] - observer.x[0] > 0.1, 'the robot did not move forward'
+    with AnyReader([bag]) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+    for topic in ('/plan/summary', '/plan/trajectory', '/robot_description', '/diagnostics', '/gait/status',
+                  '/hip_trajectory'):
+        assert counts.get(topic, 0) > 0, (topic, counts)
+    if order.index(REC) < order.index(SIM):
+        assert counts.get('/odom', 0) >= 250 * DURATION_S * 0.99, counts
+    # A node that waited said what for.
+    if order.index(SIM) > order.index(GAIT):
+        assert 'waiting for a plan' in texts[GAIT] or 'no plan yet' in texts[GAIT]
