@@ -17,6 +17,9 @@ setup(
         ('share/' + package_name + '/config', glob('config/*.yaml')),
         ('share/' + package_name + '/config/experiments', glob('config/experiments/*.yaml')),
         ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
+        # The rim mesh of config/robot.yaml's legs, for package:// URIs in /robot_description
+        # (RViz / Foxglove on any machine with the package); test_tf checks it is up to date.
+        ('share/' + package_name + '/meshes', glob('meshes/*.obj')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -56,7 +56,11 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   plate origin (centre of its top surface), plate frame parallel to the world's. Centre of
   pressure: x = -M_y / F_z, y = M_x / F_z. Seeded noise from ``plate_*_noise``.
 - ``/robot_description`` std_msgs/String (RELIABLE + TRANSIENT_LOCAL, depth 1): the URDF; the
-  rim mesh is a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<content hash>/.
+  rim mesh is package://tdrslip_hexapod/meshes/rim.obj (installed under share/) when the legs are
+  config/robot.yaml's, else a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<hash>/.
+- ``/force_plates`` std_msgs/String (latched, as /robot_description): JSON of the plates (frame
+  name, centre of the top surface in odom, length, width; `tdrslip_ros.tf_frames.plates_json`), so
+  a bag carries its plate geometry.
 - ``/diagnostics`` diagnostic_msgs/DiagnosticArray (RELIABLE + TRANSIENT_LOCAL, depth 10), status
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
@@ -66,7 +70,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   loop waited for the gait node's next window: time the real-time factor does not count against
   the simulator), seed, damper.
 Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
-No /tf (tf2_msgs is not among the dependencies).
+No /tf over DDS (no tf2_msgs type support is installable); the recorder writes /tf and /tf_static
+into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.tf_frames).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
 Deterministic: the same parameters (seed included) and commands give the same messages.
@@ -118,11 +123,13 @@ from hexapod_sim_node.robot_model import (
     ConfigError,
     RobotConfig,
     default_config_dir,
+    rim_mesh_obj,
     robot_config_from_params,
 )
 from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
 from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
+from tdrslip_ros.tf_frames import PLATES_TOPIC, plates_json
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -131,6 +138,7 @@ _LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 _DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
+PACKAGE_MESH_URI = 'package://tdrslip_hexapod/meshes/rim.obj'
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
 _BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
 _KEY_LINE = re.compile(r'^(\s*)([A-Za-z_][\w.]*):\s*(.*?)\s*(?:#\s?(.*))?$')
@@ -252,7 +260,10 @@ class HexapodSimNode(Node):
                            for p in self.world.plates]
         self.pub_description = self.create_publisher(String, '/robot_description', _LATCHED_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', _DIAG_QOS)
-        self.pub_description.publish(String(data=self.world.urdf))
+        self.pub_plates_info = self.create_publisher(String, PLATES_TOPIC, _LATCHED_QOS)
+        self.pub_description.publish(String(data=self._portable_urdf()))
+        self.pub_plates_info.publish(String(data=plates_json(s.plate_names, s.plate_x, s.plate_y,
+                                                              s.plate_length, s.plate_width)))
 
         # Pre-serialized messages, updated in place and published as CDR bytes (see cdr.py).
         self._cdr_clock = clock_template()
@@ -263,6 +274,17 @@ class HexapodSimNode(Node):
         self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
                                                      COMMAND_QOS)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
+
+    def _portable_urdf(self) -> str:
+        """The URDF with the rim mesh as a package:// URI when the installed mesh is this robot's
+        (config/robot.yaml's legs), so viewers on other machines find it; else the local file."""
+        mesh = self.world.urdf_path.parent / 'rim.obj'
+        installed = default_config_dir().parent / 'meshes' / 'rim.obj'
+        if installed.is_file() and installed.read_text() == rim_mesh_obj(self.robot_cfg):
+            return self.world.urdf.replace('file://' + str(mesh.resolve()), PACKAGE_MESH_URI)
+        self.get_logger().warning(f'the rim mesh differs from the installed {installed}: /robot_description '
+                                  f'refers to the local file {mesh} (readable on this machine only)')
+        return self.world.urdf
 
     # ------------------------------------------------------------------ parameters and commands
 

@@ -27,6 +27,10 @@ Parameters (all read-only; bad values stop the node at start-up with a one-line 
                                 queue; the sensor topics trickle in a message at a time, and one
                                 executor wake-up per message (~0.1-0.3 ms of CPU) cost the recorder
                                 half a core at the experiment's 3x real time; 0 = no wait
+  tf                  bool      write /tf and /tf_static into the bag (default true), derived from
+                                /robot_description, /odom, /joint_states and /force_plates, which are
+                                then recorded too (`tdrslip_ros.tf_frames`: no tf2_msgs type support
+                                is installable, so nothing publishes tf over DDS)
 
 Stopping: SIGINT and SIGTERM close the bag cleanly (MCAP summary and footer, metadata.yaml,
 exit code 0). A SIGKILL cannot be caught: the MCAP file is left without summary or footer
@@ -68,8 +72,10 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
+from tdrslip_ros.tf_frames import ODOM_FRAME, PLATES_TOPIC, TF_STATIC_TOPIC, TF_TOPIC, TF_TYPE, TfWriter
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
+TF_SOURCES = ('/robot_description', '/odom', '/joint_states', PLATES_TOPIC)  # what /tf is derived from
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
 DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
 
@@ -139,12 +145,18 @@ class RecorderNode(Node):
         self.declare_parameter('batch_wait_s', 0.002, ParameterDescriptor(
             description='wait this long after a message before draining every queue [s]; 0 = no wait',
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=0.1)], **ro))
+        self.declare_parameter('tf', True, ParameterDescriptor(
+            description='write /tf and /tf_static derived from ' + ', '.join(TF_SOURCES) + ' (recorded too)',
+            **ro))
 
         try:
             topics = list(self.get_parameter('topics').value)
         except rclpy.exceptions.ParameterUninitializedException:
             topics = []
         self._topics = {_topic_name(t) for t in topics}
+        self._tf = TfWriter() if bool(self.get_parameter('tf').value) else None
+        if self._tf is not None and self._topics:
+            self._topics |= set(TF_SOURCES)
         self._exclude = {_topic_name(t) for t in self.get_parameter('exclude').value}
         self._depth = int(self.get_parameter('queue_depth').value)
         self._batch_wait = float(self.get_parameter('batch_wait_s').value)
@@ -166,6 +178,8 @@ class RecorderNode(Node):
     def _start(self) -> None:
         # topic -> (subscription, message class, bag channel), in subscription order
         self._recording: dict[str, tuple[Any, Any, Any]] = {}
+        self._hooks: dict[int, Any] = {}  # channel -> what derives /tf from its messages
+        self._tf_channels: tuple[int, int] | None = None
         self._skipped: set[str] = set()
         self._clock = self.get_clock()
         # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
@@ -233,9 +247,15 @@ class RecorderNode(Node):
         qos = subscription_qos(offered, self._depth)
         write = self._writer.write
         clock = self._clock
+        self._add_tf_hook(topic, msg_class, channel)
+        hooks = self._hooks
 
         def on_message(data: bytes) -> None:
-            write(channel, clock.now().nanoseconds, data)
+            now = clock.now().nanoseconds
+            write(channel, now, data)
+            hook = hooks.get(channel)
+            if hook is not None:
+                hook(data, now)
             if self._batch_wait > 0.0:
                 time.sleep(self._batch_wait)  # let more arrive: one executor wake-up for many
             self._drain()
@@ -252,19 +272,73 @@ class RecorderNode(Node):
         topics arrive interleaved, so draining only the woken topic still cost a wake-up each)."""
         write = self._writer.write
         clock = self._clock
+        hooks = self._hooks
         for _ in range(DRAIN_ROUNDS):
             taken_any = False
             for subscription, msg_class, channel in self._recording.values():
                 handle = subscription.handle
+                hook = hooks.get(channel)
                 with handle:
                     for _ in range(DRAIN_MAX):
                         taken = handle.take_message(msg_class, True)
                         if taken is None:
                             break
                         taken_any = True
-                        write(channel, clock.now().nanoseconds, taken[0])
+                        now = clock.now().nanoseconds
+                        write(channel, now, taken[0])
+                        if hook is not None:
+                            hook(taken[0], now)
             if not taken_any:
                 return
+
+    # ------------------------------------------------------------------ /tf and /tf_static
+
+    def _tf_channel(self, static: bool) -> int:
+        if self._tf_channels is None:
+            msgdef, rihs01 = message_definition(TF_TYPE, self._search_paths)
+            latched = OfferedQos(reliability='reliable', durability='transient_local', depth=1)
+            add = self._writer.add_topic
+            self._tf_channels = (add(TopicSpec(TF_TOPIC, TF_TYPE, msgdef, rihs01, (OfferedQos(depth=100),))),
+                                 add(TopicSpec(TF_STATIC_TOPIC, TF_TYPE, msgdef, rihs01, (latched,))))
+            self.get_logger().info(f'writing {TF_TOPIC} and {TF_STATIC_TOPIC} into the bag')
+        return self._tf_channels[1 if static else 0]
+
+    def _add_tf_hook(self, topic: str, msg_class: Any, channel: int) -> None:
+        """Derive /tf from this topic's messages (`TfWriter`), if it is one of TF_SOURCES."""
+        tf = self._tf
+        if tf is None or topic not in TF_SOURCES:
+            return
+        from rclpy.serialization import deserialize_message
+
+        write = self._writer.write
+
+        def stamp_ns(msg: Any) -> int:
+            return int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
+
+        def on_description(data: bytes, now: int) -> None:
+            tf.set_urdf(deserialize_message(data, msg_class).data)
+            write(self._tf_channel(True), now, tf.static(now))
+
+        def on_plates(data: bytes, now: int) -> None:
+            tf.set_plates(deserialize_message(data, msg_class).data)
+            write(self._tf_channel(True), now, tf.static(now))
+
+        def on_odom(data: bytes, now: int) -> None:
+            msg = deserialize_message(data, msg_class)
+            p, q = msg.pose.pose.position, msg.pose.pose.orientation
+            transform = (msg.header.frame_id or ODOM_FRAME, msg.child_frame_id, (p.x, p.y, p.z),
+                         (q.x, q.y, q.z, q.w))
+            write(self._tf_channel(False), now, tf.serialize(stamp_ns(msg), [transform]))
+
+        def on_joints(data: bytes, now: int) -> None:
+            msg = deserialize_message(data, msg_class)
+            out = tf.joints(stamp_ns(msg), msg.name, msg.position)
+            if out is not None:
+                write(self._tf_channel(False), now, out)
+
+        hooks = {'/robot_description': on_description, PLATES_TOPIC: on_plates, '/odom': on_odom,
+                 '/joint_states': on_joints}
+        self._hooks[channel] = hooks[topic]
 
     def close(self) -> None:
         """Close the bag (summary, footer, metadata.yaml). Idempotent."""

@@ -32,10 +32,12 @@ def _commands(tmp: Path, tag: str) -> dict[str, tuple[list[str], str, str]]:
     """node -> (command line, log line that marks 'waiting', log line that marks 'running' or '')."""
     return {
         'hexapod_sim': ([str(BIN / 'hexapod_sim_node'), '--ros-args', *SIM_FILES,
-                         '-p', 'wait_for_first_command_s:=600.0'], 'waiting for /hip_trajectory', ''),
+                         '-p', 'hexapod_sim:wait_for_first_command_s:=600.0'],
+                        'waiting for /hip_trajectory', ''),
         'hexapod_sim_standing': ([str(BIN / 'hexapod_sim_node'), '--ros-args', *SIM_FILES,
-                                  '-p', 'require_commands:=false', '-p', 'duration_s:=0.0',
-                                  '-p', 'real_time_factor:=1.0'], '', 'running from t = 0'),
+                                  '-p', 'hexapod_sim:require_commands:=false',
+                                  '-p', 'hexapod_sim:duration_s:=0.0',
+                                  '-p', 'hexapod_sim:real_time_factor:=1.0'], '', 'running from t = 0'),
         'tripod_gait': ([str(BIN / 'tripod_gait_node'), '--ros-args', '-p', 'use_sim_time:=true'],
                         'no plan yet: waiting', ''),
         'recorder': ([str(BIN / 'recorder_node'), '--ros-args', '-p', f'output:={tmp / f"bag_{tag}"}',

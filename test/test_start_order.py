@@ -164,8 +164,99 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     for topic in ('/plan/summary', '/plan/trajectory', '/robot_description', '/diagnostics', '/gait/status',
                   '/hip_trajectory'):
         assert counts.get(topic, 0) > 0, (topic, counts)
-    if order.index(REC) < order.index(SIM):
+    # The bag is complete when the simulator waited at t = 0 until the plan came, i.e. with the
+    # recorder on the graph before the planner and the gait node (as in `tdrslip experiment run`);
+    # a simulator started last runs at once, before the recorder has discovered its topics.
+    if order.index(REC) < min(order.index(SIM), order.index(PLAN), order.index(GAIT)) or order[-1] == PLAN:
         assert counts.get('/odom', 0) >= 250 * DURATION_S * 0.99, counts
+    assert counts.get('/odom', 0) > 0 and counts.get('/tf', 0) > 0, counts
+    if k == 0:
+        _check_tf(bag)
     # A node that waited said what for.
     if order.index(SIM) > order.index(GAIT):
         assert 'waiting for a plan' in texts[GAIT] or 'no plan yet' in texts[GAIT]
+
+
+def _compose(chain: list[tuple[Any, Any]]) -> tuple[Any, Any]:
+    """Position and quaternion (xyzw) of the last frame of a chain of (translation, rotation)."""
+    import numpy as np
+
+    from tdrslip_ros.tf_frames import quat_mul, quat_rotate
+
+    p, q = np.zeros(3), (0.0, 0.0, 0.0, 1.0)
+    for t, r in chain:
+        p = p + quat_rotate(q, t)
+        q = quat_mul(q, r)
+    return p, np.array(q)
+
+
+def _check_tf(bag: Path) -> None:
+    """/tf and /tf_static: readable by rosbags and mcap_ros2, every URDF frame and the plates in
+    them, and a leg frame where pybullet's forward kinematics of the same state puts it."""
+    import numpy as np
+    import pybullet as pb
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+    from rosbags.highlevel import AnyReader
+
+    from hexapod_sim_node.robot_model import load_robot_config, read_params_section, rim_mesh_obj
+    from hexapod_sim_node.world import SIM_NODE_NAME, World, sim_config_from_params
+    from tdrslip_ros.tf_frames import urdf_links
+
+    tf: dict[int, dict[str, tuple[str, Any, Any]]] = {}
+    static: dict[str, tuple[str, Any, Any]] = {}
+    with AnyReader([bag]) as reader:
+        conns = {c.topic: c for c in reader.connections}
+        assert conns['/tf'].msgtype == 'tf2_msgs/msg/TFMessage' and '/tf_static' in conns
+        urdf = plates = joints = None
+        for con, _, raw in reader.messages(connections=[conns[t] for t in
+                                                         ('/tf', '/tf_static', '/robot_description',
+                                                          '/force_plates', '/joint_states')]):
+            msg = reader.deserialize(raw, con.msgtype)
+            if con.topic == '/robot_description':
+                urdf = msg.data
+            elif con.topic == '/force_plates':
+                plates = msg.data
+            elif con.topic == '/joint_states':
+                # a running state (t >= 1 s) at a stamp /odom shares (250 Hz vs 500 Hz)
+                if joints is None and msg.header.stamp.sec >= 1 and msg.header.stamp.nanosec % 4_000_000 == 0:
+                    joints = msg
+            else:
+                for x in msg.transforms:
+                    stamp = x.header.stamp.sec * 1_000_000_000 + x.header.stamp.nanosec
+                    tr, ro = x.transform.translation, x.transform.rotation
+                    entry = (x.header.frame_id, np.array([tr.x, tr.y, tr.z]), (ro.x, ro.y, ro.z, ro.w))
+                    frames = static if con.topic == '/tf_static' else tf.setdefault(stamp, {})
+                    frames[x.child_frame_id] = entry
+    assert urdf and plates and joints is not None
+    assert 'package://tdrslip_hexapod/meshes/rim.obj' in urdf and 'file://' not in urdf
+    assert (REPO / 'meshes' / 'rim.obj').read_text() == rim_mesh_obj(load_robot_config())
+    children = set(static) | {c for frames in tf.values() for c in frames}
+    assert set(urdf_links(urdf)) <= children | {'base_link'} and 'base_link' in children
+    layers = [read_params_section(f, '', (SIM_NODE_NAME,))
+              for f in (REPO / 'config' / 'sim.yaml', EXPERIMENT)]
+    sim = sim_config_from_params({**layers[0], **layers[1]})
+    assert set(sim.plate_names) <= set(static)
+    assert static['force_plate_1'][1][0] == sim.plate_x[0]
+    with next(bag.glob('*.mcap')).open('rb') as f:
+        decoded = sum(1 for *_, msg in make_reader(f, decoder_factories=[DecoderFactory()])
+                      .iter_decoded_messages(topics=['/tf', '/tf_static']) if msg.transforms)
+    assert decoded == sum(conns[t].msgcount for t in ('/tf', '/tf_static'))
+
+    # One state: odom -> base_link -> L1_beam -> L1_rim, composed from /tf, against pybullet.
+    stamp = joints.header.stamp.sec * 1_000_000_000 + joints.header.stamp.nanosec
+    frames = tf[stamp]
+    chain = [frames[c] for c in ('base_link', 'L1_beam', 'L1_rim')]
+    assert [parent for parent, _, _ in chain] == ['odom', 'base_link', 'L1_beam']
+    p, q = _compose([(t, r) for _, t, r in chain])
+    with World(load_robot_config().with_damper('1M'), sim) as world:
+        c, rob = world.client, world.robot
+        pb.resetBasePositionAndOrientation(rob, chain[0][1].tolist(), chain[0][2], physicsClientId=c)
+        names = {pb.getJointInfo(rob, j, physicsClientId=c)[1].decode(): j for j in
+                 range(pb.getNumJoints(rob, physicsClientId=c))}
+        for name, value in zip(joints.name, joints.position, strict=True):
+            pb.resetJointState(rob, names[name], value, 0.0, physicsClientId=c)
+        state = pb.getLinkState(rob, names['L1_knee'], computeForwardKinematics=True, physicsClientId=c)
+    assert np.allclose(p, state[4], atol=1e-6), (p, state[4])
+    q = q if np.dot(q, state[5]) >= 0 else -q  # q and -q are the same rotation
+    assert np.allclose(q, state[5], atol=1e-6), (q, state[5])  # pybullet's quaternions carry ~7 digits

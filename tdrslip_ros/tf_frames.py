@@ -1,0 +1,167 @@
+"""/tf and /tf_static for recorded bags, computed from the URDF and the simulator's topics.
+
+No tf2_msgs type support is installable here (no wheel on the registries; see README, "In a ROS 2
+workspace"), so nothing publishes tf over DDS: the recorder derives the transforms from what it
+records and writes them as tf2_msgs/msg/TFMessage, serialized by rosbags' Jazzy type store.
+- /tf_static: the URDF's fixed joints and the force plates' frames (odom -> <plate name>, at the
+  centre of the plate's top surface, parallel to odom, as the wrench frames).
+- /tf: odom -> base_link from each /odom message; parent link -> child link of every moving URDF
+  joint from each /joint_states message (the joint's origin, then its rotation about its axis).
+Pure numpy and xml: no ROS, no pybullet.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+TF_TYPE = 'tf2_msgs/msg/TFMessage'
+TF_TOPIC, TF_STATIC_TOPIC = '/tf', '/tf_static'
+ODOM_FRAME = 'odom'
+PLATES_TOPIC = '/force_plates'  # std_msgs/String, latched: JSON of the plate geometry (see plates_json)
+
+#: (parent frame, child frame, translation xyz, rotation quaternion xyzw)
+Transform = tuple[str, str, tuple[float, float, float], tuple[float, float, float, float]]
+
+
+def quat_from_rpy(r: float, p: float, y: float) -> tuple[float, float, float, float]:
+    """URDF fixed-axis roll, pitch, yaw as a quaternion (x, y, z, w)."""
+    cr, sr, cp, sp, cy, sy = (math.cos(r / 2), math.sin(r / 2), math.cos(p / 2), math.sin(p / 2),
+                              math.cos(y / 2), math.sin(y / 2))
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy)
+
+
+def quat_mul(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float, float]:
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
+
+
+def quat_rotate(q: Sequence[float], v: Sequence[float]) -> np.ndarray:
+    x, y, z, w = q
+    u = np.array([x, y, z])
+    vv = np.asarray(v, dtype=float)
+    return 2.0 * np.dot(u, vv) * u + (w * w - np.dot(u, u)) * vv + 2.0 * w * np.cross(u, vv)
+
+
+@dataclass(frozen=True)
+class Joint:
+    name: str
+    kind: str  # fixed, continuous, revolute, prismatic
+    parent: str
+    child: str
+    xyz: tuple[float, float, float]
+    rotation: tuple[float, float, float, float]
+    axis: tuple[float, float, float]
+
+
+def _vector(element: ET.Element | None, key: str, default: str) -> tuple[float, float, float]:
+    values = [float(v) for v in (element.get(key, default) if element is not None else default).split()]
+    if len(values) != 3:
+        msg = f'URDF: {key}="{" ".join(map(str, values))}" is not a 3-vector'
+        raise ValueError(msg)
+    return values[0], values[1], values[2]
+
+
+def urdf_joints(urdf: str) -> list[Joint]:
+    """The joints of a URDF, in file order."""
+    root = ET.fromstring(urdf)
+    out = []
+    for j in root.iter('joint'):
+        origin, axis_el = j.find('origin'), j.find('axis')
+        xyz = _vector(origin, 'xyz', '0 0 0')
+        rpy = _vector(origin, 'rpy', '0 0 0')
+        axis = _vector(axis_el, 'xyz', '1 0 0')
+        parent, child = j.find('parent'), j.find('child')
+        if parent is None or child is None:
+            msg = f'URDF joint {j.get("name")!r}: needs a parent and a child link'
+            raise ValueError(msg)
+        out.append(Joint(str(j.get('name')), str(j.get('type')), str(parent.get('link')),
+                         str(child.get('link')), xyz, quat_from_rpy(*rpy), axis))
+    return out
+
+
+def urdf_links(urdf: str) -> list[str]:
+    return [str(link.get('name')) for link in ET.fromstring(urdf).iter('link')]
+
+
+def joint_transform(joint: Joint, position: float) -> Transform:
+    """parent -> child of one joint at `position` (rad or m)."""
+    if joint.kind in ('continuous', 'revolute'):
+        n = np.asarray(joint.axis, dtype=float)
+        n = n / np.linalg.norm(n)
+        s = math.sin(position / 2.0)
+        turn = (float(n[0]) * s, float(n[1]) * s, float(n[2]) * s, math.cos(position / 2.0))
+        return joint.parent, joint.child, joint.xyz, quat_mul(joint.rotation, turn)
+    if joint.kind == 'prismatic':
+        shift = quat_rotate(joint.rotation, np.asarray(joint.axis) * position)
+        xyz = (joint.xyz[0] + float(shift[0]), joint.xyz[1] + float(shift[1]), joint.xyz[2] + float(shift[2]))
+        return joint.parent, joint.child, xyz, joint.rotation
+    return joint.parent, joint.child, joint.xyz, joint.rotation
+
+
+def plates_json(names: Sequence[str], x: Sequence[float], y: Sequence[float], length: Sequence[float],
+                width: Sequence[float]) -> str:
+    """The /force_plates message text: per plate its frame (name), centre of its top surface in
+    odom (x, y, z = 0) and size (m); the frames are parallel to odom."""
+    return json.dumps({'frame': ODOM_FRAME, 'plates': [
+        {'name': n, 'x': float(a), 'y': float(b), 'z': 0.0, 'length': float(lx), 'width': float(wy)}
+        for n, a, b, lx, wy in zip(names, x, y, length, width, strict=True)]})
+
+
+def plate_transforms(text: str) -> list[Transform]:
+    doc = json.loads(text)
+    return [(doc['frame'], p['name'], (p['x'], p['y'], p['z']), (0.0, 0.0, 0.0, 1.0)) for p in doc['plates']]
+
+
+class TfWriter:
+    """Turns URDF, /odom, /joint_states and /force_plates messages into TFMessage CDR bytes."""
+
+    def __init__(self) -> None:
+        from rosbags.typesys import Stores, get_typestore
+
+        self._store = get_typestore(Stores.ROS2_JAZZY)
+        t = self._store.types
+        self._msg = (t['tf2_msgs/msg/TFMessage'], t['geometry_msgs/msg/TransformStamped'],
+                     t['std_msgs/msg/Header'], t['builtin_interfaces/msg/Time'],
+                     t['geometry_msgs/msg/Transform'], t['geometry_msgs/msg/Vector3'],
+                     t['geometry_msgs/msg/Quaternion'])
+        self.moving: dict[str, Joint] = {}
+        self._static_joints: list[Transform] = []
+        self._plates: list[Transform] = []
+
+    def set_urdf(self, urdf: str) -> None:
+        joints = urdf_joints(urdf)
+        self.moving = {j.name: j for j in joints if j.kind != 'fixed'}
+        self._static_joints = [joint_transform(j, 0.0) for j in joints if j.kind == 'fixed']
+
+    def set_plates(self, text: str) -> None:
+        self._plates = plate_transforms(text)
+
+    def static(self, stamp_ns: int) -> bytes:
+        """All static transforms known so far (a /tf_static message replaces the earlier ones)."""
+        return self.serialize(stamp_ns, [*self._static_joints, *self._plates])
+
+    def joints(self, stamp_ns: int, names: Iterable[str], positions: Iterable[float]) -> bytes | None:
+        moving = self.moving
+        transforms = [joint_transform(moving[n], float(q)) for n, q in zip(names, positions, strict=False)
+                      if n in moving]
+        return self.serialize(stamp_ns, transforms) if transforms else None
+
+    def serialize(self, stamp_ns: int, transforms: Sequence[Transform]) -> bytes:
+        tf_msg, stamped, header, time_, transform, vector, quat = self._msg
+        stamp = time_(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
+        msg = tf_msg(transforms=[stamped(header=header(stamp=stamp, frame_id=parent), child_frame_id=child,
+                                         transform=transform(translation=vector(x=xyz[0], y=xyz[1], z=xyz[2]),
+                                                             rotation=quat(x=q[0], y=q[1], z=q[2], w=q[3])))
+                                 for parent, child, xyz, q in transforms])
+        data: Any = self._store.serialize_cdr(msg, TF_TYPE)
+        return bytes(data)
