@@ -12,10 +12,14 @@ from __future__ import annotations
 import ast
 import importlib
 import os
+import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -194,3 +198,102 @@ def test_launch_files_compile_and_start_only_existing_executables() -> None:
             assert executables, f'{path.name}: NODE_EXECUTABLES is empty'
             missing = sorted(set(executables) - set(scripts))
             assert not missing, f'{path.name} starts {missing}, which are not console_scripts in setup.py'
+
+
+def _list_parameters(node: Any, executor: Any, name: str) -> set[str]:
+    from rcl_interfaces.srv import ListParameters
+
+    client = node.create_client(ListParameters, f'/{name}/list_parameters')
+    assert client.wait_for_service(timeout_sec=60.0), f'{name}: no list_parameters service'
+    future = client.call_async(ListParameters.Request())
+    deadline = time.monotonic() + 60.0
+    while not future.done() and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    assert future.done(), f'{name}: list_parameters did not answer'
+    return set(future.result().result.names)
+
+
+@pytest.mark.slow
+@pytest.mark.ros
+def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_context: Any) -> None:
+    """README's workspace lines as a user types them, after `colcon build`: the shell set-up lines,
+    then the four `ros2 run` lines in the README's order (ros2 run emulated by a shell function
+    that looks the package up in the ament index, as ros2cli does). The one change: the planner's
+    speed, for the small atlas built here in place of `tdrslip atlas --out atlas.json` (the full one
+    takes ~20-60 s); every -p key is checked against the running node's own parameters."""
+    import math
+
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from readme_commands import commands, words
+
+    from tdrslip_core.atlas import Atlas, AtlasSpec
+    from tdrslip_core.planner import plan_running
+    from tdrslip_core.sweep import run_sweep
+    from tdrslip_ros.cli.plan import load_robot
+    from tdrslip_ros.experiment import NODE_NAMES
+
+    ws = colcon_install.parent.parent
+    spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
+                     beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
+    run_sweep(spec, ws / 'atlas.json', workers=1)
+    probe = plan_running(load_robot(REPO / 'config' / 'robot.yaml'), 100.0, '1M',
+                         atlas=Atlas.load(ws / 'atlas.json'))
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+
+    found = commands()
+    setup = [c for c in found if c.startswith('export ') or re.match(r'^\w+=', c)]
+    runs = [c for c in found if c.startswith('ros2 run tdrslip_hexapod ')]
+    assert [c.split()[3] for c in runs] == ['hexapod_sim_node', 'tripod_gait_node', 'recorder_node',
+                                            'planner_node']
+    prelude = '\n'.join([
+        'set -e', f'source {colcon_install.parent / "setup.bash"}',
+        'ros2() {',
+        '  [ "$1" = run ] || { echo "ros2 $1 is not emulated here" >&2; return 2; }',
+        '  local prefix; prefix=$(python3 -c "import sys; from ament_index_python.packages import '
+        'get_package_prefix as g; print(g(sys.argv[1]))" "$2")',
+        '  local exe="$prefix/lib/$2/$3"; shift 3; exec "$exe" "$@"',
+        '}', *setup])
+    env = dict(os.environ)
+    env['PATH'] = os.pathsep.join((str(VENV_BIN), env.get('PATH', '')))
+    node = rclpy.create_node('readme_walkthrough', context=rclpy_context)
+    executor = SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+    procs: dict[str, subprocess.Popen[bytes]] = {}
+    try:
+        for line in runs:
+            exe = line.split()[3]
+            if exe == 'planner_node':
+                line += f' -p planner:speed:={lo + 0.5 * (hi - lo)!r}'
+            log = (ws / f'{exe}.log').open('wb')
+            procs[exe] = subprocess.Popen(['bash', '-c', f'{prelude}\n{line}'], cwd=ws, env=env, stdout=log,
+                                          stderr=subprocess.STDOUT)
+            name = NODE_NAMES[exe]
+            declared = _list_parameters(node, executor, name)
+            argv = words(line, {})
+            for i, word in enumerate(argv[:-1]):
+                if word == '-p':
+                    key = argv[i + 1].partition(':=')[0].rpartition(':')[2]
+                    assert key in declared, f'README: -p {argv[i + 1]}: {name} has no parameter {key!r}'
+        deadline = time.monotonic() + 180.0
+        while procs['hexapod_sim_node'].poll() is None and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.1)
+        assert procs['hexapod_sim_node'].returncode == 0, (ws / 'hexapod_sim_node.log').read_text()[-3000:]
+        for exe in ('tripod_gait_node', 'recorder_node', 'planner_node'):
+            procs[exe].send_signal(signal.SIGINT)
+        for exe in ('tripod_gait_node', 'recorder_node'):
+            assert procs[exe].wait(timeout=60) == 0, (ws / f'{exe}.log').read_text()[-3000:]
+    finally:
+        for proc in procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+        executor.shutdown(timeout_sec=0.0)
+        node.destroy_node()
+    sim_log = (ws / 'hexapod_sim_node.log').read_text()
+    assert 'run ended at t = 4.500 s: duration reached' in sim_log, sim_log[-3000:]
+    from rosbags.highlevel import AnyReader
+
+    with AnyReader([ws / 'bag']) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+    assert counts.get('/odom', 0) >= 250 * 4.5 * 0.99 and counts.get('/tf', 0) > 0, counts

@@ -119,6 +119,8 @@ def _run_in_order(order: tuple[str, ...], k: int, observer: Observer, out: Path,
                 procs[exe] = subprocess.Popen(node_command(config, exe, seed=1, bag=bag), stdout=log,
                                               stderr=subprocess.STDOUT)
             observer.wait_for_node(NODE_NAMES[exe], procs[exe])
+            if exe == REC:
+                observer.spin(1.5)  # its graph search (1 s) subscribes the topics already there
         deadline = time.monotonic() + 120.0
         while procs[SIM].poll() is None and time.monotonic() < deadline:
             observer.spin(0.1)
@@ -161,15 +163,16 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     assert observer.x and observer.x[-1] - observer.x[0] > 0.1, 'the robot did not move forward'
     with AnyReader([bag]) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
-    for topic in ('/plan/summary', '/plan/trajectory', '/robot_description', '/diagnostics', '/gait/status',
-                  '/hip_trajectory'):
+    for topic in ('/plan/summary', '/plan/trajectory', '/gait/status', '/hip_trajectory'):  # latched
         assert counts.get(topic, 0) > 0, (topic, counts)
-    # The bag is complete when the simulator waited at t = 0 until the plan came, i.e. with the
-    # recorder on the graph before the planner and the gait node (as in `tdrslip experiment run`);
-    # a simulator started last runs at once, before the recorder has discovered its topics.
-    if order.index(REC) < min(order.index(SIM), order.index(PLAN), order.index(GAIT)) or order[-1] == PLAN:
-        assert counts.get('/odom', 0) >= 250 * DURATION_S * 0.99, counts
-    assert counts.get('/odom', 0) > 0 and counts.get('/tf', 0) > 0, counts
+    # A recorder started after the simulator may find the (2 s) run over; started before it, it
+    # has the simulator's topics, and all of them when the simulator waited at t = 0 for the plan
+    # (the recorder on the graph before the planner, as in `tdrslip experiment run`).
+    if order.index(REC) < order.index(SIM):
+        for topic in ('/robot_description', '/force_plates', '/diagnostics', '/odom', '/tf', '/tf_static'):
+            assert counts.get(topic, 0) > 0, (topic, counts)
+        if order.index(REC) < order.index(PLAN):
+            assert counts['/odom'] >= 250 * DURATION_S * 0.99, counts
     if k == 0:
         _check_tf(bag)
     # A node that waited said what for.
