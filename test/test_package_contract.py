@@ -110,7 +110,7 @@ def test_share_holds_package_xml_config_and_launch_files(colcon_install: Path) -
     share = colcon_install / 'share' / PACKAGE
     assert (share / 'package.xml').read_bytes() == (REPO / 'package.xml').read_bytes()
     launch = _source_data('launch/*.launch.py')
-    config = _source_data('config/**/*.yaml')
+    config = _source_data('config/**/*.yaml') | _source_data('meshes/*.obj')
     assert launch, 'no launch files in launch/'
     assert config, 'no params files in config/'
     for rel in sorted(launch | config):
@@ -297,3 +297,30 @@ def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_co
     with AnyReader([ws / 'bag']) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
     assert counts.get('/odom', 0) >= 250 * 4.5 * 0.99 and counts.get('/tf', 0) > 0, counts
+
+
+#: import name -> package.xml dependency, where they differ (python3-<name> otherwise, for non-ROS).
+_XML_NAMES = {'yaml': 'python3-yaml', 'mcap_ros2': 'python3-mcap-ros2-support'}
+_ROS_PACKAGES = {'rclpy', 'ament_index_python', 'launch', 'launch_ros'}
+
+
+def test_package_xml_dependencies_match_the_imports() -> None:
+    """Every third-party import of the installed code (and launch files) is an exec_depend, and
+    every exec_depend is imported (tf2_msgs was declared and unused)."""
+    from catkin_pkg.package import parse_package
+
+    own = {'tdrslip_core', 'tdrslip_ros', 'hexapod_sim_node'}
+    imported: set[str] = set()
+    files = [p for d in own for p in (REPO / d).rglob('*.py')] + list(REPO.glob('launch/*.py'))
+    for path in files:
+        for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+            if isinstance(node, ast.Import):
+                imported |= {a.name.split('.')[0] for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                imported.add(node.module.split('.')[0])
+    third_party = imported - own - set(sys.stdlib_module_names)
+    wanted = {_XML_NAMES.get(m) or (m if m in _ROS_PACKAGES or m.endswith(('_msgs', '_interfaces'))
+                                    else f'python3-{m}') for m in third_party}
+    declared = {d.name for d in parse_package(str(REPO / 'package.xml')).exec_depends}
+    assert sorted(wanted - declared) == [], 'imported but not in package.xml'
+    assert sorted(declared - wanted) == [], 'in package.xml but not imported'
