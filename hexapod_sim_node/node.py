@@ -45,7 +45,7 @@ SIGINT and SIGTERM end the run at once (any moment: start-up, waiting, running) 
 status 'stopped by SIGINT' (level WARN) and exit code 0.
 
 Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
-- ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, depth 10).
+- ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, KEEP_LAST 10000 as the sensor topics).
 - ``/joint_states`` sensor_msgs/JointState, ``joint_state_rate``: the 6 hips then the 6 passive
   joints 'L1_knee', ... (angle psi = phi - phi0, 0 at the spring's rest); position, velocity,
   effort (hips: motor torque; knees: spring-damper torque).
@@ -253,7 +253,11 @@ class HexapodSimNode(Node):
         sensor_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
                                 reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
                                 else ReliabilityPolicy.BEST_EFFORT)
-        self.pub_clock = self.create_publisher(Clock, '/clock', 10)
+        # /clock with the same reliable deep history: with KEEP_LAST 10 a reader lagging by 10
+        # messages (10 ms of sim time at 1 kHz) loses the overwritten ones.
+        clock_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
+                               reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_clock = self.create_publisher(Clock, '/clock', clock_qos)
         self.pub_joints = self.create_publisher(JointState, '/joint_states', sensor_qos)
         self.pub_odom = self.create_publisher(Odometry, '/odom', sensor_qos)
         self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', sensor_qos)
@@ -484,7 +488,7 @@ class HexapodSimNode(Node):
                                f'(real-time factor {rtf:.2f}; waited {self.command_wait_s:.3f} s wall '
                                f'for commands {self.command_waits} times)')
         wait = rclpy.duration.Duration(seconds=0.5 if stopped else 2.0)
-        for pub in (self.pub_diag, self.pub_joints, self.pub_odom, *self.pub_plates):
+        for pub in (self.pub_diag, self.pub_clock, self.pub_joints, self.pub_odom, *self.pub_plates):
             pub.wait_for_all_acked(wait)
         return EXIT_OK if stopped or not reason else EXIT_FAULT
 
