@@ -326,9 +326,9 @@ class RecorderNode(Node):
         def on_odom(data: bytes, now: int) -> None:
             msg = deserialize_message(data, msg_class)
             p, q = msg.pose.pose.position, msg.pose.pose.orientation
-            transform = (msg.header.frame_id or ODOM_FRAME, msg.child_frame_id, (p.x, p.y, p.z),
-                         (q.x, q.y, q.z, q.w))
-            write(self._tf_channel(False), now, tf.serialize(stamp_ns(msg), [transform]))
+            template = tf.template([(msg.header.frame_id or ODOM_FRAME, msg.child_frame_id)])
+            write(self._tf_channel(False), now,
+                  template.fill(stamp_ns(msg), [((p.x, p.y, p.z), (q.x, q.y, q.z, q.w))]))
 
         def on_joints(data: bytes, now: int) -> None:
             msg = deserialize_message(data, msg_class)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import struct
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -96,10 +97,9 @@ def urdf_links(urdf: str) -> list[str]:
 def joint_transform(joint: Joint, position: float) -> Transform:
     """parent -> child of one joint at `position` (rad or m)."""
     if joint.kind in ('continuous', 'revolute'):
-        n = np.asarray(joint.axis, dtype=float)
-        n = n / np.linalg.norm(n)
-        s = math.sin(position / 2.0)
-        turn = (float(n[0]) * s, float(n[1]) * s, float(n[2]) * s, math.cos(position / 2.0))
+        ax, ay, az = joint.axis
+        s = math.sin(position / 2.0) / math.sqrt(ax * ax + ay * ay + az * az)
+        turn = (ax * s, ay * s, az * s, math.cos(position / 2.0))
         return joint.parent, joint.child, joint.xyz, quat_mul(joint.rotation, turn)
     if joint.kind == 'prismatic':
         shift = quat_rotate(joint.rotation, np.asarray(joint.axis) * position)
@@ -122,6 +122,39 @@ def plate_transforms(text: str) -> list[Transform]:
     return [(doc['frame'], p['name'], (p['x'], p['y'], p['z']), (0.0, 0.0, 0.0, 1.0)) for p in doc['plates']]
 
 
+class _Template:
+    """A TFMessage of fixed frames as CDR bytes, with the byte offsets of its stamps and numbers:
+    filling it costs a few microseconds where rosbags' serializer costs ~0.5 ms for 12 transforms.
+    The offsets are found by serializing once with a distinct marker value in every field."""
+
+    def __init__(self, writer: TfWriter, frames: Sequence[tuple[str, str]]) -> None:
+        marks = [(parent, child, (1e6 + 8 * i, 1e6 + 8 * i + 1, 1e6 + 8 * i + 2),
+                  (1e6 + 8 * i + 3, 1e6 + 8 * i + 4, 1e6 + 8 * i + 5, 1e6 + 8 * i + 6))
+                 for i, (parent, child) in enumerate(frames)]
+        stamp = 123_456_789 * 1_000_000_000 + 987_654_321
+        data = writer.serialize(stamp, marks)
+        self.data = bytearray(data)
+        sec, nsec = struct.pack('<i', 123_456_789), struct.pack('<I', 987_654_321)
+        self.stamps = []
+        start = 0
+        for _ in frames:
+            k = data.index(sec + nsec, start)
+            self.stamps.append(k)
+            start = k + 8
+        self.numbers = [data.index(struct.pack('<d', 1e6 + 8 * i)) for i in range(len(frames))]
+        for i, k in enumerate(self.numbers):
+            assert data[k:k + 56] == struct.pack('<7d', *(1e6 + 8 * i + j for j in range(7)))
+
+    def fill(self, stamp_ns: int, values: Sequence[tuple[Sequence[float], Sequence[float]]]) -> bytes:
+        buf = self.data
+        sec, nsec = stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000
+        for k in self.stamps:
+            struct.pack_into('<iI', buf, k, sec, nsec)
+        for k, (xyz, q) in zip(self.numbers, values, strict=True):
+            struct.pack_into('<7d', buf, k, *xyz, *q)
+        return bytes(buf)
+
+
 class TfWriter:
     """Turns URDF, /odom, /joint_states and /force_plates messages into TFMessage CDR bytes."""
 
@@ -137,6 +170,7 @@ class TfWriter:
         self.moving: dict[str, Joint] = {}
         self._static_joints: list[Transform] = []
         self._plates: list[Transform] = []
+        self._templates: dict[tuple[tuple[str, str], ...], _Template] = {}
 
     def set_urdf(self, urdf: str) -> None:
         joints = urdf_joints(urdf)
@@ -150,11 +184,22 @@ class TfWriter:
         """All static transforms known so far (a /tf_static message replaces the earlier ones)."""
         return self.serialize(stamp_ns, [*self._static_joints, *self._plates])
 
-    def joints(self, stamp_ns: int, names: Iterable[str], positions: Iterable[float]) -> bytes | None:
+    def joints(self, stamp_ns: int, names: Sequence[str], positions: Iterable[float]) -> bytes | None:
+        """/tf of the moving joints named in one /joint_states message (None if none is known)."""
         moving = self.moving
         transforms = [joint_transform(moving[n], float(q)) for n, q in zip(names, positions, strict=False)
                       if n in moving]
-        return self.serialize(stamp_ns, transforms) if transforms else None
+        if not transforms:
+            return None
+        template = self.template([(t[0], t[1]) for t in transforms])
+        return template.fill(stamp_ns, [(t[2], t[3]) for t in transforms])
+
+    def template(self, frames: Sequence[tuple[str, str]]) -> _Template:
+        key = tuple(frames)
+        found = self._templates.get(key)
+        if found is None:
+            found = self._templates[key] = _Template(self, frames)
+        return found
 
     def serialize(self, stamp_ns: int, transforms: Sequence[Transform]) -> bytes:
         tf_msg, stamped, header, time_, transform, vector, quat = self._msg
