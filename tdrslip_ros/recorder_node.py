@@ -72,7 +72,15 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from tdrslip_core.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
-from tdrslip_ros.tf_frames import ODOM_FRAME, PLATES_TOPIC, TF_STATIC_TOPIC, TF_TOPIC, TF_TYPE, TfWriter
+from tdrslip_ros.tf_frames import (
+    ODOM_FRAME,
+    PLATES_TOPIC,
+    TF_STATIC_TOPIC,
+    TF_TOPIC,
+    TF_TYPE,
+    TfWriter,
+    odometry_pose,
+)
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
 TF_SOURCES = ('/robot_description', '/odom', '/joint_states', PLATES_TOPIC)  # what /tf is derived from
@@ -324,11 +332,15 @@ class RecorderNode(Node):
             write(self._tf_channel(True), now, tf.static(now))
 
         def on_odom(data: bytes, now: int) -> None:
-            msg = deserialize_message(data, msg_class)
-            p, q = msg.pose.pose.position, msg.pose.pose.orientation
-            template = tf.template([(msg.header.frame_id or ODOM_FRAME, msg.child_frame_id)])
-            write(self._tf_channel(False), now,
-                  template.fill(stamp_ns(msg), [((p.x, p.y, p.z), (q.x, q.y, q.z, q.w))]))
+            pose = odometry_pose(data)
+            if pose is None:
+                msg = deserialize_message(data, msg_class)
+                p, q = msg.pose.pose.position, msg.pose.pose.orientation
+                pose = (stamp_ns(msg), msg.header.frame_id, msg.child_frame_id,
+                        (p.x, p.y, p.z, q.x, q.y, q.z, q.w))
+            stamp, frame, child, v = pose
+            template = tf.template([(frame or ODOM_FRAME, child)])
+            write(self._tf_channel(False), now, template.fill(stamp, [(v[:3], v[3:])]))
 
         def on_joints(data: bytes, now: int) -> None:
             msg = deserialize_message(data, msg_class)

@@ -122,6 +122,23 @@ def plate_transforms(text: str) -> list[Transform]:
     return [(doc['frame'], p['name'], (p['x'], p['y'], p['z']), (0.0, 0.0, 0.0, 1.0)) for p in doc['plates']]
 
 
+def odometry_pose(data: bytes) -> tuple[int, str, str, tuple[float, ...]] | None:
+    """Stamp (ns), frame_id, child_frame_id and the pose's 7 numbers (x, y, z, qx, qy, qz, qw) of a
+    nav_msgs/Odometry in little-endian CDR, read in place: rclpy's deserializer spends ~0.25 ms on
+    the covariance arrays. None for another encoding."""
+    if data[:2] != b'\x00\x01':
+        return None
+    sec, nsec = struct.unpack_from('<iI', data, 4)
+    off = 12
+    frames = []
+    for align in (4, 8):  # frame_id, then child_frame_id followed by the pose's doubles
+        (n,) = struct.unpack_from('<I', data, off)
+        frames.append(data[off + 4:off + 3 + n].decode())
+        off += 4 + n
+        off += -(off - 4) % align  # CDR aligns relative to the payload after the 4-byte header
+    return sec * 1_000_000_000 + nsec, frames[0], frames[1], struct.unpack_from('<7d', data, off)
+
+
 class _Template:
     """A TFMessage of fixed frames as CDR bytes, with the byte offsets of its stamps and numbers:
     filling it costs a few microseconds where rosbags' serializer costs ~0.5 ms for 12 transforms.

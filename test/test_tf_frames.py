@@ -9,7 +9,15 @@ import pytest
 from rosbags.typesys import Stores, get_typestore
 
 from hexapod_sim_node.robot_model import HIP_JOINTS, KNEE_JOINTS, generate_urdf, load_robot_config
-from tdrslip_ros.tf_frames import TF_TYPE, TfWriter, joint_transform, plates_json, quat_rotate, urdf_joints
+from tdrslip_ros.tf_frames import (
+    TF_TYPE,
+    TfWriter,
+    joint_transform,
+    odometry_pose,
+    plates_json,
+    quat_rotate,
+    urdf_joints,
+)
 
 
 def test_revolute_joint_turns_about_its_axis():
@@ -43,3 +51,18 @@ def test_static_transforms_hold_the_plates():
     (plate,) = msg.transforms
     assert (plate.header.frame_id, plate.child_frame_id) == ('odom', 'force_plate_1')
     assert (plate.transform.translation.x, plate.transform.translation.y) == (2.0, 0.1)
+
+
+def test_odometry_pose_reads_rclpy_cdr():
+    from nav_msgs.msg import Odometry
+    from rclpy.serialization import serialize_message
+
+    msg = Odometry(child_frame_id='base_link')
+    msg.header.frame_id, msg.header.stamp.sec, msg.header.stamp.nanosec = 'odom', 3, 5
+    p, q = msg.pose.pose.position, msg.pose.pose.orientation
+    p.x, p.y, p.z, q.x, q.y, q.z, q.w = 1.5, -2.0, 0.25, 0.1, 0.2, 0.3, 0.9
+    assert odometry_pose(serialize_message(msg)) == (3_000_000_005, 'odom', 'base_link',
+                                                     (1.5, -2.0, 0.25, 0.1, 0.2, 0.3, 0.9))
+    msg.header.frame_id = 'od'  # other string lengths, other padding
+    msg.child_frame_id = 'b'
+    assert odometry_pose(serialize_message(msg))[1:3] == ('od', 'b')
