@@ -421,7 +421,9 @@ class HexapodSimNode(Node):
         while not self.commander.trajectory.covers(t) and time.monotonic() < deadline:
             if spinning.stop_requested():
                 break
-            if time.monotonic() - self._last_wait_log > WAIT_LOG_PERIOD_S:
+            # At t = 0 at once; in a run only a wait longer than the gait node's usual lag.
+            waited = time.monotonic() - start
+            if (t == 0.0 or waited > 0.5) and time.monotonic() - self._last_wait_log > WAIT_LOG_PERIOD_S:
                 self._last_wait_log = time.monotonic()
                 self.get_logger().info(
                     f'waiting for {COMMAND_TOPIC} ({self.count_publishers(COMMAND_TOPIC)} publishers) to '

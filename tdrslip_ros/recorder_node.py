@@ -83,6 +83,7 @@ from tdrslip_ros.tf_frames import (
 )
 
 DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
+WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for publishers" log lines
 TF_SOURCES = ('/robot_description', '/odom', '/joint_states', PLATES_TOPIC)  # what /tf is derived from
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
 DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
@@ -189,6 +190,7 @@ class RecorderNode(Node):
         self._hooks: dict[int, Any] = {}  # channel -> what derives /tf from its messages
         self._tf_channels: tuple[int, int] | None = None
         self._skipped: set[str] = set()
+        self._last_wait_log = -WAIT_LOG_PERIOD_S
         self._clock = self.get_clock()
         # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
         # started /clock must not stop them.
@@ -227,6 +229,13 @@ class RecorderNode(Node):
 
     def _discover(self) -> None:
         """Subscribe to every wanted topic that has publishers and no subscription yet."""
+        self._subscribe_new()
+        missing = sorted(self._topics - set(self._recording) - self._skipped)
+        if missing and time.monotonic() - self._last_wait_log > WAIT_LOG_PERIOD_S:
+            self._last_wait_log = time.monotonic()
+            self.get_logger().info(f'waiting for publishers of {", ".join(missing)}')
+
+    def _subscribe_new(self) -> None:
         for topic, types in self.get_topic_names_and_types():
             if topic in self._recording or topic in self._skipped:
                 continue

@@ -1,11 +1,13 @@
 """SIGINT and SIGTERM stop the simulator, the gait node and the recorder cleanly at any moment.
 
-Each node process is signalled during start-up (0.3 s after its start: imports, rclpy.init, the
-pybullet world), while it waits (the simulator for /hip_trajectory, the gait node for a plan, the
-recorder for its topic) and, for the simulator, while it runs (standing, require_commands:=false).
+Each node process is signalled during start-up (as soon as it catches SIGTERM, i.e. once the
+node module's first statement ran; the imports, rclpy.init and the pybullet world follow), while
+it waits (the simulator for /hip_trajectory, the gait node for a plan, the recorder for its
+topic's publishers) and, for the simulator, while it runs (standing, require_commands:=false).
 Every one must exit 0 without a traceback. The gait node and the recorder while running are
 stopped at the end of every run of test_start_order.py. The processes of one moment run at once.
-(Only the interpreter's first ~50 ms, before any project code runs, are not covered.)
+(Only the interpreter's own start, before any project code runs, is not covered: a signal then
+has Python's default effect.)
 """
 
 from __future__ import annotations
@@ -41,8 +43,18 @@ def _commands(tmp: Path, tag: str) -> dict[str, tuple[list[str], str, str]]:
         'tripod_gait': ([str(BIN / 'tripod_gait_node'), '--ros-args', '-p', 'use_sim_time:=true'],
                         'no plan yet: waiting', ''),
         'recorder': ([str(BIN / 'recorder_node'), '--ros-args', '-p', f'output:={tmp / f"bag_{tag}"}',
-                      '-p', 'topics:=[/nothing_published]'], 'recording /nothing_published', ''),
+                      '-p', 'topics:=[/nothing_published]'], 'waiting for publishers of', ''),
     }
+
+
+def _catches_sigterm(pid: int) -> bool:
+    """Whether the process has a SIGTERM handler (Python has none of its own: the node's)."""
+    try:
+        status = Path(f'/proc/{pid}/status').read_text()
+    except OSError:
+        return False
+    caught = next(int(line.split()[1], 16) for line in status.splitlines() if line.startswith('SigCgt:'))
+    return bool(caught & (1 << (signal.SIGTERM - 1)))
 
 
 def _run(tmp: Path, moment: str, nodes: list[str]) -> list[str]:
@@ -62,8 +74,8 @@ def _run(tmp: Path, moment: str, nodes: list[str]) -> list[str]:
     deadline = time.monotonic() + 120.0
     while pending and time.monotonic() < deadline:
         for item in list(pending):
-            tag, proc, sig, marker, log, started = item
-            due = (marker is None and time.monotonic() - started > 0.3) or \
+            tag, proc, sig, marker, log, _ = item
+            due = (marker is None and _catches_sigterm(proc.pid)) or \
                 (marker is not None and marker in log.read_text(errors='replace'))
             if due or proc.poll() is not None:
                 if proc.poll() is None:
