@@ -256,6 +256,10 @@ def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_co
         '}', *setup])
     env = dict(os.environ)
     env['PATH'] = os.pathsep.join((str(VENV_BIN), env.get('PATH', '')))
+    # The README's PATH line puts the workspace's tdrslip first (not the venv's).
+    which = subprocess.run(['bash', '-c', f'{prelude}\ncommand -v tdrslip && tdrslip --version'], cwd=ws,
+                           env=env, capture_output=True, text=True, timeout=120)
+    assert which.returncode == 0 and which.stdout.startswith(str(ws / 'install')), which
     node = rclpy.create_node('readme_walkthrough', context=rclpy_context)
     executor = SingleThreadedExecutor(context=rclpy_context)
     executor.add_node(node)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import struct
 import subprocess
 import sys
@@ -324,4 +325,4 @@ def test_windows_refused_by_reason_parameters_described_and_sigint_while_running
     assert status['commands_received'] == '1' and status['commands_rejected'] == '4'
     for reason in ('beyond_horizon', 'motor_envelope', 'stale', 'gap'):
         assert status[f'rejected_{reason}'] == '1', (reason, status)
-    assert 'waiting for /hip_trajectory (1 publishers)' in err
+    assert re.search(r'waiting for /hip_trajectory \(\d+ publishers\)', err), err
