@@ -15,6 +15,8 @@ signal came (never in the middle of one, e.g. of a bag write); a node with its o
     spin(node)              # instead of rclpy.spin(node); KeyboardInterrupt after a signal
 
 This module imports rclpy only inside its functions, so noting signals costs nothing at import.
+Importing a node module therefore turns Ctrl-C into a noted signal for the whole process: node
+modules are entry points, not libraries (nothing imports them; tests run them as processes).
 """
 
 from __future__ import annotations

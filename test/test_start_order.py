@@ -91,6 +91,9 @@ class Observer:
             assert proc.poll() is None, f'{name} exited with {proc.returncode} at start-up'
             self.spin(0.05)
         assert name in self.node.get_node_names(), f'{name} never joined the graph'
+        count = self.node.get_node_names().count(name)
+        assert count == 1, (f'{count} nodes named {name}: another graph shares ROS_DOMAIN_ID '
+                            f'{os.environ.get("ROS_DOMAIN_ID")}')
 
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=0.0)
