@@ -2,8 +2,9 @@
 
 Run: ``hexapod_sim_node --ros-args --params-file config/robot.yaml --params-file config/sim.yaml``
 (both files are also the defaults: every parameter of config/robot.yaml (``robot.*``) and of
-config/sim.yaml is declared read-only with its value there; bad values stop the node at start-up
-with a one-line error naming the parameter, exit code 2).
+config/sim.yaml is declared read-only with its value there, its type, its comment there as the
+description and its range; bad values stop the node at start-up with a one-line error naming the
+parameter, exit code 2).
 
 The node is a thin loop around `world.World` and `trajectory.HipCommander`: it steps the physics
 as fast as it can (or at ``real_time_factor`` x wall time), publishes what is due at each step
@@ -11,7 +12,8 @@ straight from the loop, and processes incoming messages every ``spin_period_step
 
 Command contract (for the tripod gait node)
 -------------------------------------------
-Subscribes ``/hip_trajectory`` (trajectory_msgs/JointTrajectory, RELIABLE, KEEP_LAST 10):
+Subscribes ``/hip_trajectory`` (trajectory_msgs/JointTrajectory, `tdrslip_ros.graph.COMMAND_QOS`:
+RELIABLE + TRANSIENT_LOCAL, KEEP_LAST 10, so windows sent before the simulator joined still arrive):
 - ``joint_names``: the six hips 'L1_hip', 'L2_hip', 'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip', any order.
 - ``header.stamp``: the sim time at which ``time_from_start`` = 0; point times
   (stamp + time_from_start) must strictly increase.
@@ -33,10 +35,17 @@ window the run ends with a 'command timeout' fault. At t = 0 the simulator waits
 ``wait_for_first_command_s`` (wall) for the first window, publishing /clock at 0.
 With ``require_commands: false`` there is no waiting and no timeout (hips hold their initial
 angles: a standing robot). Hips track with PD + feedforward within the motor's torque-speed
-envelope (robot.hip_*). Rejected windows are logged with the reason and counted in /diagnostics.
+envelope (robot.hip_*). Refused, with the stored windows kept (`HipCommander.accept`): malformed
+windows, windows starting more than ``command_horizon_s`` after the current sim time, windows
+that would leave a gap after the stored ones, stale windows (ending before the current time) and
+hip speeds or positions outside the motor envelope; each is logged with its reason and counted in
+/diagnostics (``rejected_<reason>``). While it waits for a window the node logs "waiting for
+/hip_trajectory (N publishers)" every few seconds (wall time).
+SIGINT and SIGTERM end the run at once (any moment: start-up, waiting, running) with the final
+status 'stopped by SIGINT' (level WARN) and exit code 0.
 
 Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
-- ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, depth 10).
+- ``/clock`` rosgraph_msgs/Clock, ``clock_rate`` (RELIABLE, KEEP_LAST 10000 as the sensor topics).
 - ``/joint_states`` sensor_msgs/JointState, ``joint_state_rate``: the 6 hips then the 6 passive
   joints 'L1_knee', ... (angle psi = phi - phi0, 0 at the spring's rest); position, velocity,
   effort (hips: motor torque; knees: spring-damper torque).
@@ -47,7 +56,11 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   plate origin (centre of its top surface), plate frame parallel to the world's. Centre of
   pressure: x = -M_y / F_z, y = M_x / F_z. Seeded noise from ``plate_*_noise``.
 - ``/robot_description`` std_msgs/String (RELIABLE + TRANSIENT_LOCAL, depth 1): the URDF; the
-  rim mesh is a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<content hash>/.
+  rim mesh is package://tdrslip_hexapod/meshes/rim.obj (installed under share/) when the legs are
+  config/robot.yaml's, else a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<hash>/.
+- ``/force_plates`` std_msgs/String (latched, as /robot_description): JSON of the plates (frame
+  name, centre of the top surface in odom, length, width; `tdrslip_ros.tf_frames.plates_json`), so
+  a bag carries its plate geometry.
 - ``/diagnostics`` diagnostic_msgs/DiagnosticArray (RELIABLE + TRANSIENT_LOCAL, depth 10), status
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
   'end_reason' value says why the run ended: 'duration reached' (level OK) or a fault (level
@@ -57,7 +70,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   loop waited for the gait node's next window: time the real-time factor does not count against
   the simulator), seed, damper.
 Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
-No /tf (tf2_msgs is not among the dependencies).
+No /tf over DDS (no tf2_msgs type support is installable); the recorder writes /tf and /tf_static
+into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.tf_frames).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
 Deterministic: the same parameters (seed included) and commands give the same messages.
@@ -65,8 +79,15 @@ Deterministic: the same parameters (seed included) and commands give the same me
 
 from __future__ import annotations
 
+from tdrslip_ros import spinning
+
+spinning.note_stop_signals()  # before the slow imports, so a stop signal during start-up exits cleanly
+
+import dataclasses
+import re
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -78,7 +99,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -97,13 +118,18 @@ from hexapod_sim_node.cdr import (
 from hexapod_sim_node.robot_model import (
     HIP_JOINTS,
     KNEE_JOINTS,
+    ROBOT_NON_NEGATIVE,
+    ROBOT_POSITIVE,
     ConfigError,
     RobotConfig,
     default_config_dir,
+    rim_mesh_obj,
     robot_config_from_params,
 )
 from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
-from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_from_params
+from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
+from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
+from tdrslip_ros.tf_frames import PLATES_TOPIC, plates_json
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -112,7 +138,55 @@ _LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
 _DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL)
-_COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+PACKAGE_MESH_URI = 'package://tdrslip_hexapod/meshes/rim.obj'
+WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
+_BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
+_KEY_LINE = re.compile(r'^(\s*)([A-Za-z_][\w.]*):\s*(.*?)\s*(?:#\s?(.*))?$')
+_COMMENT_LINE = re.compile(r'^(\s*)#\s?(.*)$')
+
+
+def _yaml_comments(path: Path) -> dict[str, str]:
+    """Parameter descriptions from a params file's comments (the files are the one place that
+    explains each value): a key's own comment with its continuation lines, else the block of
+    comment lines above it (e.g. the one over a group of keys)."""
+    out: dict[str, str] = {}
+    block: list[str] = []
+    key, key_indent, after_comment = '', -1, False
+    for line in path.read_text().splitlines():
+        comment = _COMMENT_LINE.match(line)
+        if comment:
+            text = comment.group(2).strip()
+            if key and len(comment.group(1)) > key_indent:  # continues the key's own comment
+                out[key] += ' ' + text
+            else:
+                block = [*block, text] if after_comment else [text]
+                key, after_comment = '', True
+            continue
+        after_comment = False
+        match = _KEY_LINE.match(line)
+        if not match or not match.group(3):  # not a key, or a section (robot:, ros__parameters:)
+            key, block = '', []
+            continue
+        name, text = match.group(2), (match.group(4) or '').strip()
+        if text:
+            out[name], key, key_indent = text, name, len(match.group(1))
+        else:
+            out[name], key = ' '.join(block) or f'see {path.name}', ''
+    return out
+
+
+def _descriptor(name: str, ftype: str, description: str, sign: str) -> ParameterDescriptor:
+    """Read-only descriptor with the field's type; floats take integers too (`-p duration_s:=2`).
+    `sign` ('> 0', '>= 0' or '') is the config classes' check, advertised as a range."""
+    numeric_float = ftype == 'float' or ftype.startswith('tuple[float')
+    d = ParameterDescriptor(description=description, read_only=True, dynamic_typing=numeric_float,
+                            additional_constraints=f'{sign}, finite' if sign else '')
+    if ftype == 'float' and sign:
+        d.floating_point_range = [FloatingPointRange(from_value=0.0, to_value=_BIG)]
+    if ftype == 'int':
+        low = 1 if name in ('solver_iterations', 'spin_period_steps') else 0
+        d.integer_range = [IntegerRange(from_value=low, to_value=2**31 - 1)]
+    return d
 
 
 def _default_params() -> tuple[dict[str, Any], dict[str, Any]]:
@@ -135,10 +209,20 @@ class HexapodSimNode(Node):
         self._started = False
         self.add_on_set_parameters_callback(self._on_set_parameters)
         robot_defaults, sim_defaults = _default_params()
-        descriptor = ParameterDescriptor(read_only=True, dynamic_typing=True)
-        robot_params = {k: self.declare_parameter(f'robot.{k}', v, descriptor).value
-                        for k, v in robot_defaults.items()}
-        sim_params = {k: self.declare_parameter(k, v, descriptor).value for k, v in sim_defaults.items()}
+        directory = default_config_dir()
+        robot_text = _yaml_comments(directory / 'robot.yaml')
+        sim_text = _yaml_comments(directory / 'sim.yaml')
+        robot_types = {f.name: str(f.type) for f in dataclasses.fields(RobotConfig)}
+        sim_types = {f.name: str(f.type) for f in dataclasses.fields(SimConfig)}
+        # One descriptor per parameter: rclpy mutates the one it is given (name, type).
+        robot_params = {k: self.declare_parameter(f'robot.{k}', v, _descriptor(
+            k, robot_types.get(k, ''), robot_text.get(k, ''),
+            '> 0' if k in ROBOT_POSITIVE else '>= 0' if k in ROBOT_NON_NEGATIVE else '')).value
+            for k, v in robot_defaults.items()}
+        sim_params = {k: self.declare_parameter(k, v, _descriptor(
+            k, sim_types.get(k, ''), sim_text.get(k, ''),
+            '> 0' if k == 'command_horizon_s' else '>= 0' if k in SIM_NON_NEGATIVE else '')).value
+            for k, v in sim_defaults.items()}
         self.robot_cfg: RobotConfig = robot_config_from_params(robot_params, 'parameter')
         self.sim_cfg: SimConfig = sim_config_from_params(sim_params, 'parameter')
         self._started = True
@@ -152,6 +236,8 @@ class HexapodSimNode(Node):
                      ('clock_rate', 'joint_state_rate', 'odom_rate', 'wrench_rate', 'diagnostics_rate')}
         self.received_commands = 0
         self.rejected_commands = 0
+        self.rejected_by_reason: dict[str, int] = {}
+        self._last_wait_log = -1e9
         self.end_reason = ''
         self.wall_elapsed = 0.0
         self.command_waits = 0  # times the loop waited for the gait node's next window, and how long
@@ -167,14 +253,21 @@ class HexapodSimNode(Node):
         sensor_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
                                 reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
                                 else ReliabilityPolicy.BEST_EFFORT)
-        self.pub_clock = self.create_publisher(Clock, '/clock', 10)
+        # /clock with the same reliable deep history: with KEEP_LAST 10 a reader lagging by 10
+        # messages (10 ms of sim time at 1 kHz) loses the overwritten ones.
+        clock_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
+                               reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_clock = self.create_publisher(Clock, '/clock', clock_qos)
         self.pub_joints = self.create_publisher(JointState, '/joint_states', sensor_qos)
         self.pub_odom = self.create_publisher(Odometry, '/odom', sensor_qos)
         self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', sensor_qos)
                            for p in self.world.plates]
         self.pub_description = self.create_publisher(String, '/robot_description', _LATCHED_QOS)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', _DIAG_QOS)
-        self.pub_description.publish(String(data=self.world.urdf))
+        self.pub_plates_info = self.create_publisher(String, PLATES_TOPIC, _LATCHED_QOS)
+        self.pub_description.publish(String(data=self._portable_urdf()))
+        self.pub_plates_info.publish(String(data=plates_json(s.plate_names, s.plate_x, s.plate_y,
+                                                              s.plate_length, s.plate_width)))
 
         # Pre-serialized messages, updated in place and published as CDR bytes (see cdr.py).
         self._cdr_clock = clock_template()
@@ -182,9 +275,20 @@ class HexapodSimNode(Node):
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
         self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
-        self._command_sub = self.create_subscription(JointTrajectory, '/hip_trajectory', self._on_trajectory,
-                                                     _COMMAND_QOS)
+        self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
+                                                     COMMAND_QOS)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
+
+    def _portable_urdf(self) -> str:
+        """The URDF with the rim mesh as a package:// URI when the installed mesh is this robot's
+        (config/robot.yaml's legs), so viewers on other machines find it; else the local file."""
+        mesh = self.world.urdf_path.parent / 'rim.obj'
+        installed = default_config_dir().parent / 'meshes' / 'rim.obj'
+        if installed.is_file() and installed.read_text() == rim_mesh_obj(self.robot_cfg):
+            return self.world.urdf.replace('file://' + str(mesh.resolve()), PACKAGE_MESH_URI)
+        self.get_logger().warning(f'the rim mesh differs from the installed {installed}: /robot_description '
+                                  f'refers to the local file {mesh} (readable on this machine only)')
+        return self.world.urdf
 
     # ------------------------------------------------------------------ parameters and commands
 
@@ -199,19 +303,21 @@ class HexapodSimNode(Node):
             self.received_commands += 1
         except TrajectoryError as exc:
             self.rejected_commands += 1
-            self.get_logger().warning(f'/hip_trajectory rejected: {exc}')
+            self.rejected_by_reason[exc.reason] = self.rejected_by_reason.get(exc.reason, 0) + 1
+            self.get_logger().warning(f'{COMMAND_TOPIC} rejected ({exc.reason}): {exc}')
 
     def _insert(self, msg: JointTrajectory) -> None:
         """Check one window and store it (per field one array of all points, not a loop per point)."""
         names = list(msg.joint_names)
         if sorted(names) != sorted(HIP_JOINTS):
-            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}')
+            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
+                                  'joint names')
         points = msg.points
         if len(points) == 0:
-            raise TrajectoryError('the window has no points')
+            raise TrajectoryError('the window has no points', 'no points')
         for i, p in enumerate(points):
             if len(p.positions) != 6:
-                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6')
+                raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6', 'malformed')
         cols = [self._hip_order[name] for name in names]
         arrays = []
         for name in ('velocities', 'effort'):
@@ -227,7 +333,9 @@ class HexapodSimNode(Node):
         t = (t0 + np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
                             for p in points], dtype=np.int64)) * 1e-9
         q = self._columns([p.positions for p in points], cols)
-        self.commander.trajectory.insert(t, q, arrays[0], arrays[1])
+        self.commander.accept(t, q, arrays[0], arrays[1], now=self.world.time,
+                              horizon_s=self.sim_cfg.command_horizon_s,
+                              speed_limit=self.robot_cfg.hip_speed_limit)
 
     @staticmethod
     def _columns(rows: list[Any], cols: list[int]) -> np.ndarray:
@@ -289,6 +397,8 @@ class HexapodSimNode(Node):
                   'process_cpu_s': f'{time.process_time() - self._cpu0:.3f}',
                   'commands_received': str(self.received_commands),
                   'commands_rejected': str(self.rejected_commands),
+                  **{f'rejected_{reason.replace(" ", "_")}': str(n)
+                     for reason, n in sorted(self.rejected_by_reason.items())},
                   'uncovered_s': f'{self.commander.uncovered_for(self.world.time):.6f}',
                   'command_waits': str(self.command_waits),
                   'command_wait_wall_s': f'{self.command_wait_s:.3f}',
@@ -309,6 +419,16 @@ class HexapodSimNode(Node):
         last_clock = 0.0
         t = self.world.time
         while not self.commander.trajectory.covers(t) and time.monotonic() < deadline:
+            if spinning.stop_requested():
+                break
+            # At t = 0 at once; in a run only a wait longer than the gait node's usual lag.
+            waited = time.monotonic() - start
+            if (t == 0.0 or waited > 0.5) and time.monotonic() - self._last_wait_log > WAIT_LOG_PERIOD_S:
+                self._last_wait_log = time.monotonic()
+                self.get_logger().info(
+                    f'waiting for {COMMAND_TOPIC} ({self.count_publishers(COMMAND_TOPIC)} publishers) to '
+                    f'cover t = {t:.3f} s; {self.received_commands} windows taken, '
+                    f'{self.rejected_commands} refused')
             if time.monotonic() - last_clock > 0.1:
                 self._cdr_clock.set_stamp(self.world.steps * self._step_ns)
                 self.pub_clock.publish(self._cdr_clock.data())
@@ -324,6 +444,8 @@ class HexapodSimNode(Node):
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
         self.command_waits, self.command_wait_s = 0, 0.0  # count waits inside the run only
+        self.get_logger().info(f'running from t = {w.time:.3f} s ({self.received_commands} windows taken, '
+                               f'{self.rejected_commands} refused)')
         self._publish(0)  # the initial state, after the wait so that waiting subscribers get it
         wall0 = time.monotonic()
         self._cpu0 = time.process_time()
@@ -334,6 +456,10 @@ class HexapodSimNode(Node):
                 self._take_commands()
             if steps % 100 == 0:
                 executor.spin_once(timeout_sec=0.0)  # parameter services and anything else
+                stop = spinning.stop_requested()
+                if stop:
+                    reason = f'stopped by {stop}'
+                    break
             t = w.time
             if (s.require_commands and s.command_wait_wall_s > 0 and self.received_commands
                     and not cmd.trajectory.covers(t) and cmd.uncovered_for(t) == 0.0):
@@ -355,15 +481,18 @@ class HexapodSimNode(Node):
                     time.sleep(ahead)
         self.wall_elapsed = time.monotonic() - wall0
         self.end_reason = reason or 'duration reached'
-        level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
+        stopped = reason.startswith('stopped by')
+        level = (DiagnosticStatus.WARN if stopped else DiagnosticStatus.ERROR if reason
+                 else DiagnosticStatus.OK)
         self._publish_diagnostics(level, f'run ended: {self.end_reason}', w.steps, self.end_reason)
         rtf = w.time / self.wall_elapsed if self.wall_elapsed > 0 else float('nan')
         self.get_logger().info(f'run ended at t = {w.time:.3f} s: {self.end_reason} '
                                f'(real-time factor {rtf:.2f}; waited {self.command_wait_s:.3f} s wall '
                                f'for commands {self.command_waits} times)')
-        for pub in (self.pub_diag, self.pub_joints, self.pub_odom, *self.pub_plates):
-            pub.wait_for_all_acked(rclpy.duration.Duration(seconds=2.0))
-        return EXIT_FAULT if reason else EXIT_OK
+        wait = rclpy.duration.Duration(seconds=0.5 if stopped else 2.0)
+        for pub in (self.pub_diag, self.pub_clock, self.pub_joints, self.pub_odom, *self.pub_plates):
+            pub.wait_for_all_acked(wait)
+        return EXIT_OK if stopped or not reason else EXIT_FAULT
 
     def destroy_node(self) -> None:
         self.world.close()
@@ -371,7 +500,7 @@ class HexapodSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    spinning.init(args)
     node = None
     code = EXIT_OK
     try:
@@ -383,6 +512,8 @@ def main(args: list[str] | None = None) -> int:
         except rclpy.exceptions.InvalidParameterTypeException as exc:
             print(f'hexapod_sim: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
+        if spinning.stop_requested():
+            return EXIT_OK  # stopped during start-up
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         code = node.run(executor)
