@@ -232,7 +232,7 @@ def linearize(point: OperatingPoint, inputs: Sequence[str] = DEFAULT_INPUTS, *,
               method: Literal['compiled', 'reference'] = 'compiled') -> Linearization:
     """A = dP/dx and B = dP/du at ``point`` by second-order finite differences.
 
-    'compiled' evaluates all 2 (2 + m) perturbed strides in one batched kernel call
+    'compiled' evaluates all 2 (2 + m) + 1 strides in one batched kernel call
     (``return_map.evaluate_map``); 'reference' runs each with scipy's solve_ivp stride, an
     independent check of the same quantities.
     """
@@ -243,14 +243,13 @@ def linearize(point: OperatingPoint, inputs: Sequence[str] = DEFAULT_INPUTS, *,
     steps = _steps(point, names, rel_step)
     states, one_sided = _difference_plan(point, names, steps)
     if method == 'compiled':
-        m = evaluate_map([s[0] for s in states], np.array([s[1] for s in states]),
-                         np.array([s[2] for s in states]), np.array([s[3] for s in states]),
+        batch = [*states, (point.params, point.beta, point.v, point.alpha)]
+        m = evaluate_map([s[0] for s in batch], np.array([s[1] for s in batch]),
+                         np.array([s[2] for s in batch]), np.array([s[3] for s in batch]),
                          rtol=rtol, atol=atol)
         ok = bool(np.all(m.ok))
-        values = np.stack([m.v, m.alpha], axis=1)
-        m0 = evaluate_map(point.params, point.beta, point.v, point.alpha, rtol=rtol, atol=atol)
-        ok = ok and bool(m0.ok)
-        base = np.array([float(m0.v), float(m0.alpha)])
+        values = np.stack([m.v[:-1], m.alpha[:-1]], axis=1)
+        base = np.array([float(m.v[-1]), float(m.alpha[-1])])
     elif method == 'reference':
         rs = [simulate_stride(p, b, v, a, samples=0, rtol=rtol, atol=atol, method='reference')
               for p, b, v, a in states]

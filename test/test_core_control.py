@@ -60,6 +60,10 @@ def test_jacobians_match_the_independent_scipy_stride() -> None:
     want = np.hstack([ref.A, ref.B])
     assert np.all(np.abs(want) > 1e-2)  # every entry matters: beta, tau and tau_rise all act
     np.testing.assert_allclose(got, want, rtol=0, atol=1e-5)
+    # The one-sided tau_rise column is second order too: ten times the step moves it by ~1e-7,
+    # where a first-order difference would move it by ~3e-5.
+    coarse = linearize(pt, ALL_INPUTS, rel_step=1e-3)
+    np.testing.assert_allclose(coarse.B[:, 2], lin.B[:, 2], rtol=0, atol=1e-6)
     # A is eq. (13)'s Jacobian: return_map's own central differences (step 1e-5) agree.
     np.testing.assert_allclose(lin.A, map_jacobian(pt.params, pt.beta, pt.v, pt.alpha), atol=1e-6)
     # Central differences in tau_rise away from 0 (a state off the fixed point is fine).
