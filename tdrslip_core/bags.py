@@ -25,7 +25,7 @@ from __future__ import annotations
 import os
 import struct
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Final
@@ -599,3 +599,162 @@ def bag_info(path: Path | str) -> BagInfo:
 def _durability(metadata: Mapping[str, str]) -> str:
     profiles = parse_qos(metadata.get('offered_qos_profiles'))
     return profiles[0].durability if profiles else ''
+
+
+# --- playback (tdrslip bag play) ------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PlayTopic:
+    """One topic of a bag opened for playback."""
+
+    spec: TopicSpec
+    count: int
+
+    @property
+    def latched(self) -> bool:
+        return playback_qos(self.spec.offered_qos).durability == 'transient_local'
+
+
+# History depth when the bag does not know it: rmw reports no history or depth for remote
+# publishers, so the recorder stores 'unknown' / 0 (as rosbag2 does).
+PLAY_DEPTH_LATCHED: Final = 1  # ROS's latching: a late joiner gets the last message
+PLAY_DEPTH: Final = 1000  # a reliable writer keeps this many for a lagging reader at a high --rate
+
+
+def playback_qos(offered: Sequence[OfferedQos]) -> OfferedQos:
+    """The QoS to republish a topic with, from its recorded publishers' offered profiles.
+
+    The strictest offer matches the most subscriptions (a reliable, transient-local writer also
+    serves best-effort and volatile readers), so every subscriber the recorded publishers served is
+    served again: reliable if any publisher was, transient local if any was, the deepest history.
+    No profile stored (e.g. a bag written by mcap_ros2): reliable, volatile. An unknown history
+    becomes keep_last PLAY_DEPTH_LATCHED (transient local) or PLAY_DEPTH deep.
+    """
+    first = offered[0] if offered else OfferedQos(history='unknown', depth=0)
+    qos = first
+    if any(q != first for q in offered):
+        known = [q.depth for q in offered if q.history == 'keep_last' and q.depth > 0]
+        history = ('keep_all' if any(q.history == 'keep_all' for q in offered)
+                   else 'keep_last' if known else first.history)
+        qos = replace(
+            first,
+            reliability='reliable' if any(q.reliability == 'reliable' for q in offered)
+            else first.reliability,
+            durability='transient_local' if any(q.durability == 'transient_local' for q in offered)
+            else first.durability,
+            history=history,
+            depth=max(known, default=0),
+        )
+    if qos.history == 'keep_all' or (qos.history == 'keep_last' and qos.depth > 0):
+        return qos
+    depth = PLAY_DEPTH_LATCHED if qos.durability == 'transient_local' else PLAY_DEPTH
+    return replace(qos, history='keep_last', depth=depth)
+
+
+def select_topics(
+    available: Sequence[str], topics: Sequence[str] = (), exclude: Sequence[str] = ()
+) -> list[str]:
+    """The topics to play: ``topics`` (all when empty) minus ``exclude``, in bag order.
+
+    A name that is not in the bag raises BagError naming it and listing what the bag has.
+    """
+    known = set(available)
+    unknown = [t for t in (*topics, *exclude) if t not in known]
+    if unknown:
+        has = ', '.join(available) or 'no topics'
+        what = 'topic' if len(unknown) == 1 else 'topics'
+        msg = f'{what} {", ".join(unknown)} not in the bag (it has {has})'
+        raise BagError(msg)
+    wanted = set(topics) if topics else known
+    return [t for t in available if t in wanted and t not in set(exclude)]
+
+
+class PlaySource:
+    """A closed bag (directory, bare ``.mcap``, or the output of :func:`salvage`) read for
+    playback: its topics with their stored QoS, and messages in log-time order.
+
+    Reads the MCAP summary (channels, schemas, statistics, chunk indexes), so a file without one
+    (a killed recorder) is refused with the salvage command to run. ``metadata.yaml`` fills in
+    QoS profiles a channel lacks, as :func:`salvage` does.
+    """
+
+    def __init__(self, path: Path | str) -> None:
+        self.storage = find_storage(path)
+        self._file = self.storage.open('rb')
+        try:
+            self._reader = make_reader(self._file)
+            summary = self._reader.get_summary()
+        except _DAMAGE as exc:
+            summary, why = None, f'{type(exc).__name__}: {exc}'
+        except BaseException:
+            self._file.close()
+            raise
+        else:
+            why = 'no MCAP summary'
+        if summary is None or summary.statistics is None:
+            self._file.close()
+            msg = f'{self.storage}: not a closed bag ({why}); run: tdrslip bag salvage {path}'
+            raise BagError(msg)
+        meta_dir = self.storage.parent if Path(path).is_file() else Path(path)
+        try:
+            known = {
+                t['topic_metadata']['name']: t['topic_metadata']
+                for t in _read_metadata(meta_dir).get('topics_with_message_count', [])
+                if isinstance(t, dict) and 'topic_metadata' in t
+            }
+        except BagError:
+            self._file.close()
+            raise
+        stats = summary.statistics
+        topics: dict[str, PlayTopic] = {}
+        for cid, channel in sorted(summary.channels.items()):
+            count = int(stats.channel_message_counts.get(cid, 0))
+            if channel.topic in topics:  # several channels of one topic (rosbag2 writes one)
+                old = topics[channel.topic]
+                topics[channel.topic] = PlayTopic(old.spec, old.count + count)
+                continue
+            topics[channel.topic] = PlayTopic(_topic_spec(channel, summary.schemas, known), count)
+        self.topics: dict[str, PlayTopic] = topics
+        self.start_ns = int(stats.message_start_time)
+        self.end_ns = int(stats.message_end_time)
+
+    @property
+    def duration_ns(self) -> int:
+        return max(0, self.end_ns - self.start_ns)
+
+    def messages(
+        self, topics: Sequence[str], *, start_ns: int | None = None, end_ns: int | None = None
+    ) -> Iterator[tuple[str, int, bytes]]:
+        """(topic, log time in ns, CDR bytes) in log-time order, log times in [start_ns, end_ns)."""
+        if not topics:
+            return
+        for _, channel, message in self._reader.iter_messages(
+            topics=list(topics), starting_at=start_ns, ending_before=end_ns, log_time_order=True
+        ):
+            yield channel.topic, int(message.log_time), bytes(message.data)
+
+    def latest(self, topics: Sequence[str], before_ns: int) -> list[tuple[str, int, bytes]]:
+        """What a transient-local publisher of each topic would still hold at ``before_ns``: its
+        last ``depth`` messages logged before then, in log-time order."""
+        kept: dict[str, list[tuple[str, int, bytes]]] = {}
+        for item in self.messages(topics, end_ns=before_ns):
+            history = kept.setdefault(item[0], [])
+            history.append(item)
+            depth = max(1, playback_qos(self.topics[item[0]].spec.offered_qos).depth)
+            if len(history) > depth:
+                del history[0]
+        return sorted((m for h in kept.values() for m in h), key=lambda m: m[1])
+
+    def close(self) -> None:
+        self._file.close()
+
+    def __enter__(self) -> PlaySource:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
