@@ -618,7 +618,10 @@ class PlayTopic:
 # History depth when the bag does not know it: rmw reports no history or depth for remote
 # publishers, so the recorder stores 'unknown' / 0 (as rosbag2 does).
 PLAY_DEPTH_LATCHED: Final = 1  # ROS's latching: a late joiner gets the last message
-PLAY_DEPTH: Final = 1000  # a reliable writer keeps this many for a lagging reader at a high --rate
+# A reliable keep-last writer drops what a lagging reader has not acknowledged once its history is
+# full: deep enough that a recorder behind an unthrottled playback loses nothing (as the simulator's
+# sensor topics).
+PLAY_DEPTH: Final = 10000
 
 
 def playback_qos(offered: Sequence[OfferedQos]) -> OfferedQos:

@@ -47,7 +47,9 @@ _LAG_BIN_S: Final = 1e-4  # lag histogram resolution
 _LAG_BINS: Final = 100_000  # up to 10 s; later ones count in the last bin (the max is kept exactly)
 _PROGRESS_PERIOD_S: Final = 0.1
 READ_AHEAD: Final = 8192  # messages read ahead of the play loop (~4 chunks of an experiment bag)
+READ_BATCH: Final = 256
 _SWITCH_INTERVAL_S: Final = 2e-4  # the read-ahead thread yields the GIL this often (Python's default: 5 ms)
+_LATCHED_ACK_TIMEOUT: Final = Duration(seconds=1)
 _ACK_TIMEOUT_S: Final = 5.0  # at the end, for the reliable readers' acknowledgements (a vanished one never)
 
 
@@ -86,7 +88,7 @@ class PlayResult:
     counts: dict[str, int] = field(default_factory=dict)  # messages published per topic
     passes: int = 0  # complete passes over the bag
     played_s: float = 0.0  # bag time played, over all passes
-    wall_s: float = 0.0
+    wall_s: float = 0.0  # on the schedule: from each pass's start to its last message, summed
     interrupted: str = ''  # the stop signal's name, '' if playback ran to its end
     skipped: dict[str, str] = field(default_factory=dict)  # topic -> why it is not played
     waited_for: tuple[str, ...] = ()  # topics still without a subscriber when playback began
@@ -139,17 +141,17 @@ def qos_profile(qos: OfferedQos) -> QoSProfile:
 
 
 class _ReadAhead:
-    """Reads messages in a thread, up to READ_AHEAD ahead of the play loop.
+    """Reads messages in a thread, up to READ_AHEAD ahead of the play loop, in batches.
 
     Opening a chunk (zstd, then Python record parsing) blocks for 5-15 ms; in the play loop's own
     thread that delayed every message due meanwhile. The thread works while the loop sleeps; the
     loop waits at most the interpreter's switch interval (lowered by :meth:`BagPlayer.play`) for it.
+    Batches of READ_BATCH wake the thread once per batch, not once per message.
     """
 
-    _END: Final = None
-
     def __init__(self, messages: Iterator[tuple[str, int, bytes]]) -> None:
-        self._queue: queue.Queue[tuple[str, int, bytes] | None] = queue.Queue(maxsize=READ_AHEAD)
+        self._queue: queue.Queue[list[tuple[str, int, bytes]] | None] = queue.Queue(
+            maxsize=READ_AHEAD // READ_BATCH)
         self._stop = threading.Event()
         self._error: BaseException | None = None
         self._thread = threading.Thread(target=self._run, args=(messages,), name='bag-read-ahead',
@@ -161,35 +163,37 @@ class _ReadAhead:
         by log time opens every chunk that overlaps the first messages' time, e.g. one holding a
         late latched message logged at t = 0, before the first message comes out.)"""
         deadline = time.monotonic() + timeout_s
-        while (self._queue.qsize() < READ_AHEAD - 1 and self._thread.is_alive()
-               and time.monotonic() < deadline):
+        while not self._queue.full() and self._thread.is_alive() and time.monotonic() < deadline:
             time.sleep(0.002)
 
+    def _put(self, item: list[tuple[str, int, bytes]] | None) -> bool:
+        while not self._stop.is_set():
+            try:
+                self._queue.put(item, timeout=0.1)
+                return True
+            except queue.Full:
+                continue
+        return False
+
     def _run(self, messages: Iterator[tuple[str, int, bytes]]) -> None:
+        batch: list[tuple[str, int, bytes]] = []
         try:
             for item in messages:
-                while not self._stop.is_set():
-                    try:
-                        self._queue.put(item, timeout=0.1)
-                        break
-                    except queue.Full:
-                        continue
-                if self._stop.is_set():
-                    return
+                batch.append(item)
+                if len(batch) >= READ_BATCH:
+                    if not self._put(batch):
+                        return
+                    batch = []
+            if batch and not self._put(batch):
+                return
         except BaseException as exc:  # handed to the play loop, raised there
             self._error = exc
-        finally:
-            while not self._stop.is_set():
-                try:
-                    self._queue.put(self._END, timeout=0.1)
-                    break
-                except queue.Full:
-                    continue
+        self._put(None)
 
     def __iter__(self) -> Iterator[tuple[str, int, bytes]]:
         get = self._queue.get
-        while (item := get()) is not None:
-            yield item
+        while (batch := get()) is not None:
+            yield from batch
         if self._error is not None:
             raise self._error
 
@@ -267,11 +271,9 @@ class BagPlayer:
         previous = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         switch_interval = sys.getswitchinterval()
         sys.setswitchinterval(_SWITCH_INTERVAL_S)
-        wall_start = time.perf_counter()
         try:
             if self.options.wait_for_subscribers_s > 0:
                 result.waited_for = self.wait_for_subscribers(self.options.wait_for_subscribers_s)
-                wall_start = time.perf_counter()
             while True:
                 self._pass(result, on_progress)
                 result.passes += 1
@@ -283,7 +285,6 @@ class BagPlayer:
             sys.setswitchinterval(switch_interval)
             for s, handler in previous.items():
                 signal.signal(s, handler)
-            result.wall_s = time.perf_counter() - wall_start
         if not result.interrupted:
             # Reliable readers get what is still in flight before the publishers go away.
             deadline = time.monotonic() + _ACK_TIMEOUT_S
@@ -315,6 +316,8 @@ class BagPlayer:
         counts = result.counts
         clock_period = 1.0 / opts.clock_hz if opts.clock_hz else math.inf
         perf, sleep = time.perf_counter, time.sleep
+        latched = {t for t in pubs if playback_qos(self.source.topics[t].spec.offered_qos).depth == 1
+                   and self.source.topics[t].latched}
         wall0 = perf()
         if self.clock_pub is not None:
             self._publish_clock(start_ns)
@@ -325,44 +328,42 @@ class BagPlayer:
             pubs[topic].publish(data)
             counts[topic] = counts.get(topic, 0) + 1
         last_ns = start_ns
-        for topic, log_ns, data in messages:
-            due = wall0 + (log_ns - start_ns) * 1e-9 / rate
-            while True:
-                now = perf()
-                if next_tick <= now:  # a clock tick is due: the bag time now, never past this message
-                    clock_ns = max(clock_ns, min(log_ns, start_ns + round((now - wall0) * rate * 1e9)))
-                    self._publish_clock(clock_ns)
-                    next_tick += clock_period
-                    if next_tick <= now:  # fell behind: skip the missed ticks
-                        next_tick = now + clock_period
-                    continue
-                if on_progress is not None and now >= next_report:
-                    on_progress(result.passes, (last_ns - start_ns) * 1e-9)
-                    next_report = now + _PROGRESS_PERIOD_S
-                wake = min(due, next_tick)
-                if wake <= now:
-                    break
-                sleep(wake - now)
-            pubs[topic].publish(data)
-            result.add_lag(perf() - due)
-            counts[topic] = counts.get(topic, 0) + 1
-            last_ns = log_ns
-        if self.clock_pub is not None:
-            self._publish_clock(max(clock_ns, last_ns))
-        result.played_s += (last_ns - start_ns) * 1e-9
+        try:
+            for topic, log_ns, data in messages:
+                due = wall0 + (log_ns - start_ns) * 1e-9 / rate
+                while True:
+                    now = perf()
+                    if next_tick <= now:  # a clock tick is due: the bag time now, never past this message
+                        clock_ns = max(clock_ns, min(log_ns, start_ns + round((now - wall0) * rate * 1e9)))
+                        self._publish_clock(clock_ns)
+                        next_tick += clock_period
+                        if next_tick <= now:  # fell behind: skip the missed ticks
+                            next_tick = now + clock_period
+                        continue
+                    if on_progress is not None and now >= next_report:
+                        on_progress(result.passes, (last_ns - start_ns) * 1e-9)
+                        next_report = now + _PROGRESS_PERIOD_S
+                    wake = min(due, next_tick)
+                    if wake <= now:
+                        break
+                    sleep(wake - now)
+                pub = pubs[topic]
+                if topic in latched and counts.get(topic):
+                    # Its history is one message deep (a late joiner gets the last one): the readers
+                    # acknowledge the previous one first, or a lagging one would miss it.
+                    pub.wait_for_all_acked(_LATCHED_ACK_TIMEOUT)
+                pub.publish(data)
+                result.add_lag(perf() - due)
+                counts[topic] = counts.get(topic, 0) + 1
+                last_ns = log_ns
+            if self.clock_pub is not None:
+                self._publish_clock(max(clock_ns, last_ns))
+        finally:
+            result.played_s += (last_ns - start_ns) * 1e-9
+            result.wall_s += perf() - wall0
         if on_progress is not None:
             on_progress(result.passes, (last_ns - start_ns) * 1e-9)
 
     def close(self) -> None:
         self.node.destroy_node()
-
-
-def run(source: PlaySource, options: PlayOptions, *, context: Any = None,
-        progress: Callable[[int, float], None] | None = None) -> PlayResult:
-    """Create a player on ``source``, play, destroy it."""
-    player = BagPlayer(source, options, context=context)
-    try:
-        return player.play(progress)
-    finally:
-        player.close()
 

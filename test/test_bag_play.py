@@ -157,8 +157,12 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
                                          QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                                                     durability=DurabilityPolicy.TRANSIENT_LOCAL))
         _, err = player.communicate(timeout=60)
-        for _ in range(20):
-            executor.spin_once(timeout_sec=0.01)
+        quiet = time.monotonic() + 1.0  # the probe catches up with what is queued for it
+        while time.monotonic() < min(quiet, deadline):
+            n = len(sim_ns)
+            executor.spin_once(timeout_sec=0.05)
+            if len(sim_ns) != n:
+                quiet = time.monotonic() + 1.0
     finally:
         if player.poll() is None:
             player.kill()
