@@ -25,6 +25,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -142,6 +143,8 @@ def main() -> int:
                   f'p90 <= {p90_ok * 1e3:.1f} ms); load average {os.getloadavg()[0]:.1f}')
         finally:
             rclpy.try_shutdown()
+            # Acknowledged is not yet taken: the recorder drops what is still queued when it stops.
+            time.sleep(1.0)
             rec.send_signal(signal.SIGINT)
             rec.wait(timeout=60)
             log.close()

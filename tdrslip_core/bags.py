@@ -617,7 +617,10 @@ class PlayTopic:
 
 # History depth when the bag does not know it: rmw reports no history or depth for remote
 # publishers, so the recorder stores 'unknown' / 0 (as rosbag2 does).
-PLAY_DEPTH_LATCHED: Final = 1  # ROS's latching: a late joiner gets the last message
+# Latched: ROS's default depth, as the simulator offers /diagnostics. A late joiner gets up to the
+# last 10 (the newest last); with 1, two latched messages in quick succession overwrote each other
+# before a busy reader had acknowledged the first.
+PLAY_DEPTH_LATCHED: Final = 10
 # A reliable keep-last writer drops what a lagging reader has not acknowledged once its history is
 # full: deep enough that a recorder behind an unthrottled playback loses nothing (as the simulator's
 # sensor topics).

@@ -14,6 +14,9 @@ so nodes with ``use_sim_time`` follow the recording; a ``/clock`` recorded in th
 replayed (one source of time). With a start offset, what each latched (transient-local) topic held
 at that moment is published first, so late joiners still get the latched state.
 
+Publisher histories (the bags store no depth: rmw does not report it) are deep enough for a
+reader behind an unthrottled playback (tdrslip_core.bags.PLAY_DEPTH, PLAY_DEPTH_LATCHED).
+
 Stopping: SIGINT (Ctrl-C) and SIGTERM end playback between two messages; the result says so.
 """
 
@@ -49,7 +52,6 @@ _PROGRESS_PERIOD_S: Final = 0.1
 READ_AHEAD: Final = 8192  # messages read ahead of the play loop (~4 chunks of an experiment bag)
 READ_BATCH: Final = 256
 _SWITCH_INTERVAL_S: Final = 2e-4  # the read-ahead thread yields the GIL this often (Python's default: 5 ms)
-_LATCHED_ACK_TIMEOUT: Final = Duration(seconds=1)
 _ACK_TIMEOUT_S: Final = 5.0  # at the end, for the reliable readers' acknowledgements (a vanished one never)
 
 
@@ -279,17 +281,16 @@ class BagPlayer:
                 result.passes += 1
                 if not self.options.loop:
                     break
+            # Reliable readers get what is still in flight before the publishers go away.
+            deadline = time.monotonic() + _ACK_TIMEOUT_S
+            for pub in self.publishers.values():
+                pub.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
         except _Stop as stop:
             result.interrupted = str(stop)
         finally:
             sys.setswitchinterval(switch_interval)
             for s, handler in previous.items():
                 signal.signal(s, handler)
-        if not result.interrupted:
-            # Reliable readers get what is still in flight before the publishers go away.
-            deadline = time.monotonic() + _ACK_TIMEOUT_S
-            for pub in self.publishers.values():
-                pub.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
         return result
 
     def _on_signal(self, signum: int, frame: FrameType | None) -> None:
@@ -316,8 +317,6 @@ class BagPlayer:
         counts = result.counts
         clock_period = 1.0 / opts.clock_hz if opts.clock_hz else math.inf
         perf, sleep = time.perf_counter, time.sleep
-        latched = {t for t in pubs if playback_qos(self.source.topics[t].spec.offered_qos).depth == 1
-                   and self.source.topics[t].latched}
         wall0 = perf()
         if self.clock_pub is not None:
             self._publish_clock(start_ns)
@@ -347,12 +346,7 @@ class BagPlayer:
                     if wake <= now:
                         break
                     sleep(wake - now)
-                pub = pubs[topic]
-                if topic in latched and counts.get(topic):
-                    # Its history is one message deep (a late joiner gets the last one): the readers
-                    # acknowledge the previous one first, or a lagging one would miss it.
-                    pub.wait_for_all_acked(_LATCHED_ACK_TIMEOUT)
-                pub.publish(data)
+                pubs[topic].publish(data)
                 result.add_lag(perf() - due)
                 counts[topic] = counts.get(topic, 0) + 1
                 last_ns = log_ns

@@ -281,3 +281,31 @@ def node_sees_publisher(topic: str, context: Any) -> bool:
         return False
     finally:
         node.destroy_node()
+
+
+@pytest.mark.ros
+def test_recorded_clock_gives_way_to_the_clock_option(tmp_path: Path, rclpy_context: Any) -> None:
+    from rclpy.serialization import serialize_message
+    from rosgraph_msgs.msg import Clock
+
+    from tdrslip_ros.bag_play import BagPlayer, PlayOptions
+
+    bag = tmp_path / 'clock_bag'
+    msgdef, rihs = bags.message_definition('rosgraph_msgs/msg/Clock')
+    with bags.BagWriter(bag) as writer:
+        ch = writer.add_topic(bags.TopicSpec('/clock', 'rosgraph_msgs/msg/Clock', msgdef, rihs,
+                                             (bags.OfferedQos(reliability='best_effort'),)))
+        for k in range(5):
+            msg = Clock()
+            msg.clock.sec = k
+            writer.write(ch, k * 10**9, serialize_message(msg))
+    with bags.PlaySource(bag) as src:
+        plain = BagPlayer(src, PlayOptions(), context=rclpy_context)
+        with_clock = BagPlayer(src, PlayOptions(clock_hz=10.0), context=rclpy_context)
+        try:
+            assert plain.topics == ['/clock'] and not plain.result.skipped
+            assert with_clock.topics == [] and '/clock' in with_clock.result.skipped
+            assert with_clock.clock_pub is not None
+        finally:
+            plain.close()
+            with_clock.close()

@@ -105,7 +105,7 @@ def _play(args: argparse.Namespace) -> int:
         try:
             return _play_source(source, options)
         except KeyboardInterrupt:  # before playback began (rclpy start-up, discovery)
-            print('tdrslip bag play: stopped before playback', file=sys.stderr)
+            print('tdrslip bag play: stopped before playing', file=sys.stderr)
             return 0
 
 
