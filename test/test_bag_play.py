@@ -85,6 +85,19 @@ def test_select_topics() -> None:
         bags.select_topics(have, exclude=['/y'])
 
 
+def test_lag_quantiles_from_the_histogram() -> None:
+    from tdrslip_ros.bag_play import PlayResult
+
+    result = PlayResult()
+    for lag_ms in [1.0] * 90 + [20.0] * 9 + [500.0]:
+        result.add_lag(lag_ms * 1e-3)
+    result.add_lag(-0.5)  # early (a clock step): counts as on time
+    assert result.lag_quantile(0.5) == pytest.approx(1.1e-3)
+    assert result.lag_quantile(0.95) == pytest.approx(20.1e-3)
+    assert result.lag_quantile(1.0) == result.lag_max_s == pytest.approx(0.5)
+    assert PlayResult().lag_quantile(0.99) == 0.0
+
+
 # ---------------------------------------------------------------------- bad input
 
 
