@@ -1,5 +1,4 @@
-"""``tdrslip bag``: inspect bags, salvage the bag of a killed recorder (logic in tdrslip_core.bags) and
-replay a bag into the ROS graph (tdrslip_ros.bag_play)."""
+"""``tdrslip bag``: inspect bags and salvage the bag of a killed recorder (logic in tdrslip_core.bags)."""
 
 from __future__ import annotations
 
