@@ -3,17 +3,19 @@
 A 4.5 s experiment bag (recorded here with `tdrslip experiment run`, or --bag) is played in this
 process by tdrslip_ros.bag_play.BagPlayer, with a real consumer: recorder_node in a subprocess
 records every topic (the re-recording case). Printed:
-1. baseline, rate 1: wall time and how late messages went out against their due time (p50/p99/max);
+1. baseline, rate 1: wall time and how late messages went out against their due time (lag);
 2. unthrottled (rate 1e6: no waits): messages/s, and its ratio to the bag's native rate;
 3. a rate ramp (x2 until the timing breaks, then bisection): a rate keeps the timing when the
-   median and the p90 lag stay within max(5 ms, 2 x the baseline's) and max(20 ms, 2 x the
-   baseline's): past the player's capacity the lag grows through the whole pass, while the p99 and
-   the max on these shared cores are the scheduler's (tens of ms at a load average of 5, at 1x too);
-   the highest such rate is printed as a RATIO to the native rate.
+   median lag is <= 5 ms and the p90 <= 20 ms. Past the player's capacity the lag grows through
+   the whole pass; below it, what is left is the scheduler's: on these 2 shared cores at a load
+   average of 8-18 a process waits up to a few hundred ms for a core, at 1x too. Noise only ever
+   adds lag, so each rate gets up to --tries passes and counts if one of them keeps the timing
+   (the best of N, as timeit's minimum). The highest such rate is printed as a RATIO to the
+   native rate, with the load average.
 At the end the recorder's counts are compared with what was published (drops, all rates).
 
-Run: .venv/bin/python benchmarks/bag_play.py [--bag DIR] [--max-rate 256]
-(~1 minute with the recording; the machine is shared and noisy: read the figures as +-20 %).
+Run: .venv/bin/python benchmarks/bag_play.py [--bag DIR] [--max-rate 256] [--tries 3]
+(1-2 minutes with the recording; the machine is shared and noisy: compare runs at a similar load).
 """
 
 from __future__ import annotations
@@ -31,8 +33,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 BIN = Path(sys.executable).parent
-P50_FLOOR_S = 0.005
-P90_FLOOR_S = 0.020
+P50_OK_S = 0.005
+P90_OK_S = 0.020
 
 
 def record_experiment_bag(tmp: Path) -> Path:
@@ -74,6 +76,7 @@ def main() -> int:
     parser.add_argument('--bag', type=Path, default=None,
                         help='bag to play (default: record a 4.5 s experiment)')
     parser.add_argument('--max-rate', type=float, default=256.0, help='end of the rate ramp')
+    parser.add_argument('--tries', type=int, default=3, help='passes per rate at most (the best counts)')
     args = parser.parse_args()
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
@@ -109,25 +112,25 @@ def main() -> int:
 
         try:
             print(f'load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores')
-            base = run(1.0)
-            p50_ok = max(P50_FLOOR_S, 2.0 * base.lag_quantile(0.5))
-            p90_ok = max(P90_FLOOR_S, 2.0 * base.lag_quantile(0.9))
-            print(f'rate 1 (baseline): {base.wall_s:.3f} s wall for {base.played_s:.3f} s; {lags(base)}')
+            def keeps(rate: float) -> bool:
+                for _ in range(args.tries):
+                    r = run(rate)
+                    ok = r.lag_quantile(0.5) <= P50_OK_S and r.lag_quantile(0.9) <= P90_OK_S
+                    print(f'  rate {rate:7.2f}: {r.wall_s:.3f} s wall (due {duration / rate:.3f} s), '
+                          f'{lags(r)}: {"keeps" if ok else "breaks"} the timing')
+                    if ok:
+                        return True
+                return False
+
+            print('baseline, rate 1:')
+            base_ok = keeps(1.0)
             fast = run(1e6)
             ceiling = fast.message_count / fast.wall_s
             print(f'unthrottled: {fast.message_count} messages in {fast.wall_s:.3f} s = {ceiling:.0f} msg/s '
                   f'= RATIO {ceiling / native:.1f} x the native rate (the ceiling)')
-
-            def keeps(rate: float) -> bool:
-                r = run(rate)
-                ok = r.lag_quantile(0.5) <= p50_ok and r.lag_quantile(0.9) <= p90_ok
-                print(f'  rate {rate:7.2f}: {r.wall_s:.3f} s wall (due {duration / rate:.3f} s), {lags(r)}: '
-                      f'{"keeps" if ok else "BREAKS"} the timing')
-                return ok
-
-            good, bad = 1.0, None
+            good, bad = (1.0, None) if base_ok else (0.0, 1.0)
             rate = 2.0
-            while rate <= args.max_rate:
+            while bad is None and rate <= args.max_rate:
                 if not keeps(rate):
                     bad = rate
                     break
@@ -139,8 +142,9 @@ def main() -> int:
                 else:
                     bad = mid
             print(f'highest rate that keeps the timing: {good:.2f} = RATIO {good:.2f} x the native rate '
-                  f'({good * native:.0f} msg/s; lag p50 <= {p50_ok * 1e3:.1f} ms, '
-                  f'p90 <= {p90_ok * 1e3:.1f} ms); load average {os.getloadavg()[0]:.1f}')
+                  f'({good * native:.0f} msg/s; lag p50 <= {P50_OK_S * 1e3:.0f} ms, p90 <= '
+                  f'{P90_OK_S * 1e3:.0f} ms in the best of {args.tries}); '
+                  f'load average {os.getloadavg()[0]:.1f}')
         finally:
             rclpy.try_shutdown()
             # Acknowledged is not yet taken: the recorder drops what is still queued when it stops.
