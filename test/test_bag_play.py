@@ -297,7 +297,9 @@ def node_sees_publisher(topic: str, context: Any) -> bool:
 
 
 @pytest.mark.ros
-def test_recorded_clock_gives_way_to_the_clock_option(tmp_path: Path, rclpy_context: Any) -> None:
+def test_recorded_clock_gives_way_to_clock_and_unknown_types_are_skipped(
+    tmp_path: Path, rclpy_context: Any
+) -> None:
     from rclpy.serialization import serialize_message
     from rosgraph_msgs.msg import Clock
 
@@ -312,11 +314,16 @@ def test_recorded_clock_gives_way_to_the_clock_option(tmp_path: Path, rclpy_cont
             msg = Clock()
             msg.clock.sec = k
             writer.write(ch, k * 10**9, serialize_message(msg))
+        # A type without Python type support here (no tf2_msgs wheel): named and skipped, not fatal.
+        tf_def, tf_hash = bags.message_definition('tf2_msgs/msg/TFMessage')
+        tf = writer.add_topic(bags.TopicSpec('/tf', 'tf2_msgs/msg/TFMessage', tf_def, tf_hash))
+        writer.write(tf, 0, b'\x00\x01\x00\x00\x00\x00\x00\x00')
     with bags.PlaySource(bag) as src:
         plain = BagPlayer(src, PlayOptions(), context=rclpy_context)
         with_clock = BagPlayer(src, PlayOptions(clock_hz=10.0), context=rclpy_context)
         try:
-            assert plain.topics == ['/clock'] and not plain.result.skipped
+            assert plain.topics == ['/clock'] and list(plain.result.skipped) == ['/tf']
+            assert 'tf2_msgs/msg/TFMessage' in plain.result.skipped['/tf']
             assert with_clock.topics == [] and '/clock' in with_clock.result.skipped
             assert with_clock.clock_pub is not None
         finally:
