@@ -7,8 +7,8 @@ records every topic (the re-recording case). Printed:
 2. unthrottled (rate 1e6: no waits): messages/s, and its ratio to the bag's native rate;
 3. a rate ramp (x2 until the timing breaks, then bisection): a rate keeps the timing when the
    median lag is <= 5 ms and the p90 <= 20 ms. Past the player's capacity the lag grows through
-   the whole pass; below it, what is left is the scheduler's: on these 2 shared cores at a load
-   average of 8-18 a process waits up to a few hundred ms for a core, at 1x too. Noise only ever
+   the whole pass; below it, what is left is the scheduler's: on 2 shared, loaded cores a process
+   waits for a core now and then, at 1x too (docs/decisions.md, Issue 17). Noise only ever
    adds lag, so each rate gets up to --tries passes and counts if one of them keeps the timing
    (the best of N, as timeit's minimum). The highest such rate is printed as a RATIO to the
    native rate, with the load average.

@@ -145,10 +145,11 @@ def qos_profile(qos: OfferedQos) -> QoSProfile:
 class _ReadAhead:
     """Reads messages in a thread, up to READ_AHEAD ahead of the play loop, in batches.
 
-    Opening a chunk (zstd, then Python record parsing) blocks for 5-15 ms; in the play loop's own
-    thread that delayed every message due meanwhile. The thread works while the loop sleeps; the
-    loop waits at most the interpreter's switch interval (lowered by :meth:`BagPlayer.play`) for it.
-    Batches of READ_BATCH wake the thread once per batch, not once per message.
+    Opening a chunk (zstd, then Python record parsing) blocks for several ms; in the play loop's
+    own thread that delayed every message due meanwhile (docs/decisions.md, Issue 17). The thread
+    works while the loop sleeps; the loop waits at most the interpreter's switch interval (lowered
+    by :meth:`BagPlayer.play`) for it. Batches of READ_BATCH wake the thread once per batch, not
+    once per message.
     """
 
     def __init__(self, messages: Iterator[tuple[str, int, bytes]]) -> None:
