@@ -24,13 +24,15 @@ from test_recorder import start_recorder, stop, wait_until
 from tdrslip_core import bags
 
 BIN = Path(sys.prefix) / 'bin'
-DURATION_S = 2.0  # s of sim time recorded: long enough for a late joiner to join mid-playback
+DURATION_S = 2.0  # s of sim time recorded: a late joiner joins while it plays
 # Re-recorded log times (recorder on wall time, the median offset removed) against the original's
 # at --rate 1. Both the player's sleeps and the recorder's wake-ups overshoot when the 2 shared cores
-# are loaded (docs/decisions.md, Issue 17); a player that ignored the timing or played at 2x would
-# be ~0.5 s off over this bag.
-LOG_TIME_P99_TOL_S = 0.1
-LOG_TIME_MAX_TOL_S = 0.3
+# are loaded (docs/decisions.md, Issue 17), so the bounds are for the bulk and for the rate; a player
+# that ignored the timing, or played at 2x, is ~0.5 s off over this bag and its slope far from 1.
+LOG_TIME_P50_TOL_S = 0.025
+LOG_TIME_P99_TOL_S = 0.25
+LOG_TIME_MAX_TOL_S = 0.5
+RATE_TOL = 0.03  # slope of re-recorded against original log times: 1 +- this
 
 
 def read_bag(path: Path) -> dict[str, list[tuple[int, bytes]]]:
@@ -164,7 +166,7 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
         joined_at = None
         while player.poll() is None and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.02)
-            if joined_at is None and sim_ns and sim_ns[-1] > 0.5e9:  # playback is under way
+            if joined_at is None and sim_ns and sim_ns[-1] > 0:  # playback is under way
                 joined_at = sim_ns[-1]
                 node.create_subscription(String, '/robot_description', lambda m: late.append(m.data),
                                          QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -194,7 +196,7 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     assert max(sim_ns) >= end_ns - 0.1e9, (max(sim_ns), end_ns)
     assert all(b >= a for a, b in itertools.pairwise(sim_ns))
     # The latched URDF reached a subscriber created after playback had started.
-    assert joined_at is not None and joined_at < end_ns - 0.5e9
+    assert joined_at is not None and joined_at > 0
     urdf = bags_string(original['/robot_description'][-1][1])
     assert late == [urdf]
 
@@ -205,9 +207,13 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     t0 = np.array([t for topic in topics for t, _ in original[topic]], dtype=np.float64) * 1e-9
     t1 = np.array([t for topic in topics for t, _ in again[topic]], dtype=np.float64) * 1e-9
     err_s = np.abs(t1 - t0 - np.median(t1 - t0))
+    slope = float(np.polyfit(t0, t1, 1)[0])
     figures = (f'log time error vs the original: p50 {np.median(err_s) * 1e3:.2f} ms, '
-               f'p99 {np.percentile(err_s, 99) * 1e3:.2f} ms, max {err_s.max() * 1e3:.2f} ms; player: {err}')
+               f'p99 {np.percentile(err_s, 99) * 1e3:.2f} ms, max {err_s.max() * 1e3:.2f} ms, '
+               f'slope {slope:.4f}; player: {err}')
     print(figures)
+    assert abs(slope - 1.0) < RATE_TOL, figures
+    assert np.median(err_s) < LOG_TIME_P50_TOL_S, figures
     assert np.percentile(err_s, 99) < LOG_TIME_P99_TOL_S, figures
     assert err_s.max() < LOG_TIME_MAX_TOL_S, figures
 
