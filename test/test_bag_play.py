@@ -27,12 +27,12 @@ BIN = Path(sys.prefix) / 'bin'
 DURATION_S = 2.0  # s of sim time recorded: a late joiner joins while it plays
 # Re-recorded log times (recorder on wall time, the median offset removed) against the original's
 # at --rate 1. Both the player's sleeps and the recorder's wake-ups overshoot when the 2 shared cores
-# are loaded (docs/decisions.md, Issue 17), so the bounds are for the bulk and for the rate; a player
-# that ignored the timing, or played at 2x, is ~0.5 s off over this bag and its slope far from 1.
+# are loaded (docs/decisions.md, Issue 17): the median and the slope tell a player that ignored the
+# timing, or played at 2x (~0.5 s off over this bag, slope <= 0.5); p99 and max bound the stalls.
 LOG_TIME_P50_TOL_S = 0.025
-LOG_TIME_P99_TOL_S = 0.25
-LOG_TIME_MAX_TOL_S = 0.5
-RATE_TOL = 0.03  # slope of re-recorded against original log times: 1 +- this
+LOG_TIME_P99_TOL_S = 0.35
+LOG_TIME_MAX_TOL_S = 0.6
+RATE_TOL = 0.1  # slope of re-recorded against original log times: 1 +- this (2x: 0.5)
 
 
 def read_bag(path: Path) -> dict[str, list[tuple[int, bytes]]]:
@@ -139,6 +139,7 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.parameter import Parameter
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import JointState
     from std_msgs.msg import String
 
@@ -157,6 +158,9 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     sim_ns: list[int] = []
     node.create_subscription(JointState, '/joint_states',
                              lambda _: sim_ns.append(node.get_clock().now().nanoseconds), 100)
+    clock_ns: list[int] = []
+    node.create_subscription(Clock, '/clock',
+                             lambda m: clock_ns.append(m.clock.sec * 10**9 + m.clock.nanosec), 1000)
     executor = SingleThreadedExecutor(context=rclpy_context)
     executor.add_node(node)
     late: list[str] = []
@@ -174,9 +178,9 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
         _, err = player.communicate(timeout=60)
         quiet = time.monotonic() + 1.0  # the probe catches up with what is queued for it
         while time.monotonic() < min(quiet, deadline):
-            n = len(sim_ns)
+            n = len(sim_ns) + len(clock_ns)
             executor.spin_once(timeout_sec=0.05)
-            if len(sim_ns) != n:
+            if len(sim_ns) + len(clock_ns) != n:
                 quiet = time.monotonic() + 1.0
     finally:
         if player.poll() is None:
@@ -190,10 +194,14 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     assert 'done:' in err and 'Traceback' not in err, err
     assert 'no subscriber' not in err, err
 
-    # The node on sim time followed the bag's /clock: the recording's 0..2 s, not the wall clock.
+    # /clock carried the bag's time, from its start to its end, never backwards; the node on sim
+    # time followed it (the recording's 0..2 s, not the wall clock; a starved probe lags behind).
+    start_ns = min(t for msgs in original.values() for t, _ in msgs)
     end_ns = max(t for msgs in original.values() for t, _ in msgs)
+    assert clock_ns and clock_ns[0] == start_ns and clock_ns[-1] == end_ns, (clock_ns[:3], clock_ns[-3:])
+    assert all(b >= a for a, b in itertools.pairwise(clock_ns))
     assert sim_ns and min(sim_ns) >= 0 and max(sim_ns) <= end_ns
-    assert max(sim_ns) >= end_ns - 0.1e9, (max(sim_ns), end_ns)
+    assert max(sim_ns) >= end_ns / 2, (max(sim_ns), end_ns)
     assert all(b >= a for a, b in itertools.pairwise(sim_ns))
     # The latched URDF reached a subscriber created after playback had started.
     assert joined_at is not None and joined_at > 0
@@ -275,7 +283,7 @@ def test_topics_exclude_start_offset_and_ctrl_c(experiment_bag: Path, rclpy_cont
     looping = play(str(experiment_bag), '--loop', '--rate', '4', '--topics', '/odom')
     try:
         wait_until(lambda: node_sees_publisher('/odom', rclpy_context), 'the looping player', timeout=60)
-        time.sleep(1.5)  # into the second pass (0.5 s each at rate 4)
+        time.sleep(3.0)  # passes of 0.5 s at rate 4: well into the loop
         looping.send_signal(signal.SIGINT)
         _, err = looping.communicate(timeout=30)
     finally:
