@@ -252,10 +252,15 @@ class BagPlayer:
         return list(self.publishers)
 
     def wait_for_subscribers(self, timeout_s: float) -> tuple[str, ...]:
-        """Wait until every played topic has a subscriber (or ``timeout_s``); the topics without."""
+        """Wait until every played topic, and /clock if it is published, has a subscriber (or
+        ``timeout_s``); the topics without. (Each reader matches on its own: on a loaded machine a
+        node's /clock reader has matched seconds after its other readers.)"""
+        pubs = dict(self.publishers)
+        if self.clock_pub is not None:
+            pubs[CLOCK_TOPIC] = self.clock_pub
         deadline = time.monotonic() + timeout_s
         while True:
-            missing = tuple(t for t, p in self.publishers.items() if p.get_subscription_count() == 0)
+            missing = tuple(t for t, p in pubs.items() if p.get_subscription_count() == 0)
             if not missing or time.monotonic() >= deadline:
                 return missing
             time.sleep(0.02)

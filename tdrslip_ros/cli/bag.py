@@ -41,7 +41,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     play.add_argument('--start-offset', type=float, default=0.0, metavar='S',
                       help='start S seconds into the bag (latched topics still get their last message)')
     play.add_argument('--wait-for-subscribers', type=float, default=0.0, metavar='S',
-                      help='before playing, wait up to S s of wall time until every topic has a subscriber')
+                      help='before playing, wait up to S s of wall time until every topic (and /clock with '
+                           '--clock) has a subscriber')
     play.set_defaults(func=_play)
 
 
