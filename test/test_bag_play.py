@@ -8,6 +8,7 @@ recorder_node, the bags are read back with tdrslip_core.bags.
 from __future__ import annotations
 
 import itertools
+import re
 import signal
 import subprocess
 import sys
@@ -26,13 +27,13 @@ from tdrslip_core import bags
 BIN = Path(sys.prefix) / 'bin'
 DURATION_S = 2.0  # s of sim time recorded: a late joiner joins while it plays
 # Re-recorded log times (recorder on wall time, the median offset removed) against the original's
-# at --rate 1. The player's sleeps and the recorder's wake-ups overshoot when the 2 shared cores
-# are loaded, and a burst (hundreds of messages logged at one time in the original) can lose
-# packets that Fast DDS repairs only at its next heartbeat, seconds later: those arrive, counted and
-# in order, but logged late (docs/decisions.md, Issue 17). So the bounds are on the bulk and on the
-# rate; a player that ignored the timing, or played at 2x, is ~0.5 s off over this bag, slope <= 0.5.
+# at --rate 1. The bulk and the rate are bounded; the tail is not: on the loaded 2 shared cores up
+# to >10 % of a run's messages have been logged 1-4 s late (counted and in order) while the player
+# sent them on time - the recorder's take times and Fast DDS repairing lost packets at its next
+# heartbeat (docs/decisions.md, Issue 17). The player's own lag behind its schedule is bounded
+# separately. A player that ignored the timing, or played at 2x, is ~0.5 s off over this bag.
 LOG_TIME_P50_TOL_S = 0.025
-LOG_TIME_P90_TOL_S = 0.25
+PLAYER_LAG_P99_TOL_S = 0.5
 RATE_TOL = 0.1  # slope of re-recorded against original log times (medians of the halves): 1 +- this
 
 
@@ -220,7 +221,8 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     print(figures)
     assert abs(slope - 1.0) < RATE_TOL, figures
     assert np.median(err_s) < LOG_TIME_P50_TOL_S, figures
-    assert np.percentile(err_s, 90) < LOG_TIME_P90_TOL_S, figures
+    lag = re.search(r'lag p99 ([0-9.]+) ms', err)
+    assert lag is not None and float(lag.group(1)) * 1e-3 < PLAYER_LAG_P99_TOL_S, figures
 
 
 def bags_string(cdr: bytes) -> str:
