@@ -27,12 +27,12 @@ from tdrslip_core import bags
 BIN = Path(sys.prefix) / 'bin'
 DURATION_S = 2.0  # s of sim time recorded: a late joiner joins while it plays
 # Re-recorded log times (recorder on wall time, the median offset removed) against the original's
-# at --rate 1. The bulk and the rate are bounded; the tail is not: on the loaded 2 shared cores up
-# to >10 % of a run's messages have been logged 1-4 s late (counted and in order) while the player
-# sent them on time - the recorder's take times and Fast DDS repairing lost packets at its next
-# heartbeat (docs/decisions.md, Issue 17). The player's own lag behind its schedule is bounded
-# separately. A player that ignored the timing, or played at 2x, is ~0.5 s off over this bag.
+# at --rate 1: the bulk, the tail without the last 1 %, and the rate. A player that ignored the
+# timing, or played at 2x, is ~0.5 s off over this bag. The slowest 1 % are the recorder's and the
+# transport's on a loaded machine (Fast DDS repairs a lost packet at its next heartbeat, seconds
+# later; docs/decisions.md, Issue 17), so the player's own lag behind its schedule is bounded too.
 LOG_TIME_P50_TOL_S = 0.025
+LOG_TIME_P99_TOL_S = 0.25
 PLAYER_LAG_P99_TOL_S = 0.5
 RATE_TOL = 0.1  # slope of re-recorded against original log times (medians of the halves): 1 +- this
 
@@ -150,9 +150,9 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     storage = bags.find_storage(salvaged.output)
     topics = sorted(original)
     rebag = tmp_path / 'rebag'
-    # batch_wait_s 0: log times when each message arrives, not after the recorder's batching wait.
+    # The recorder's default batching (2 ms): one wake-up per message would cost it most of a core.
     rec = start_recorder(rebag, f'topics:={topics!r}'.replace("'", '"'), 'discovery_period_s:=0.2',
-                         'batch_wait_s:=0.0', log=tmp_path / 'recorder.log')
+                         log=tmp_path / 'recorder.log')
 
     node = rclpy.create_node('sim_time_probe', context=rclpy_context,
                              parameter_overrides=[Parameter('use_sim_time', value=True)])
@@ -221,6 +221,7 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     print(figures)
     assert abs(slope - 1.0) < RATE_TOL, figures
     assert np.median(err_s) < LOG_TIME_P50_TOL_S, figures
+    assert np.percentile(err_s, 99) < LOG_TIME_P99_TOL_S, figures
     lag = re.search(r'lag p99 ([0-9.]+) ms', err)
     assert lag is not None and float(lag.group(1)) * 1e-3 < PLAYER_LAG_P99_TOL_S, figures
 
@@ -248,6 +249,7 @@ def test_topics_exclude_start_offset_and_ctrl_c(experiment_bag: Path, rclpy_cont
     original = read_bag(experiment_bag)
     start = min(t for msgs in original.values() for t, _ in msgs)
     offset_s = 1.0
+    wanted = [d for t, d in original['/odom'] if t >= start + offset_s * 1e9]
     node = rclpy.create_node('play_selection_probe', context=rclpy_context)
     got: dict[str, list[bytes]] = {'/odom': [], '/robot_description': []}
     node.create_subscription(Odometry, '/odom', lambda m: got['/odom'].append(m), 10000, raw=True)
@@ -263,8 +265,9 @@ def test_topics_exclude_start_offset_and_ctrl_c(experiment_bag: Path, rclpy_cont
         while player.poll() is None:
             executor.spin_once(timeout_sec=0.02)
         _, err = player.communicate(timeout=60)
-        end = time.monotonic() + 2.0
-        while time.monotonic() < end and len(got['/odom']) < 10:
+        # Everything that is on its way (a packet repaired at the next heartbeat comes seconds late).
+        end = time.monotonic() + 15.0
+        while time.monotonic() < end and (len(got['/odom']) < len(wanted) or not got['/robot_description']):
             executor.spin_once(timeout_sec=0.05)
         for _ in range(20):
             executor.spin_once(timeout_sec=0.01)
@@ -272,7 +275,6 @@ def test_topics_exclude_start_offset_and_ctrl_c(experiment_bag: Path, rclpy_cont
         executor.remove_node(node)
         node.destroy_node()
     assert player.returncode == 0, err
-    wanted = [d for t, d in original['/odom'] if t >= start + offset_s * 1e9]
     assert got['/odom'] == wanted  # from the offset on, in order, nothing else
     # Logged at t = 0, before the offset: still played, as what the latched topic held then.
     assert got['/robot_description'] == [original['/robot_description'][-1][1]]
