@@ -63,6 +63,8 @@ class OfflineRun:
     hip_q_ref: np.ndarray
     hip_torque: np.ndarray
     fault: str | None
+    com: np.ndarray | None = None  # (n, 3) whole-robot CoM (world, m), with `whole_robot_com=True`
+    com_velocity: np.ndarray | None = None  # (n, 3) its velocity (m/s)
 
     def window(self, t0: float, t1: float) -> np.ndarray:
         return (self.t >= t0) & (self.t <= t1)
@@ -83,16 +85,17 @@ class OfflineRun:
 
 def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None = None,
              sim: SimConfig | None = None, record_every: int = 1,
-             initial_vx: float = 0.0) -> OfflineRun:
+             initial_vx: float = 0.0, whole_robot_com: bool = False) -> OfflineRun:
     """Step a World (config/robot.yaml and config/sim.yaml unless given) for `duration_s` of sim
-    time with the hips tracking `gait`; stops at the first fault (checked every 10 steps)."""
+    time with the hips tracking `gait`; stops at the first fault (checked every 10 steps).
+    `whole_robot_com` also records the whole robot's CoM (World.center_of_mass, ~10 % slower)."""
     robot = robot if robot is not None else load_robot_config()
     sim = sim if sim is not None else load_sim_config()
     n = round(duration_s / sim.physics_step_s)
     h = sim.physics_step_s
     t_grid = (np.arange(n) + 1) * h  # the command applied in step i is for the state after it
     cmd = gait.command(t_grid)
-    names = ('t', 'x', 'y', 'z', 'vx', 'roll', 'pitch', 'yaw', 'fz', 'rim', 'q', 'qref', 'tau')
+    names = ('t', 'x', 'y', 'z', 'vx', 'roll', 'pitch', 'yaw', 'fz', 'rim', 'q', 'qref', 'tau', 'com', 'vcom')
     rec: dict[str, list[object]] = {k: [] for k in names}
     fault = None
     with World(robot, sim) as world:
@@ -117,6 +120,10 @@ def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None =
                 rec['q'].append(world.hip_position.copy())
                 rec['qref'].append(cmd.q[i])
                 rec['tau'].append(world.hip_effort.copy())
+                if whole_robot_com:
+                    com, vcom = world.center_of_mass()
+                    rec['com'].append(com)
+                    rec['vcom'].append(vcom)
             if i % 10 == 9:
                 fault = world.fault()
                 if fault is not None:
@@ -125,4 +132,5 @@ def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None =
     a = {k: np.array(v) for k, v in rec.items()}
     return OfflineRun(t=a['t'], x=a['x'], y=a['y'], z=a['z'], vx=a['vx'], roll=a['roll'], pitch=a['pitch'],
                       yaw=a['yaw'], plate_fz=a['fz'], rim_contact=a['rim'], hip_q=a['q'], hip_q_ref=a['qref'],
-                      hip_torque=a['tau'], fault=fault)
+                      hip_torque=a['tau'], fault=fault, com=a['com'] if whole_robot_com else None,
+                      com_velocity=a['vcom'] if whole_robot_com else None)

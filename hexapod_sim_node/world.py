@@ -300,6 +300,9 @@ class World:
                 low = min(low, float(np.min((arc @ rot.T)[:, 2])) + st[4][2])
             base_height = 1.0 - low + 0.003
         pb.resetBasePositionAndOrientation(self.robot, [x, y, base_height], orn, physicsClientId=c)
+        self._links = list(range(pb.getNumJoints(self.robot, physicsClientId=c)))
+        self._link_mass = np.array([pb.getDynamicsInfo(self.robot, j, physicsClientId=c)[0]
+                                    for j in [-1, *self._links]])
         self._read_state()
 
     def add_box(self, size: tuple[float, float, float], mass: float, position: tuple[float, float, float],
@@ -461,6 +464,17 @@ class World:
             out[:, :3] += s.plate_force_noise * z[:, :3]
             out[:, 3:] += s.plate_moment_noise * z[:, 3:]
         return out
+
+    def center_of_mass(self) -> tuple[np.ndarray, np.ndarray]:
+        """Whole-robot centre of mass and its velocity (world, m and m/s): pybullet's link
+        states (each link's CoM) weighted by the link masses; the body origin is the body's CoM."""
+        c = self.client
+        states = pb.getLinkStates(self.robot, self._links, computeLinkVelocity=1, computeForwardKinematics=1,
+                                  physicsClientId=c)
+        pos = np.array([self.base_position, *(s[0] for s in states)])
+        vel = np.array([self.base_linear_velocity, *(s[6] for s in states)])
+        m = self._link_mass
+        return m @ pos / m.sum(), m @ vel / m.sum()
 
     def rotation_matrix(self) -> np.ndarray:
         """Body-to-world rotation (3, 3)."""

@@ -288,6 +288,70 @@ def rim_kinematics(t: FloatArray, position: FloatArray, rotation: FloatArray, an
                          np.asarray(v_contact[:, 0], dtype=np.float64), np.asarray(cz - drop < contact_tol))
 
 
+@dataclass(frozen=True)
+class MassModel:
+    """The robot's mass distribution from its URDF (link masses and centres of mass).
+
+    body_com: the body link's CoM in the body frame; per leg (all six alike) the beam's CoM
+    (x, z) in the beam frame (origin at the hip, rotated by the hip angle q) and the rim's CoM
+    (x, z) in the rim frame (origin at the passive joint, rotated by psi); hips (x, y, z) in the
+    body frame, in the order of the ``q`` / ``psi`` columns; knee (x, z): the passive joint in
+    the beam frame.
+    """
+
+    body_mass: float
+    body_com: tuple[float, float, float]
+    beam_mass: float
+    beam_com: tuple[float, float]
+    rim_mass: float
+    rim_com: tuple[float, float]
+    hips: tuple[tuple[float, float, float], ...]
+    knee: tuple[float, float]
+
+    @property
+    def total_mass(self) -> float:
+        return self.body_mass + len(self.hips) * (self.beam_mass + self.rim_mass)
+
+
+def whole_robot_com_offset(rotation: FloatArray, q: FloatArray, psi: FloatArray, masses: MassModel
+                           ) -> FloatArray:
+    """Whole-robot centre of mass minus the body origin (n, 3), world axes.
+
+    rotation (n, 3, 3) body to world; q, psi (n, legs): hip and passive-joint angles (about the
+    body's +y) in the order of ``masses.hips``. Forward kinematics of the chain body -> R_y(q)
+    -> knee -> R_y(psi), each link's CoM weighted by its mass (the legs are 54 % of the robot's
+    mass, so the body origin is not the robot's CoM when the legs swing).
+    """
+    m = masses
+    n = q.shape[0]
+    acc = np.zeros((n, 3))
+    acc += m.body_mass * np.asarray(m.body_com)[None, :]
+    bx0, bz0 = m.beam_com
+    rx0, rz0 = m.rim_com
+    kx0, kz0 = m.knee
+    for j, (hx, hy, hz) in enumerate(m.hips):
+        bx, bz = _rot(q[:, j], np.full(n, bx0), np.full(n, bz0))
+        px, pz = _rot(psi[:, j], np.full(n, rx0), np.full(n, rz0))
+        rx, rz = _rot(q[:, j], kx0 + px, kz0 + pz)
+        acc[:, 0] += m.beam_mass * (hx + bx) + m.rim_mass * (hx + rx)
+        acc[:, 1] += (m.beam_mass + m.rim_mass) * hy
+        acc[:, 2] += m.beam_mass * (hz + bz) + m.rim_mass * (hz + rz)
+    local = acc / m.total_mass
+    return np.asarray(np.einsum('nij,nj->ni', rotation, local), dtype=np.float64)
+
+
+def whole_robot_com(t: FloatArray, position: FloatArray, velocity: FloatArray, rotation: FloatArray,
+                    q: FloatArray, psi: FloatArray, masses: MassModel) -> tuple[FloatArray, FloatArray]:
+    """Whole-robot CoM position and velocity (n, 3) at the times t, world frame.
+
+    position, velocity: the body origin's (odometry) at t. The velocity is the body's plus the
+    time derivative of the CoM offset (``whole_robot_com_offset``, from the joint angles).
+    """
+    offset = whole_robot_com_offset(rotation, q, psi, masses)
+    d_offset = np.gradient(offset, t, axis=0) if t.size > 1 else np.zeros_like(offset)
+    return np.asarray(position + offset, dtype=np.float64), np.asarray(velocity + d_offset, dtype=np.float64)
+
+
 def contacts_on_plates(strides: Strides, t: FloatArray, rims: Sequence[RimKinematics], *, x_min: float,
                        x_max: float, y_min: float = -math.inf, y_max: float = math.inf
                        ) -> npt.NDArray[np.bool_]:

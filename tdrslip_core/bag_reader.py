@@ -38,6 +38,7 @@ from typing import Any, Final
 import numpy as np
 import numpy.typing as npt
 
+from tdrslip_core.analysis import MassModel
 from tdrslip_core.bags import BagError, ScanResult, find_storage, scan
 
 FloatArray = npt.NDArray[np.float64]
@@ -68,6 +69,7 @@ class Robot:
     knee_offset: tuple[float, float, float]  # passive joint in the beam frame
     rim_radius_m: float
     rim_center: tuple[float, float]  # (x, z) of the rim centre in the rim frame
+    masses: MassModel | None = None  # link masses and CoMs (whole-robot CoM); None: URDF without them
 
     @property
     def reach_m(self) -> float:
@@ -257,6 +259,7 @@ def parse_urdf(text: str) -> Robot:
     root = ET.fromstring(text)
     mass = 0.0
     rim: tuple[float, tuple[float, float, float], float] | None = None
+    inertials: dict[str, tuple[float, tuple[float, float, float]]] = {}
     for link in root.iter('link'):
         inertial = link.find('inertial')
         if inertial is None:
@@ -264,6 +267,7 @@ def parse_urdf(text: str) -> Robot:
         m_el = inertial.find('mass')
         m = float(m_el.get('value', '0')) if m_el is not None else 0.0
         mass += m
+        inertials[link.get('name', '')] = (m, _xyz(inertial.find('origin')))
         if link.get('name', '').endswith('_rim') and rim is None:
             i_el = inertial.find('inertia')
             iyy = float(i_el.get('iyy', 'nan')) if i_el is not None else math.nan
@@ -284,7 +288,22 @@ def parse_urdf(text: str) -> Robot:
     r = math.sqrt(iyy / (m_rim * (1.0 - 4.0 / math.pi**2)))
     phi0 = math.atan2(com[0], com[2]) - math.atan2(2.0 / math.pi, 1.0)
     return Robot(mass_kg=mass, hip_xyz=hips, knee_offset=knee, rim_radius_m=r,
-                 rim_center=(r * math.sin(phi0), r * math.cos(phi0)))
+                 rim_center=(r * math.sin(phi0), r * math.cos(phi0)),
+                 masses=_mass_model(inertials, hips, knee))
+
+
+def _mass_model(inertials: dict[str, tuple[float, tuple[float, float, float]]],
+                hips: dict[str, tuple[float, float, float]], knee: tuple[float, float, float]
+                ) -> MassModel | None:
+    """The links' masses and CoMs (every leg alike: the first leg's beam and rim), or None."""
+    body = [v for k, v in inertials.items() if not k.endswith(('_beam', '_rim'))]
+    leg = next(iter(hips))
+    beam, rim = inertials.get(f'{leg}_beam'), inertials.get(f'{leg}_rim')
+    if len(body) != 1 or beam is None or rim is None:
+        return None
+    return MassModel(body_mass=body[0][0], body_com=body[0][1], beam_mass=beam[0],
+                     beam_com=(beam[1][0], beam[1][2]), rim_mass=rim[0], rim_com=(rim[1][0], rim[1][2]),
+                     hips=tuple(hips.values()), knee=(knee[0], knee[2]))
 
 
 # --- reading --------------------------------------------------------------------------------------
