@@ -83,6 +83,8 @@ class RobotConfig:
     hip_speed_limit: float
     friction: float
     rolling_friction: float
+    rim_contact_stiffness: float
+    rim_contact_damping: float
 
     def __post_init__(self) -> None:
         positive = ('mass', 'hip_y', 'hip_y_middle', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width',
@@ -91,7 +93,8 @@ class RobotConfig:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ConfigError(f'robot.{name} must be a finite number > 0, got {value!r}')
-        for name in ('hip_kp', 'hip_kd', 'friction', 'rolling_friction'):
+        for name in ('hip_kp', 'hip_kd', 'friction', 'rolling_friction', 'rim_contact_stiffness',
+                     'rim_contact_damping'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise ConfigError(f'robot.{name} must be a finite number >= 0, got {value!r}')

@@ -286,6 +286,9 @@ class World:
         for k in self.knee_ids:
             pb.changeDynamics(self.robot, k, lateralFriction=r.friction, rollingFriction=r.rolling_friction,
                               spinningFriction=0.0, restitution=0.0, physicsClientId=c)
+            if r.rim_contact_stiffness > 0.0:  # the rubber tread (config/robot.yaml); 0: rigid contact
+                pb.changeDynamics(self.robot, k, contactStiffness=r.rim_contact_stiffness,
+                                  contactDamping=r.rim_contact_damping, physicsClientId=c)
         pb.setJointMotorControlArray(self.robot, self.joint_ids, pb.VELOCITY_CONTROL, forces=[0.0] * 12,
                                      physicsClientId=c)
         for j, q in zip(self.hip_ids, s.initial_hip_positions, strict=True):
