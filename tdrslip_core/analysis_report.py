@@ -35,6 +35,14 @@ from tdrslip_core.bag_reader import BagReadError, RunData, read_run, rotation_ma
 
 FloatArray = an.FloatArray
 CHANNELS = ('vx', 'vz', 'fx', 'fz')
+#: The whole robot's CoM velocity (URDF link masses, /odom and /joint_states), against the same model
+#: rows as the body's vx, vz: the model's point mass is the whole robot.
+COM_CHANNELS = ('com_vx', 'com_vz')
+TRACES = CHANNELS + COM_CHANNELS
+MODEL_ROW = {'vx': 0, 'vz': 1, 'fx': 2, 'fz': 3, 'com_vx': 0, 'com_vz': 1}
+#: Issue 11's goals for the model-vs-robot RMSE over a stride.
+GOAL_COM_VZ_RMSE_MPS = 0.15
+GOAL_FZ_RMSE_MG = 1.0
 RIM_HALF_WIDTH_M = 0.015  # half of Table I's 30 mm rim width: the rim's edge, not its centre, must be on
 CHANNEL_LABELS = {'vx': 'Vx (m/s)', 'vz': 'Vz (m/s)', 'fx': 'Fx (N)', 'fz': 'Fz (N)'}
 
@@ -194,6 +202,10 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
         'fx': an.normalise(run.plate_t, run.plate_force[:, 0], valid, s),
         'fz': an.normalise(run.plate_t, fz, valid, s),
     }
+    com = _com_velocity(run)
+    for c, i in zip(COM_CHANNELS, (0, 2), strict=True):
+        traces[c] = an.normalise(run.joint_t, com[:, i], valid, s) if com is not None else \
+            np.empty((0, s.size))
     pitch = an.normalise(run.odom_t, np.degrees(run.pitch), valid, s)
     speed = an.stride_speed(run.odom_t, x, valid)
     fow = an.stride_mean(run.plate_t, fz, valid) / weight  # per stride; pooled weighted by period below
@@ -204,6 +216,32 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
                      traces=traces,
                      pitch_deg=pitch, speed=speed, force_over_weight=fow, slip=slip, plan=run.plan, mass=mass,
                      messages=run.message_count, warnings=warnings)
+
+
+def _body_at_joint_times(run: RunData) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Odometry position, rotation (body to world) and world velocity at the joint-state times."""
+    t = run.joint_t
+    position = np.stack([np.interp(t, run.odom_t, run.position[:, i]) for i in range(3)], axis=1)
+    quat = np.stack([np.interp(t, run.odom_t, run.quaternion[:, i]) for i in range(4)], axis=1)
+    quat /= np.linalg.norm(quat, axis=1)[:, None]
+    velocity = np.stack([np.interp(t, run.odom_t, run.velocity[:, i]) for i in range(3)], axis=1)
+    return position, rotation_matrices(quat), velocity
+
+
+def _com_velocity(run: RunData) -> FloatArray | None:
+    """Whole-robot CoM velocity (world, (n, 3)) at the joint-state times; None without link masses."""
+    rb = run.robot
+    if rb is None or rb.masses is None or run.joint_t.size < 2:
+        return None
+    names = list(run.joint_names)
+    legs = list(rb.hip_xyz)
+    if not all(f'{leg}_hip' in names and f'{leg}_knee' in names for leg in legs):
+        return None
+    q = np.stack([run.joint_position[:, names.index(f'{leg}_hip')] for leg in legs], axis=1)
+    psi = np.stack([run.joint_position[:, names.index(f'{leg}_knee')] for leg in legs], axis=1)
+    position, rotation, velocity = _body_at_joint_times(run)
+    _, v = an.whole_robot_com(run.joint_t, position, velocity, rotation, q, psi, rb.masses)
+    return v
 
 
 def _rims(run: RunData, contact_tol: float = 0.005) -> list[an.RimKinematics] | None:
@@ -274,7 +312,7 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     runs = exp.runs
     plan = runs[0].plan if runs else None
     empty = np.empty((0, s.size))
-    cat = {c: np.concatenate([r.traces[c] for r in runs]) if runs else empty for c in CHANNELS}
+    cat = {c: np.concatenate([r.traces[c] for r in runs]) if runs else empty for c in TRACES}
     pitch = np.concatenate([r.pitch_deg for r in runs]) if runs else np.empty((0, s.size))
     stride_list = [r.strides for r in runs]
     ff = np.concatenate([st.flight_fraction for st in stride_list]) if runs else np.empty(0)
@@ -282,12 +320,16 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     fow = np.concatenate([r.force_over_weight for r in runs]) if runs else np.empty(0)
     slip = np.concatenate([r.slip for r in runs]) if runs else np.empty(0)
     periods = np.concatenate([st.period for st in stride_list]) if runs else np.empty(0)
-    stats = {c: an.mean_std(cat[c]) for c in CHANNELS}
+    stats = {c: an.mean_std(cat[c]) for c in TRACES}
     model = an.model_on_grid(plan.prediction, s, plan.number('period_s')) if plan else np.full((4, s.size),
                                                                                             np.nan)
     n = int(ff.size)
-    rmse = {c: _f(an.rmse(stats[c].mean, model[i])) if n else None for i, c in enumerate(CHANNELS)}
-    offset = {c: _f(float(np.mean(stats[c].mean - model[i]))) if n else None for i, c in enumerate(CHANNELS)}
+
+    def has(c: str) -> bool:
+        return n > 0 and stats[c].n > 0
+
+    rmse = {c: _f(an.rmse(stats[c].mean, model[MODEL_ROW[c]])) if has(c) else None for c in TRACES}
+    offset = {c: _f(float(np.mean(stats[c].mean - model[MODEL_ROW[c]]))) if has(c) else None for c in TRACES}
     avg_speed = float(np.mean(speed)) if n else math.nan
     weight = runs[0].mass * an.G if runs else math.nan
     std_norm = {c: float(np.mean(stats[c].std)) if n else math.nan for c in CHANNELS}
@@ -296,6 +338,16 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     c_t = plan.number('c_t_per_leg_nms') if plan else math.nan
     tau = plan.number('tau_tripod_nm') if plan else math.nan
     tdr = c_t > 0.0 if math.isfinite(c_t) else (math.isfinite(tau) and tau != 0.0)
+    requested = plan.number('speed_mps') if plan else math.nan
+    ff_model = plan.number('flight_fraction') if plan else math.nan
+    fz_mg = rmse['fz'] / weight if rmse['fz'] is not None else None
+    goals = {
+        'speed_within_5_percent': _goal(abs(avg_speed / requested - 1.0) if n else math.nan, 0.05),
+        'flight_fraction_within_7_points': _goal(abs(float(np.mean(ff)) - ff_model) if n else math.nan, 0.07),
+        'com_vz_rmse_mps': _goal(rmse['com_vz'] if rmse['com_vz'] is not None else math.nan,
+                                 GOAL_COM_VZ_RMSE_MPS),
+        'fz_rmse_mg': _goal(fz_mg if fz_mg is not None else math.nan, GOAL_FZ_RMSE_MG),
+    }
     return {
         'requested_speed_mps': _f(plan.number('speed_mps')) if plan else None,
         'model_average_speed_mps': _f(plan.number('average_speed_mps')) if plan else None,
@@ -311,8 +363,12 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'vertical_force_over_weight': _f(float(np.sum(fow * periods) / np.sum(periods))) if n else None,
         'slip_speed_mps': {'mean': _f(float(np.mean(slip))) if slip.size else None,
                            'p90': _f(float(np.percentile(slip, 90))) if slip.size else None},
+        # Stride-normalised RMSE against the model (/plan/prediction): body (/odom, the paper's cameras)
+        # vx, vz; whole-robot CoM com_vx, com_vz (m/s); plate fx, fz (N) and over m g.
         'rmse': rmse,
+        'rmse_over_weight': {c: _f(x / weight) if (x := rmse[c]) is not None else None for c in ('fx', 'fz')},
         'model_offset': offset,
+        'goals': goals,
         'trace_std': {c: _f(v) for c, v in std_norm.items()},
         'repeatability': _f(repeat),
         'tdr_slip': bool(tdr),
@@ -326,6 +382,12 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'messages': sum(r.messages for r in runs),
         '_traces': {'s': s, 'stats': stats, 'model': model, 'pitch': pitch},
     }
+
+
+def _goal(value: float, limit: float) -> dict[str, Any]:
+    """A goal's measured value, its limit and whether it is met (None: not measured)."""
+    ok = bool(value <= limit) if math.isfinite(value) else None
+    return {'value': _f(value), 'limit': limit, 'met': ok}
 
 
 def _verdict(oks: Sequence[bool]) -> str:
@@ -376,11 +438,14 @@ def comparison(summary: dict[str, dict[str, Any]]) -> list[dict[str, str]]:
     for k, v in summary.items():
         if not v['strides']:
             continue
-        off, rx, rz = v['model_offset']['vx'], v['rmse']['vx'], v['rmse']['vz']
+        # The model's point mass is the whole robot: its CoM when the bag has the URDF's masses.
+        cx, cz = ('com_vx', 'com_vz') if v['rmse'].get('com_vx') is not None else ('vx', 'vz')
+        off, rx, rz = v['model_offset'][cx], v['rmse'][cx], v['rmse'][cz]
         if off is None or rx is None or rz is None:
             continue
         resid = math.sqrt(max(rx * rx - off * off, 0.0))  # RMSE left once the mean offset is removed
-        follows.append(f'{k}: Vx offset {off:+.3f} m/s (rest {resid:.3f}), Vz RMSE {rz:.3f} m/s')
+        what = 'CoM' if cx == 'com_vx' else 'body'
+        follows.append(f'{k}: {what} Vx offset {off:+.3f} m/s (rest {resid:.3f}), Vz RMSE {rz:.3f} m/s')
         oks.append(resid < abs(off) and rz < 0.1)
     rows.append({'observation': 'forward speed follows the model with an offset, vertical velocity closely',
                  'computed': '; '.join(follows) or 'no strides',
@@ -401,18 +466,35 @@ def _fmt(x: Any, spec: str = '.3f') -> str:
 
 def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], warnings: Sequence[str]) -> str:
     lines = ['# Running experiments: analysis from the bags', '',
-             '| experiment | runs ok/failed | strides | requested m/s | average m/s | flight % (mean +- std) '
-             '| pitch amp. deg | Fz / mg | slip m/s | RMSE Vx / Vz m/s | RMSE Fx / Fz N |',
-             '|---|---|---|---|---|---|---|---|---|---|---|']
+             '| experiment | runs ok/failed | strides | requested m/s | average m/s | flight % (model) '
+             '| pitch amp. deg | Fz / mg | slip m/s | RMSE CoM Vx / Vz m/s | RMSE body Vx / Vz m/s '
+             '| RMSE Fx / Fz N | RMSE Fz / mg |',
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for k, v in summary.items():
         ff = v['flight_fraction']
         flight = '-' if ff['mean'] is None else f"{100 * ff['mean']:.1f} +- {100 * ff['std']:.1f}"
+        if ff['model'] is not None:
+            flight += f" ({100 * ff['model']:.1f})"
+        r = v['rmse']
         lines.append(
             f"| {k} | {v['runs_ok']}/{v['runs_failed']} | {v['strides']} | {_fmt(v['requested_speed_mps'])} "
             f"| {_fmt(v['average_speed_mps'])} | {flight} | {_fmt(v['pitch_amplitude_deg'], '.2f')} "
             f"| {_fmt(v['vertical_force_over_weight'])} | {_fmt(v['slip_speed_mps']['mean'])} "
-            f"| {_fmt(v['rmse']['vx'])} / {_fmt(v['rmse']['vz'])} | {_fmt(v['rmse']['fx'], '.2f')} / "
-            f"{_fmt(v['rmse']['fz'], '.2f')} |")
+            f"| {_fmt(r['com_vx'])} / {_fmt(r['com_vz'])} | {_fmt(r['vx'])} / {_fmt(r['vz'])} "
+            f"| {_fmt(r['fx'], '.2f')} / {_fmt(r['fz'], '.2f')} "
+            f"| {_fmt(v['rmse_over_weight']['fz'], '.2f')} |")
+    lines += ['', '## Goals (issue 11)', '', '| experiment | speed within 5 % | flight within 7 points '
+              f'| CoM Vz RMSE <= {GOAL_COM_VZ_RMSE_MPS:g} m/s | Fz RMSE <= {GOAL_FZ_RMSE_MG:g} m g |',
+              '|---|---|---|---|---|']
+    def cell(g: dict[str, Any], name: str, spec: str) -> str:
+        met = {True: 'yes', False: 'NO', None: '-'}[g[name]['met']]
+        return f"{met} ({_fmt(g[name]['value'], spec)})"
+
+    for k, v in summary.items():
+        g = v['goals']
+        lines.append(f"| {k} | {cell(g, 'speed_within_5_percent', '.3f')} | "
+                     f"{cell(g, 'flight_fraction_within_7_points', '.3f')} | "
+                     f"{cell(g, 'com_vz_rmse_mps', '.3f')} | {cell(g, 'fz_rmse_mg', '.2f')} |")
     lines += ['', '## The paper\'s observations', '', '| observation | computed | verdict |', '|---|---|---|']
     lines += [f"| {r['observation']} | {r['computed']} | {r['verdict']} |" for r in rows]
     failures = [f for v in summary.values() for f in v['failures']]
@@ -425,13 +507,15 @@ def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], war
               'every rim touching the ground is over the plates; time normalised by each stride\'s period, '
               'the model by its own period, aligned at touchdown. Slip: rim contact-point velocity from '
               'planar kinematics (odometry + joint states). Fz / mg: mean plate force over whole strides '
-              'against the weight (momentum balance). Vx, Vz: /odom, the body box\'s centre of mass, not '
-              'the whole robot\'s (the legs are part of the mass).', '']
+              'against the weight (momentum balance). CoM Vx, Vz: the whole robot\'s centre of mass (URDF '
+              'link masses, /odom and /joint_states), the model\'s point mass; body Vx, Vz: /odom, the body '
+              'box alone, as the paper\'s cameras saw it.', '']
     return '\n'.join(lines)
 
 
 def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
-    """Fig. 8 (rows: experiments, columns Vx, Vz, Fx, Fz; mean +- std, model dashed) and Fig. 9 (pitch)."""
+    """Fig. 8 (rows: experiments, columns Vx, Vz, Fx, Fz; mean +- std of the body and of the whole-robot
+    CoM, model dashed, RMSE against the model: of the CoM where measured) and Fig. 9 (pitch)."""
     import matplotlib
 
     matplotlib.use('Agg')
@@ -446,10 +530,20 @@ def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
         for j, c in enumerate(CHANNELS):
             ax = axes[i][j]
             st = tr['stats'][c]
+            com = tr['stats'].get(f'com_{c}')
+            body = 'body (/odom)' if com is not None and com.n else 'sim'
             if st.n:
-                ax.plot(s, st.mean, 'C0-', lw=1.5, label=f'sim (n = {st.n})')
-                ax.fill_between(s, st.mean - st.std, st.mean + st.std, color='C0', alpha=0.25, lw=0)
+                ax.plot(s, st.mean, 'C0-', lw=1.2, label=f'{body} (n = {st.n})')
+                ax.fill_between(s, st.mean - st.std, st.mean + st.std, color='C0', alpha=0.2, lw=0)
+            if com is not None and com.n:
+                ax.plot(s, com.mean, 'C1-', lw=1.5, label='whole-robot CoM')
+                ax.fill_between(s, com.mean - com.std, com.mean + com.std, color='C1', alpha=0.2, lw=0)
             ax.plot(s, tr['model'][j], 'k--', lw=1.2, label='model')
+            rm = summary[name]['rmse']
+            key = f'com_{c}' if rm.get(f'com_{c}') is not None else c
+            if rm.get(key) is not None:
+                ax.text(0.98, 0.95, f"RMSE {rm[key]:.3g}", transform=ax.transAxes, ha='right', va='top',
+                        fontsize=7)
             if i == 0:
                 ax.set_title(CHANNEL_LABELS[c])
             if j == 0:

@@ -359,6 +359,15 @@ def test_real_run_from_simulation_to_summary(real_run, tmp_path):
     ts, xs = run.odom_t[sel], run.position[sel, 0]
     assert entry['average_speed_mps'] == pytest.approx((xs[-1] - xs[0]) / (ts[-1] - ts[0]), rel=0.3)
     assert 0.0 <= entry['flight_fraction']['mean'] < 1.0
+    # Whole-robot CoM traces (URDF masses + joint states) next to the body's, and the goals.
+    assert entry['rmse']['com_vx'] is not None and entry['rmse']['com_vz'] is not None
+    assert entry['rmse']['com_vx'] != entry['rmse']['vx']
+    # Over a stride the CoM and the body advance together: their mean offsets from the model agree.
+    assert entry['model_offset']['com_vx'] == pytest.approx(entry['model_offset']['vx'], abs=0.15)
+    assert entry['rmse_over_weight']['fz'] == pytest.approx(entry['rmse']['fz'] / (entry['mass_kg'] * 9.81))
+    assert set(entry['goals']) == {'speed_within_5_percent', 'flight_fraction_within_7_points',
+                                   'com_vz_rmse_mps', 'fz_rmse_mg'}
+    assert entry['goals']['fz_rmse_mg']['met'] == (entry['rmse_over_weight']['fz'] <= 1.0)
     assert entry['requested_speed_mps'] == pytest.approx(float(run.plan.values['speed_mps']))
     assert len(rows) == 5 and all(r['verdict'] in ('agrees', 'partly agrees', 'differs', 'n/a') for r in rows)
     for name in ('summary.md', 'fig8_strides.png', 'fig9_pitch.png'):
