@@ -25,6 +25,7 @@ _COMMAND_MODULES = (
     'tdrslip_ros.cli.analyze',
     'tdrslip_ros.cli.experiment',
     'tdrslip_ros.cli.campaign',
+    'tdrslip_ros.cli.anchor',
 )
 
 

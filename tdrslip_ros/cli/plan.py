@@ -23,6 +23,9 @@ def register(subparsers: Any) -> None:
     p.add_argument('--atlas', type=Path, default=None, help='atlas file (default: search afresh)')
     p.add_argument('--robot', type=Path, default=None,
                    help=f'robot params file (default {DEFAULT_ROBOT} if present, else Table I defaults)')
+    p.add_argument('--anchor', type=Path, default=None,
+                   help='anchor correction (tdrslip anchor identify, e.g. config/anchor.yaml): plan the '
+                        'template speed at which the robot is predicted to run at --speed')
     p.add_argument('--json', action='store_true')
     p.set_defaults(func=cmd_plan)
 
@@ -89,9 +92,17 @@ def cmd_plan(args: argparse.Namespace) -> int:
             atlas = Atlas.load(args.atlas)
         except AtlasError as exc:
             raise CliError(f'--atlas: {exc}') from None
-    plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
+    template_speed = None
+    if args.anchor is not None:
+        from tdrslip_core.anchor import plan_for_anchor
+        from tdrslip_ros.cli.anchor import load_model
+
+        plan, template_speed = plan_for_anchor(lambda v: plan_running(robot, v, args.damper, atlas=atlas),
+                                               args.speed, load_model(args.anchor))
+    else:
+        plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
     if args.json:
-        print(json.dumps(plan_json(plan)))
+        print(json.dumps({**plan_json(plan), 'anchor_template_speed_mps': template_speed}))
         return 0 if plan.ok else 1
     if not plan.ok:
         print(f'no plan: {plan.reason}: {plan.message}')
@@ -104,4 +115,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
     print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
     print(f'{"c_t per leg":<18} {plan.robot.c_t:.4g} N m s/rad')
+    if template_speed is not None:
+        print(f'{"anchor":<18} template planned at {template_speed:.4g} m/s for the robot to run at '
+              f'{args.speed:g} m/s')
     return 0

@@ -1,0 +1,217 @@
+"""``tdrslip anchor``: identify the template-to-anchor correction from simulated runs (issue 11).
+
+    tdrslip anchor identify [--out config/anchor.yaml] [--dampers none,500k,1M] [--taus ...]
+                            [--betas-deg 74:90:2] [--duration 5] [--window 1.5] [--max-plans N]
+    tdrslip anchor show [FILE] [--stance-s S --flight-s S]
+
+identify: fixed points of the robot's model (config/robot.yaml) for every damper x torque x
+landing angle, kept when stable (marginally for R-SLIP) and executable (the gait's recirculation
+within robot.hip_speed_limit); the robot alone runs each (hexapod_sim_node.run_offline, 2 s ramp,
+on a runway long and wide enough that no run leaves it); the whole-robot CoM speed and the flight
+fraction over the last `--window` s are fitted by tdrslip_core.anchor.fit_anchor_model and
+written, with every run, as YAML.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+from pathlib import Path
+from typing import Any
+
+
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'must be a positive number, got {text!r}') from None
+    if not (math.isfinite(v) and v > 0.0):
+        raise argparse.ArgumentTypeError(f'must be a positive number, got {text!r}')
+    return v
+
+
+def _floats(text: str) -> tuple[float, ...]:
+    try:
+        return tuple(float(v) for v in text.split(','))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'must be comma-separated numbers, got {text!r}') from None
+
+
+def _range_deg(text: str) -> tuple[float, ...]:
+    """'a:b:s' (b excluded) or a comma list, in degrees."""
+    if ':' not in text:
+        return _floats(text)
+    try:
+        a, b, s = (float(v) for v in text.split(':'))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'must be START:STOP:STEP in degrees, got {text!r}') from None
+    if s <= 0.0 or b <= a:
+        raise argparse.ArgumentTypeError(f'{text!r}: need STOP > START and STEP > 0')
+    return tuple(a + s * i for i in range(math.ceil((b - a) / s - 1e-9)))
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        'anchor', help='template-to-anchor correction identified from simulated runs',
+        description='How the simulated robot runs a TDR-SLIP plan: speed ratio and flight fraction, '
+                    'identified from runs of the robot alone (tdrslip_core.anchor).')
+    sub = parser.add_subparsers(dest='anchor_command', metavar='SUBCOMMAND', required=True)
+    ident = sub.add_parser('identify', help='run the robot on a family of plans and fit the correction',
+                           description=__doc__.split('\n\n')[2] if __doc__ else None)
+    ident.add_argument('--out', type=Path, default=None,
+                       help='YAML to write (default: anchor.yaml next to config/robot.yaml)')
+    ident.add_argument('--dampers', default='none,500k,1M', help='damper settings (comma-separated)')
+    ident.add_argument('--taus', type=_floats, default=(0.3, 0.5, 0.7, 0.9),
+                       help='dimensionless tripod torques of the TDR-SLIP settings (R-SLIP: 0)')
+    ident.add_argument('--betas-deg', type=_range_deg, default=_range_deg('74:90:2'),
+                       help='landing angles, START:STOP:STEP or a list (deg)')
+    ident.add_argument('--min-period-s', type=_positive, default=0.1)
+    ident.add_argument('--max-period-s', type=_positive, default=0.4)
+    ident.add_argument('--duration', type=_positive, default=5.0, help='sim seconds per run')
+    ident.add_argument('--window', type=_positive, default=1.5, help='measured over the last this many s')
+    ident.add_argument('--max-plans', type=int, default=0, help='at most this many plans, spread over the '
+                       'periods (0: all)')
+    ident.set_defaults(func=_identify)
+    show = sub.add_parser('show', help='print an anchor model and, for a plan, its prediction')
+    show.add_argument('file', nargs='?', type=Path, default=None, help='default: config/anchor.yaml')
+    show.add_argument('--stance-s', type=_positive, default=None)
+    show.add_argument('--flight-s', type=_positive, default=None)
+    show.set_defaults(func=_show)
+
+
+def default_path() -> Path:
+    from hexapod_sim_node.robot_model import default_config_dir
+
+    return default_config_dir() / 'anchor.yaml'
+
+
+def load_model(path: Path) -> Any:
+    """The AnchorModel in a YAML file (one-line errors naming the file)."""
+    import yaml
+
+    from tdrslip_core.anchor import AnchorModel
+    from tdrslip_ros.cli import CliError
+
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise CliError(f'{path}: cannot read the anchor model: {exc}') from None
+    return AnchorModel.from_dict(doc, source=str(path))
+
+
+def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float]]:
+    """(label, damper, plan, average speed in m/s) of every executable stable fixed point."""
+    from tdrslip_core.damper import resolve_damper
+    from tdrslip_core.gait import plan_from_fixed_point, recirculation_speed_range
+    from tdrslip_core.params import RobotParams
+    from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, find_fixed_points
+    from tdrslip_ros.cli import CliError
+
+    out = []
+    betas = [math.radians(b) for b in args.betas_deg]
+    for damper in args.dampers.split(','):
+        if damper not in robot.damper_settings:
+            known = list(robot.damper_settings)
+            raise CliError(f'--dampers: {damper!r} is not one of robot.damper_settings {known}')
+        c_t = resolve_damper(damper)
+        base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t,
+                           c_t=c_t)
+        for tau in (0.0,) if c_t == 0.0 else args.taus:
+            rp = dataclasses.replace(base, tau=tau * base.weight * base.l0 / base.legs_in_stance)
+            for fp in find_fixed_points(rp.to_model(), betas):
+                good = fp.stability == ASYMPTOTICALLY_STABLE or (
+                    c_t == 0.0 and fp.stability == MARGINALLY_STABLE)  # R-SLIP: the energy eigenvalue is 1
+                if not good or not fp.stride.ok:
+                    continue
+                plan, _ = plan_from_fixed_point(fp, rp, plan_id=1)
+                if not args.min_period_s <= plan.period_s <= args.max_period_s:
+                    continue
+                if recirculation_speed_range(plan)[1] > robot.hip_speed_limit:
+                    continue
+                label = (f'{damper} tau~{tau:g} beta {math.degrees(fp.beta):.1f} deg '
+                         f'v~ {fp.v:.3f} T {plan.period_s * 1e3:.0f} ms')
+                out.append((label, damper, plan, fp.average_speed * rp.speed_scale))
+    if args.max_plans and len(out) > args.max_plans:
+        out.sort(key=lambda x: x[2].period_s)
+        idx = sorted({round(i * (len(out) - 1) / (args.max_plans - 1)) for i in range(args.max_plans)})
+        out = [out[i] for i in idx]
+    return out
+
+
+def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: float, window: float,
+            label: str) -> Any:
+    """One identification run of the robot alone on ``plan`` (average speed ``template_speed``):
+    an AnchorSample."""
+    from hexapod_sim_node.run_offline import run_gait
+    from tdrslip_core.anchor import AnchorSample
+    from tdrslip_core.gait import WALK_START_DUTY, TripodGait
+
+    gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
+    run = run_gait(gait, duration, robot=robot, sim=sim, record_every=2, whole_robot_com=True)
+    t0, t1 = duration - window, duration
+    sel = run.window(t0, t1)
+    complete = run.t.size > 0 and run.t[-1] >= t1 - 2 * sim.physics_step_s
+    speed = ff = math.nan
+    if complete and run.com is not None and sel.sum() > 2:
+        i, j = int(sel.nonzero()[0][0]), int(sel.nonzero()[0][-1])
+        speed = float((run.com[j, 0] - run.com[i, 0]) / (run.t[j] - run.t[i]))
+        ff = run.flight_fraction(t0, t1)
+    return AnchorSample(label=label, stance_s=plan.stance_s, flight_s=plan.flight_s,
+                        template_speed=template_speed, anchor_speed=speed, anchor_flight_fraction=ff,
+                        fault=None if complete else (run.fault or 'run ended early'))
+
+
+def _identify(args: argparse.Namespace) -> int:
+    import yaml
+    from tqdm import tqdm
+
+    from hexapod_sim_node.robot_model import load_robot_config
+    from hexapod_sim_node.world import load_sim_config
+    from tdrslip_core.anchor import fit_anchor_model
+    from tdrslip_ros.cli import CliError
+
+    if args.window >= args.duration - 2.5:
+        raise CliError(f'--window {args.window:g} s must start after the 2.5 s start-up '
+                       f'(--duration {args.duration:g})')
+    robot = load_robot_config()
+    # Long and wide runway: a fast plan or a drifting heading must not end a run early.
+    sim = dataclasses.replace(load_sim_config(), runway_length=40.0, runway_width=40.0)
+    family = _family(args, robot)
+    if not family:
+        raise CliError('no executable stable fixed point in the requested family')
+    samples = []
+    for label, damper, plan, speed in tqdm(family, desc='anchor identify', unit='run'):
+        samples.append(measure(plan, speed, robot.with_damper(damper), sim, args.duration, args.window,
+                               label))
+    model = fit_anchor_model(samples)
+    out = args.out or default_path()
+    header = ('# Template-to-anchor correction (tdrslip_core.anchor), identified by\n'
+              f'# `tdrslip anchor identify` ({len(family)} plans, {args.duration:g} s runs, measured\n'
+              f'# over the last {args.window:g} s);\n'
+              '# regenerate after changing config/robot.yaml or config/sim.yaml. Not hand-edited.\n')
+    out.write_text(header + yaml.safe_dump(model.to_dict(), sort_keys=False))
+    use = [s for s in samples if s.usable]
+    print(f'{out}: {len(use)} of {len(samples)} runs fitted; speed ratio = {model.ratio_coef[0]:.3f} '
+          f'{model.ratio_coef[1]:+.3f}/s T_s {model.ratio_coef[2]:+.3f}/s T_f (sd {model.ratio_sd:.3f}); '
+          f'flight fraction = {model.flight_coef[0]:.3f} {model.flight_coef[1]:+.3f}/s T_s '
+          f'{model.flight_coef[2]:+.3f}/s T_f (sd {model.flight_sd:.3f})')
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    path = args.file or default_path()
+    model = load_model(path)
+    print(f'{path}: speed ratio coef {model.ratio_coef} (sd {model.ratio_sd:.3f}), flight fraction coef '
+          f'{model.flight_coef} (sd {model.flight_sd:.3f}); identified on T_s {model.stance_range_s} s, '
+          f'T_f {model.flight_range_s} s, {sum(s.usable for s in model.samples)} runs')
+    if (args.stance_s is None) != (args.flight_s is None):
+        from tdrslip_ros.cli import CliError
+
+        raise CliError('--stance-s and --flight-s go together')
+    if args.stance_s is not None:
+        p = model.predict(args.stance_s, args.flight_s)
+        print(f'plan T_s {args.stance_s:g} s, T_f {args.flight_s:g} s: speed ratio {p.speed_ratio:.3f}, '
+              f'anchor flight fraction {p.flight_fraction:.3f} (plan {p.template_flight_fraction:.3f}, gap '
+              f'{p.flight_gap:+.3f}){"" if p.inside else " - outside the identified range"}')
+    return 0

@@ -1,0 +1,126 @@
+"""The template-to-anchor correction (tdrslip_core.anchor) and `tdrslip anchor show`."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from tdrslip_core.anchor import (
+    AnchorError,
+    AnchorModel,
+    AnchorSample,
+    fit_anchor_model,
+    plan_for_anchor,
+    template_speed_for,
+)
+from tdrslip_ros.cli import main as cli_main
+
+RATIO = (1.3, -1.0, -1.5)  # rho = 1.3 - 1.0 T_s - 1.5 T_f
+FLIGHT = (0.2, 0.5, 0.8)
+
+
+def _samples(noise: float = 0.0, seed: int = 0) -> list[AnchorSample]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for i, (ts, tf) in enumerate([(0.05, 0.06), (0.06, 0.1), (0.07, 0.15), (0.05, 0.2), (0.08, 0.08),
+                                  (0.065, 0.12), (0.055, 0.25)]):
+        v = 2.0 + 0.1 * i
+        rho = RATIO[0] + RATIO[1] * ts + RATIO[2] * tf + noise * rng.standard_normal()
+        ff = FLIGHT[0] + FLIGHT[1] * ts + FLIGHT[2] * tf + noise * rng.standard_normal()
+        out.append(AnchorSample(f'p{i}', ts, tf, v, v * rho, ff))
+    return out
+
+
+def test_fit_recovers_the_planes_and_ignores_faulted_runs():
+    samples = [*_samples(), AnchorSample('fell', 0.06, 0.1, 2.0, math.nan, math.nan, fault='fell over')]
+    model = fit_anchor_model(samples)
+    np.testing.assert_allclose(model.ratio_coef, RATIO, atol=1e-9)
+    np.testing.assert_allclose(model.flight_coef, FLIGHT, atol=1e-9)
+    assert model.ratio_sd < 1e-9
+    p = model.predict(0.06, 0.1)
+    assert p.speed_ratio == pytest.approx(1.3 - 0.06 - 0.15)
+    assert p.flight_gap == pytest.approx(0.2 + 0.03 + 0.08 - 0.1 / 0.16)
+    assert p.inside and not model.predict(0.06, 0.4).inside
+    noisy = fit_anchor_model(_samples(noise=0.02))
+    assert 0.005 < noisy.ratio_sd < 0.05
+
+
+def test_round_trip_and_bad_input_name_the_problem():
+    model = fit_anchor_model(_samples(noise=0.01))
+    back = AnchorModel.from_dict(yaml.safe_load(yaml.safe_dump(model.to_dict())))
+    assert back.ratio_coef == model.ratio_coef and back.samples == model.samples
+    with pytest.raises(AnchorError, match='not an anchor model'):
+        AnchorModel.from_dict({'format': 'other'})
+    with pytest.raises(AnchorError, match='usable identification runs'):
+        fit_anchor_model(_samples()[:4])
+    with pytest.raises(AnchorError, match='ratio_coef'):
+        AnchorModel((1.0, math.nan, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0))
+
+
+def test_template_speed_makes_the_predicted_anchor_speed_the_request():
+    model = fit_anchor_model(_samples())
+
+    def plan_times(v: float) -> tuple[float, float]:  # faster template plans: shorter flights
+        return 0.06, 0.6 / v
+
+    v_t, n = template_speed_for(2.0, plan_times, model)
+    assert v_t * model.predict(*plan_times(v_t)).speed_ratio == pytest.approx(2.0, rel=2e-3)
+    assert v_t > 2.0 and 1 < n < 20
+    with pytest.raises(AnchorError, match='no plan at template speed'):
+        template_speed_for(2.0, lambda v: None, model)
+
+
+def test_plan_for_anchor_plans_the_corrected_template_speed():
+    from dataclasses import dataclass
+
+    @dataclass(frozen=True)
+    class FakePlan:
+        ok: bool
+        speed: float
+        stance_s: float = 0.06
+        flight_s: float = 0.1
+
+    model = fit_anchor_model(_samples())
+    asked: list[float] = []
+
+    def plan_at(v: float) -> FakePlan:
+        asked.append(v)
+        return FakePlan(True, v, flight_s=0.6 / v)
+
+    plan, v_t = plan_for_anchor(plan_at, 2.0, model)
+    assert plan.speed == v_t == asked[-1]
+    assert v_t * model.predict(plan.stance_s, plan.flight_s).speed_ratio == pytest.approx(2.0, rel=2e-3)
+    with pytest.raises(AnchorError, match='no plan'):
+        plan_for_anchor(lambda v: FakePlan(False, v), 2.0, model)
+
+
+def test_show_prints_the_prediction_and_rejects_a_bad_file(tmp_path, capsys):
+    path = tmp_path / 'anchor.yaml'
+    path.write_text(yaml.safe_dump(fit_anchor_model(_samples()).to_dict()))
+    assert cli_main(['anchor', 'show', str(path), '--stance-s', '0.06', '--flight-s', '0.1']) == 0
+    out = capsys.readouterr().out
+    assert 'speed ratio 1.090' in out and 'gap' in out
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('format: nope\n')
+    assert cli_main(['anchor', 'show', str(bad)]) == 2
+    assert 'bad.yaml' in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
+    out = tmp_path / 'anchor.yaml'
+    args = ['anchor', 'identify', '--out', str(out), '--dampers', '1M', '--taus', '0.5,0.7,0.9',
+            '--betas-deg', '84,86,88', '--duration', '3.5', '--window', '0.8']
+    assert cli_main(args) == 0
+    model = AnchorModel.from_dict(yaml.safe_load(out.read_text()))
+    usable = [s for s in model.samples if s.usable]
+    assert len(usable) >= 5
+    # Real runs: the robot moves forward at a speed of the plan's order, and lands and lifts off.
+    for s in usable:
+        assert 0.3 < s.speed_ratio < 2.0 and 0.0 < s.anchor_flight_fraction < 1.0
+    assert model.stance_range_s[0] == pytest.approx(min(s.stance_s for s in usable))
+    assert cli_main(['anchor', 'identify', '--out', str(out), '--dampers', '2M']) == 2
+    assert '2M' in capsys.readouterr().err
