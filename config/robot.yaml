@@ -52,8 +52,9 @@
       rolling_friction: 0.0           # rim rolling friction (m)
       # The rims' rubber tread (pybullet contactStiffness / contactDamping; 0: rigid contact, whose
       # touchdowns put the legs' momentum into the plates within one step). Derived, not tuned, by
-      # benchmarks/rim_contact.py --shore 50 --thickness-mm 6 --eta 0.15: a 6 mm Shore 50A tread
-      # (Gent's modulus) as a Winkler layer on the 30 mm x 70 mm rim, linearised at one leg's share of
-      # the model's touchdown peak; damping from the rubber's loss factor on the leg's mass.
-      rim_contact_stiffness: 221000.0 # N/m
-      rim_contact_damping: 36.0       # N s/m
+      # benchmarks/rim_contact.py (defaults: a 3 mm Shore 60A tread, Gent's modulus, as a Winkler layer
+      # on the 30 mm x 70 mm rim, linearised at one leg's share of the model's touchdown peak; damping
+      # from the rubber's loss factor 0.15 on the leg's mass). A 6 mm tread halves the peaks again but
+      # slows the 1M 2 m/s plan and makes fast plans fall (docs/decisions.md, issue 11).
+      rim_contact_stiffness: 453000.0 # N/m
+      rim_contact_damping: 51.5       # N s/m
