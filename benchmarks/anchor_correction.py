@@ -40,7 +40,7 @@ def main() -> None:
     robot = load_robot_config()
     sim = dataclasses.replace(load_sim_config(), runway_length=40.0, runway_width=40.0)
     atlas = Atlas.load(a.atlas)
-    model = load_model(a.anchor or default_path())
+    models = load_model(a.anchor or default_path())
     rp = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t)
 
     cache: dict[tuple[float, str], Any] = {}
@@ -58,6 +58,7 @@ def main() -> None:
 
     print('request            | plan: v_t m/s  T ms  FF   | anchor m/s  err %  FF   | predicted rho  FF')
     for damper in a.dampers.split(','):
+        model = models.for_setting(damper)
         for speed in (1.5, 2.0):
             rows = []
             try:

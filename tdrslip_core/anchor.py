@@ -32,7 +32,7 @@ from typing import Any, Protocol, TypeVar
 
 import numpy as np
 
-#: Fewest usable runs for a fit of three coefficients with a residual.
+#: Fewest usable runs for planes (three coefficients and a residual); fewer give constants.
 MIN_SAMPLES = 5
 FORMAT = 'tdrslip-anchor-1'
 
@@ -58,6 +58,7 @@ class AnchorSample:
     anchor_speed: float
     anchor_flight_fraction: float
     fault: str | None = None
+    setting: str = ''  # the leg setting (damper) of the run: the anchor differs per setting
 
     @property
     def usable(self) -> bool:
@@ -76,7 +77,8 @@ class AnchorSample:
     def to_dict(self) -> dict[str, Any]:
         return {'label': self.label, 'stance_s': self.stance_s, 'flight_s': self.flight_s,
                 'template_speed_mps': self.template_speed, 'anchor_speed_mps': self.anchor_speed,
-                'anchor_flight_fraction': self.anchor_flight_fraction, 'fault': self.fault}
+                'anchor_flight_fraction': self.anchor_flight_fraction, 'fault': self.fault,
+                'setting': self.setting}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> AnchorSample:
@@ -85,7 +87,8 @@ class AnchorSample:
                        template_speed=float(d['template_speed_mps']),
                        anchor_speed=float(d['anchor_speed_mps']),
                        anchor_flight_fraction=float(d['anchor_flight_fraction']),
-                       fault=None if d.get('fault') is None else str(d['fault']))
+                       fault=None if d.get('fault') is None else str(d['fault']),
+                       setting=str(d.get('setting', '')))
         except (KeyError, TypeError, ValueError) as exc:
             msg = f'anchor sample {d!r}: {exc}'
             raise AnchorError(msg) from None
@@ -171,27 +174,73 @@ class AnchorModel:
 
 
 def fit_anchor_model(samples: Sequence[AnchorSample]) -> AnchorModel:
-    """Least-squares planes of rho and FF_anchor in (T_s, T_f) over the usable samples."""
+    """Least-squares planes of rho and FF_anchor in (T_s, T_f) over the usable samples; with fewer
+    than MIN_SAMPLES usable runs (or times that do not vary both) constants: their means."""
     use = [s for s in samples if s.usable]
-    if len(use) < MIN_SAMPLES:
-        msg = f'{len(use)} usable identification runs of {len(samples)}; need >= {MIN_SAMPLES}'
+    if len(use) < 2:
+        msg = f'{len(use)} usable identification runs of {len(samples)}; need >= 2'
         raise AnchorError(msg)
     ts = np.array([s.stance_s for s in use])
     tf = np.array([s.flight_s for s in use])
     a = np.column_stack([np.ones_like(ts), ts, tf])
-    if np.linalg.matrix_rank(a) < 3:
-        msg = 'the identification plans do not vary both stance and flight time'
-        raise AnchorError(msg)
+    plane = len(use) >= MIN_SAMPLES and np.linalg.matrix_rank(a) == 3
+    if not plane:
+        a = a[:, :1]
     out = []
     for y in (np.array([s.speed_ratio for s in use]), np.array([s.anchor_flight_fraction for s in use])):
         coef, *_ = np.linalg.lstsq(a, y, rcond=None)
         resid = y - a @ coef
-        sd = float(np.sqrt(np.sum(resid**2) / (len(use) - 3))) if len(use) > 3 else 0.0
-        out.append((tuple(float(c) for c in coef), sd))
+        dof = len(use) - a.shape[1]
+        sd = float(np.sqrt(np.sum(resid**2) / dof))
+        full = [float(c) for c in coef] + [0.0] * (3 - coef.size)
+        out.append((tuple(full), sd))
     (rc, rsd), (fc, fsd) = out
     return AnchorModel(ratio_coef=rc, flight_coef=fc, ratio_sd=rsd, flight_sd=fsd,  # type: ignore[arg-type]
                        stance_range_s=(float(ts.min()), float(ts.max())),
                        flight_range_s=(float(tf.min()), float(tf.max())), samples=tuple(samples))
+
+
+#: Key of the model fitted on every setting's runs together.
+POOLED = '*'
+
+
+@dataclass(frozen=True)
+class AnchorSet:
+    """One AnchorModel per leg setting with enough runs, and POOLED over all runs."""
+
+    models: Mapping[str, AnchorModel]
+
+    def __post_init__(self) -> None:
+        if POOLED not in self.models:
+            msg = f'anchor set without the pooled model {POOLED!r}'
+            raise AnchorError(msg)
+
+    def for_setting(self, setting: str) -> AnchorModel:
+        """The setting's own model, else the pooled one."""
+        return self.models.get(setting, self.models[POOLED])
+
+    def to_dict(self) -> dict[str, Any]:
+        return {'format': FORMAT, 'models': {k: m.to_dict() for k, m in self.models.items()}}
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any], *, source: str = 'anchor model') -> AnchorSet:
+        models = d.get('models') if isinstance(d, Mapping) and d.get('format') == FORMAT else None
+        if not isinstance(models, Mapping):
+            msg = f'{source}: not an anchor model (expected format: {FORMAT} with models)'
+            raise AnchorError(msg)
+        return cls({str(k): AnchorModel.from_dict(v, source=f'{source} [{k}]') for k, v in models.items()})
+
+
+def fit_anchor_set(samples: Sequence[AnchorSample]) -> AnchorSet:
+    """POOLED over every usable run, plus one model per setting with at least 2 usable runs (a
+    plane from MIN_SAMPLES on, else constants; fewer runs: that setting uses the pooled model)."""
+    models = {POOLED: fit_anchor_model(samples)}
+    for setting in sorted({s.setting for s in samples if s.setting}):
+        try:
+            models[setting] = fit_anchor_model([s for s in samples if s.setting == setting])
+        except AnchorError:
+            continue
+    return AnchorSet(models)
 
 
 def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[float, float] | None],

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -9,10 +10,13 @@ import pytest
 import yaml
 
 from tdrslip_core.anchor import (
+    POOLED,
     AnchorError,
     AnchorModel,
     AnchorSample,
+    AnchorSet,
     fit_anchor_model,
+    fit_anchor_set,
     plan_for_anchor,
     template_speed_for,
 )
@@ -54,8 +58,11 @@ def test_round_trip_and_bad_input_name_the_problem():
     assert back.ratio_coef == model.ratio_coef and back.samples == model.samples
     with pytest.raises(AnchorError, match='not an anchor model'):
         AnchorModel.from_dict({'format': 'other'})
+    few = fit_anchor_model(_samples()[:4])  # too few for planes: the means
+    assert few.ratio_coef[1:] == (0.0, 0.0)
+    assert few.ratio_coef[0] == pytest.approx(np.mean([s.speed_ratio for s in _samples()[:4]]))
     with pytest.raises(AnchorError, match='usable identification runs'):
-        fit_anchor_model(_samples()[:4])
+        fit_anchor_model(_samples()[:1])
     with pytest.raises(AnchorError, match='ratio_coef'):
         AnchorModel((1.0, math.nan, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0))
 
@@ -97,9 +104,26 @@ def test_plan_for_anchor_plans_the_corrected_template_speed():
         plan_for_anchor(lambda v: FakePlan(False, v), 2.0, model)
 
 
+def test_a_setting_with_enough_runs_gets_its_own_model_others_the_pooled_one():
+    own = [dataclasses.replace(s, setting='1M') for s in _samples()]
+    other = [dataclasses.replace(s, setting='none', anchor_speed=0.5 * s.anchor_speed)
+             for s in _samples()[:3]]
+    lone = [dataclasses.replace(_samples()[0], setting='500k')]
+    models = fit_anchor_set(own + other + lone)
+    assert set(models.models) == {POOLED, '1M', 'none'}
+    assert models.for_setting('none').ratio_coef[1:] == (0.0, 0.0)  # 3 runs: constants
+    np.testing.assert_allclose(models.for_setting('1M').ratio_coef, RATIO, atol=1e-9)
+    assert models.for_setting('500k') is models.models[POOLED]
+    assert models.models[POOLED].ratio_sd > 0.01  # the 'none' runs disagree with the plane
+    back = AnchorSet.from_dict(yaml.safe_load(yaml.safe_dump(models.to_dict())))
+    assert back.for_setting('1M').ratio_coef == models.for_setting('1M').ratio_coef
+    with pytest.raises(AnchorError, match='not an anchor model'):
+        AnchorSet.from_dict(models.models[POOLED].to_dict())
+
+
 def test_show_prints_the_prediction_and_rejects_a_bad_file(tmp_path, capsys):
     path = tmp_path / 'anchor.yaml'
-    path.write_text(yaml.safe_dump(fit_anchor_model(_samples()).to_dict()))
+    path.write_text(yaml.safe_dump(fit_anchor_set(_samples()).to_dict()))
     assert cli_main(['anchor', 'show', str(path), '--stance-s', '0.06', '--flight-s', '0.1']) == 0
     out = capsys.readouterr().out
     assert 'speed ratio 1.090' in out and 'gap' in out
@@ -115,7 +139,10 @@ def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
     args = ['anchor', 'identify', '--out', str(out), '--dampers', '1M', '--taus', '0.5,0.7,0.9',
             '--betas-deg', '84,86,88', '--duration', '3.5', '--window', '0.8']
     assert cli_main(args) == 0
-    model = AnchorModel.from_dict(yaml.safe_load(out.read_text()))
+    models = AnchorSet.from_dict(yaml.safe_load(out.read_text()))
+    model = models.for_setting('1M')
+    assert model is not models.models[POOLED]  # five 1M runs: its own model
+    assert all(s.setting == '1M' for s in model.samples)
     usable = [s for s in model.samples if s.usable]
     assert len(usable) >= 5
     # Real runs: the robot moves forward at a speed of the plan's order, and lands and lifts off.

@@ -77,6 +77,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     show.add_argument('file', nargs='?', type=Path, default=None, help='default: config/anchor.yaml')
     show.add_argument('--stance-s', type=_positive, default=None)
     show.add_argument('--flight-s', type=_positive, default=None)
+    show.add_argument('--setting', default='', help="leg setting (damper) of the plan; '' = pooled model")
     show.set_defaults(func=_show)
 
 
@@ -87,17 +88,17 @@ def default_path() -> Path:
 
 
 def load_model(path: Path) -> Any:
-    """The AnchorModel in a YAML file (one-line errors naming the file)."""
+    """The AnchorSet in a YAML file (one-line errors naming the file)."""
     import yaml
 
-    from tdrslip_core.anchor import AnchorModel
+    from tdrslip_core.anchor import AnchorSet
     from tdrslip_ros.cli import CliError
 
     try:
         doc = yaml.safe_load(path.read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise CliError(f'{path}: cannot read the anchor model: {exc}') from None
-    return AnchorModel.from_dict(doc, source=str(path))
+    return AnchorSet.from_dict(doc, source=str(path))
 
 
 def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float]]:
@@ -159,7 +160,7 @@ def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: fl
         ff = run.flight_fraction(t0, t1)
     return AnchorSample(label=label, stance_s=plan.stance_s, flight_s=plan.flight_s,
                         template_speed=template_speed, anchor_speed=speed, anchor_flight_fraction=ff,
-                        fault=None if complete else (run.fault or 'run ended early'))
+                        fault=None if complete else (run.fault or 'run ended early'), setting=robot.damper)
 
 
 def _identify(args: argparse.Namespace) -> int:
@@ -168,7 +169,7 @@ def _identify(args: argparse.Namespace) -> int:
 
     from hexapod_sim_node.robot_model import load_robot_config
     from hexapod_sim_node.world import load_sim_config
-    from tdrslip_core.anchor import fit_anchor_model
+    from tdrslip_core.anchor import fit_anchor_set
     from tdrslip_ros.cli import CliError
 
     if args.window >= args.duration - 2.5:
@@ -184,34 +185,42 @@ def _identify(args: argparse.Namespace) -> int:
     for label, damper, plan, speed in tqdm(family, desc='anchor identify', unit='run'):
         samples.append(measure(plan, speed, robot.with_damper(damper), sim, args.duration, args.window,
                                label))
-    model = fit_anchor_model(samples)
+    models = fit_anchor_set(samples)
     out = args.out or default_path()
     header = ('# Template-to-anchor correction (tdrslip_core.anchor), identified by\n'
               f'# `tdrslip anchor identify` ({len(family)} plans, {args.duration:g} s runs, measured\n'
-              f'# over the last {args.window:g} s);\n'
-              '# regenerate after changing config/robot.yaml or config/sim.yaml. Not hand-edited.\n')
-    out.write_text(header + yaml.safe_dump(model.to_dict(), sort_keys=False))
-    use = [s for s in samples if s.usable]
-    print(f'{out}: {len(use)} of {len(samples)} runs fitted; speed ratio = {model.ratio_coef[0]:.3f} '
-          f'{model.ratio_coef[1]:+.3f}/s T_s {model.ratio_coef[2]:+.3f}/s T_f (sd {model.ratio_sd:.3f}); '
-          f'flight fraction = {model.flight_coef[0]:.3f} {model.flight_coef[1]:+.3f}/s T_s '
-          f'{model.flight_coef[2]:+.3f}/s T_f (sd {model.flight_sd:.3f})')
+              f'# over the last {args.window:g} s); regenerate after changing config/robot.yaml or\n'
+              '# config/sim.yaml. Not hand-edited.\n')
+    out.write_text(header + yaml.safe_dump(models.to_dict(), sort_keys=False))
+    print(f'{out}: {sum(s.usable for s in samples)} of {len(samples)} runs usable')
+    _print_models(models)
     return 0
 
 
-def _show(args: argparse.Namespace) -> int:
-    path = args.file or default_path()
-    model = load_model(path)
-    print(f'{path}: speed ratio coef {model.ratio_coef} (sd {model.ratio_sd:.3f}), flight fraction coef '
-          f'{model.flight_coef} (sd {model.flight_sd:.3f}); identified on T_s {model.stance_range_s} s, '
-          f'T_f {model.flight_range_s} s, {sum(s.usable for s in model.samples)} runs')
-    if (args.stance_s is None) != (args.flight_s is None):
-        from tdrslip_ros.cli import CliError
+def _print_models(models: Any) -> None:
+    for key, m in models.models.items():
+        n = sum(s.usable for s in m.samples if key == '*' or s.setting == key)
+        print(f'  {key}: {n} runs; speed ratio = {m.ratio_coef[0]:.3f} {m.ratio_coef[1]:+.3f}/s T_s '
+              f'{m.ratio_coef[2]:+.3f}/s T_f (sd {m.ratio_sd:.3f}); flight fraction = {m.flight_coef[0]:.3f} '
+              f'{m.flight_coef[1]:+.3f}/s T_s {m.flight_coef[2]:+.3f}/s T_f (sd {m.flight_sd:.3f}); '
+              f'T_s {m.stance_range_s[0]:.3f}-{m.stance_range_s[1]:.3f} s, '
+              f'T_f {m.flight_range_s[0]:.3f}-{m.flight_range_s[1]:.3f} s')
 
+
+def _show(args: argparse.Namespace) -> int:
+    from tdrslip_ros.cli import CliError
+
+    path = args.file or default_path()
+    models = load_model(path)
+    print(f'{path}:')
+    _print_models(models)
+    if (args.stance_s is None) != (args.flight_s is None):
         raise CliError('--stance-s and --flight-s go together')
     if args.stance_s is not None:
+        model = models.for_setting(args.setting)
         p = model.predict(args.stance_s, args.flight_s)
-        print(f'plan T_s {args.stance_s:g} s, T_f {args.flight_s:g} s: speed ratio {p.speed_ratio:.3f}, '
-              f'anchor flight fraction {p.flight_fraction:.3f} (plan {p.template_flight_fraction:.3f}, gap '
-              f'{p.flight_gap:+.3f}){"" if p.inside else " - outside the identified range"}')
+        print(f'plan T_s {args.stance_s:g} s, T_f {args.flight_s:g} s ({args.setting or "pooled"}): '
+              f'speed ratio {p.speed_ratio:.3f}, anchor flight fraction {p.flight_fraction:.3f} (plan '
+              f'{p.template_flight_fraction:.3f}, gap {p.flight_gap:+.3f})'
+              f'{"" if p.inside else " - outside the identified range"}')
     return 0

@@ -97,8 +97,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
         from tdrslip_core.anchor import plan_for_anchor
         from tdrslip_ros.cli.anchor import load_model
 
+        model = load_model(args.anchor).for_setting(str(args.damper))
         plan, template_speed = plan_for_anchor(lambda v: plan_running(robot, v, args.damper, atlas=atlas),
-                                               args.speed, load_model(args.anchor))
+                                               args.speed, model)
     else:
         plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
     if args.json:
