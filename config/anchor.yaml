@@ -14,10 +14,10 @@ models:
       residual_sd: 0.1582193559425496
     flight_fraction:
       coef:
-      - 0.689041977081044
-      - -2.5625270409394245
-      - -0.29248283058131824
-      residual_sd: 0.085524032700201
+      - 0.8628490211088232
+      - -2.73637045889604
+      - -0.6326739514125165
+      residual_sd: 0.07421861939333924
     stance_range_s:
     - 0.03210022702949422
     - 0.09193243279933398
@@ -30,7 +30,7 @@ models:
       flight_s: 0.05657078560019796
       template_speed_mps: 1.2818723625864727
       anchor_speed_mps: 1.5146404875303923
-      anchor_flight_fraction: 0.408
+      anchor_flight_fraction: 0.5179229250266313
       fault: null
       setting: none
     - label: none tau~0 beta 76.0 deg v~ 1.323 T 141 ms
@@ -38,7 +38,7 @@ models:
       flight_s: 0.05556081083266039
       template_speed_mps: 1.5329925467208658
       anchor_speed_mps: 1.9315148757610774
-      anchor_flight_fraction: 0.376
+      anchor_flight_fraction: 0.5546922477530944
       fault: null
       setting: none
     - label: none tau~0 beta 78.0 deg v~ 1.426 T 199 ms
@@ -46,7 +46,7 @@ models:
       flight_s: 0.1160038791943915
       template_speed_mps: 1.5734674591610263
       anchor_speed_mps: 1.6675044100693865
-      anchor_flight_fraction: 0.47733333333333333
+      anchor_flight_fraction: 0.6162559690331308
       fault: null
       setting: none
     - label: none tau~0 beta 78.0 deg v~ 1.528 T 146 ms
@@ -54,7 +54,7 @@ models:
       flight_s: 0.06616368116402846
       template_speed_mps: 1.771640276631691
       anchor_speed_mps: 1.9463781954420203
-      anchor_flight_fraction: 0.44666666666666666
+      anchor_flight_fraction: 0.5948817129362259
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.630 T 187 ms
@@ -62,7 +62,7 @@ models:
       flight_s: 0.10849428188322625
       template_speed_mps: 1.8434990777291322
       anchor_speed_mps: 1.9399489312076628
-      anchor_flight_fraction: 0.464
+      anchor_flight_fraction: 0.6410618175433618
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.732 T 153 ms
@@ -70,7 +70,7 @@ models:
       flight_s: 0.0777703060751787
       template_speed_mps: 2.0090722204940676
       anchor_speed_mps: 2.390826758949159
-      anchor_flight_fraction: 0.5493333333333333
+      anchor_flight_fraction: 0.6154059609295367
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.834 T 132 ms
@@ -78,7 +78,7 @@ models:
       flight_s: 0.059930927737691646
       template_speed_mps: 2.149935252744085
       anchor_speed_mps: 2.1860984287574565
-      anchor_flight_fraction: 0.4053333333333333
+      anchor_flight_fraction: 0.638899160367
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.732 T 235 ms
@@ -86,7 +86,7 @@ models:
       flight_s: 0.15742479896869974
       template_speed_mps: 1.8842864411561304
       anchor_speed_mps: 1.468711383356463
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.5422426663263261
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.834 T 188 ms
@@ -94,7 +94,7 @@ models:
       flight_s: 0.1135155153140099
       template_speed_mps: 2.0903781918355944
       anchor_speed_mps: 1.8053547706839654
-      anchor_flight_fraction: 0.4746666666666667
+      anchor_flight_fraction: 0.6449152206320694
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.936 T 162 ms
@@ -102,7 +102,7 @@ models:
       flight_s: 0.08988166665236601
       template_speed_mps: 2.2458178310992185
       anchor_speed_mps: 1.889802967920873
-      anchor_flight_fraction: 0.4653333333333333
+      anchor_flight_fraction: 0.6445881284828933
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.038 T 143 ms
@@ -110,7 +110,7 @@ models:
       flight_s: 0.07427102135635202
       template_speed_mps: 2.385657073545913
       anchor_speed_mps: 2.383446006313025
-      anchor_flight_fraction: 0.5333333333333333
+      anchor_flight_fraction: 0.6566669180002049
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.140 T 129 ms
@@ -118,7 +118,7 @@ models:
       flight_s: 0.06312399867242066
       template_speed_mps: 2.5184737686882728
       anchor_speed_mps: 2.3427355519219204
-      anchor_flight_fraction: 0.47733333333333333
+      anchor_flight_fraction: 0.611331158799409
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.243 T 118 ms
@@ -126,7 +126,7 @@ models:
       flight_s: 0.05478634676574668
       template_speed_mps: 2.6476069020729076
       anchor_speed_mps: 2.7324745379505115
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.6609702976597582
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 1.834 T 325 ms
@@ -134,7 +134,7 @@ models:
       flight_s: 0.24927081061439593
       template_speed_mps: 1.7722152114946357
       anchor_speed_mps: 0.9500417136026595
-      anchor_flight_fraction: 0.6226666666666667
+      anchor_flight_fraction: 0.6366487559390033
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 1.936 T 228 ms
@@ -142,7 +142,7 @@ models:
       flight_s: 0.1537892639330357
       template_speed_mps: 2.153146688312573
       anchor_speed_mps: 1.7667032472863997
-      anchor_flight_fraction: 0.49466666666666664
+      anchor_flight_fraction: 0.6321138700231046
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.038 T 194 ms
@@ -150,7 +150,7 @@ models:
       flight_s: 0.12250089700804462
       template_speed_mps: 2.3311477812711643
       anchor_speed_mps: 1.8612475008828306
-      anchor_flight_fraction: 0.5533333333333333
+      anchor_flight_fraction: 0.6790520756294848
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.140 T 171 ms
@@ -158,7 +158,7 @@ models:
       flight_s: 0.10249165994053823
       template_speed_mps: 2.48190996348496
       anchor_speed_mps: 1.808062786372582
-      anchor_flight_fraction: 0.5133333333333333
+      anchor_flight_fraction: 0.6021817846828402
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.243 T 154 ms
@@ -166,7 +166,7 @@ models:
       flight_s: 0.08820675856626023
       template_speed_mps: 2.6212452459966804
       anchor_speed_mps: 1.9377006704117266
-      anchor_flight_fraction: 0.45866666666666667
+      anchor_flight_fraction: 0.6379525837831577
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.345 T 141 ms
@@ -174,7 +174,7 @@ models:
       flight_s: 0.0774287165499944
       template_speed_mps: 2.7546571163072344
       anchor_speed_mps: 3.0064894351617935
-      anchor_flight_fraction: 0.5133333333333333
+      anchor_flight_fraction: 0.6150236692308148
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.447 T 130 ms
@@ -182,7 +182,7 @@ models:
       flight_s: 0.06900091354802346
       template_speed_mps: 2.884643066606244
       anchor_speed_mps: 2.808546541373212
-      anchor_flight_fraction: 0.484
+      anchor_flight_fraction: 0.6115194534591605
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.549 T 121 ms
@@ -190,7 +190,7 @@ models:
       flight_s: 0.062235918323320476
       template_speed_mps: 3.0125008932734882
       anchor_speed_mps: 2.9166035460452555
-      anchor_flight_fraction: 0.5066666666666667
+      anchor_flight_fraction: 0.6681770519307145
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.651 T 114 ms
@@ -198,7 +198,7 @@ models:
       flight_s: 0.056692393321782324
       template_speed_mps: 3.13896534560094
       anchor_speed_mps: 3.192023964568361
-      anchor_flight_fraction: 0.508
+      anchor_flight_fraction: 0.663525361587486
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.753 T 107 ms
@@ -206,7 +206,7 @@ models:
       flight_s: 0.05207203304001641
       template_speed_mps: 3.2644786981826113
       anchor_speed_mps: 3.4638579190634338
-      anchor_flight_fraction: 0.5693333333333334
+      anchor_flight_fraction: 0.7569075500102777
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.038 T 277 ms
@@ -214,7 +214,7 @@ models:
       flight_s: 0.20345161783337842
       template_speed_mps: 2.1821032391973607
       anchor_speed_mps: 1.4429942913192089
-      anchor_flight_fraction: 0.544
+      anchor_flight_fraction: 0.5877079219601263
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.140 T 230 ms
@@ -222,7 +222,7 @@ models:
       flight_s: 0.15927084101381014
       template_speed_mps: 2.402036542170797
       anchor_speed_mps: 2.146708774830539
-      anchor_flight_fraction: 0.5746666666666667
+      anchor_flight_fraction: 0.6302567477454959
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.243 T 202 ms
@@ -230,7 +230,7 @@ models:
       flight_s: 0.13361618036791173
       template_speed_mps: 2.5689239963461716
       anchor_speed_mps: 1.907403155554029
-      anchor_flight_fraction: 0.484
+      anchor_flight_fraction: 0.6265432444496067
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.345 T 182 ms
@@ -238,7 +238,7 @@ models:
       flight_s: 0.11569299352151076
       template_speed_mps: 2.7172611034611007
       anchor_speed_mps: 1.1914181608092138
-      anchor_flight_fraction: 0.376
+      anchor_flight_fraction: 0.4040708973043382
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.447 T 166 ms
@@ -246,7 +246,7 @@ models:
       flight_s: 0.10221893021008337
       template_speed_mps: 2.8564477230940324
       anchor_speed_mps: 2.3568110053817652
-      anchor_flight_fraction: 0.5226666666666666
+      anchor_flight_fraction: 0.6157633696286089
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.549 T 153 ms
@@ -254,7 +254,7 @@ models:
       flight_s: 0.09165345460091798
       template_speed_mps: 2.99042285983946
       anchor_speed_mps: 2.177189913490521
-      anchor_flight_fraction: 0.5546666666666666
+      anchor_flight_fraction: 0.6718868156231188
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.651 T 143 ms
@@ -270,7 +270,7 @@ models:
       flight_s: 0.07609785922675126
       template_speed_mps: 3.2497973866916245
       anchor_speed_mps: 3.1212296705226
-      anchor_flight_fraction: 0.508
+      anchor_flight_fraction: 0.6613436923881225
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.855 T 126 ms
@@ -302,7 +302,7 @@ models:
       flight_s: 0.05711294667215339
       template_speed_mps: 3.75334986476591
       anchor_speed_mps: 3.6296545307869756
-      anchor_flight_fraction: 0.5786666666666667
+      anchor_flight_fraction: 0.7384977664083217
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 3.264 T 103 ms
@@ -318,7 +318,7 @@ models:
       flight_s: 0.29724254248263504
       template_speed_mps: 2.051691956070055
       anchor_speed_mps: 0.1829764630899136
-      anchor_flight_fraction: 0.034666666666666665
+      anchor_flight_fraction: 0.19608240438738425
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.243 T 273 ms
@@ -326,7 +326,7 @@ models:
       flight_s: 0.20316300872857396
       template_speed_mps: 2.44930581983163
       anchor_speed_mps: 1.5168811079451527
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.6566770407307204
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.345 T 237 ms
@@ -334,7 +334,7 @@ models:
       flight_s: 0.168927280536457
       template_speed_mps: 2.6431470148060936
       anchor_speed_mps: 1.8356730439870739
-      anchor_flight_fraction: 0.5986666666666667
+      anchor_flight_fraction: 0.6453839522060384
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.447 T 212 ms
@@ -342,7 +342,7 @@ models:
       flight_s: 0.14631706196269584
       template_speed_mps: 2.8045754845707678
       anchor_speed_mps: 1.7853688474766773
-      anchor_flight_fraction: 0.44666666666666666
+      anchor_flight_fraction: 0.5626992941582472
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.549 T 194 ms
@@ -350,7 +350,7 @@ models:
       flight_s: 0.12963082806682555
       template_speed_mps: 2.951707667825299
       anchor_speed_mps: 1.7385555879719403
-      anchor_flight_fraction: 0.43333333333333335
+      anchor_flight_fraction: 0.6171964468933577
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.651 T 179 ms
@@ -358,7 +358,7 @@ models:
       flight_s: 0.11662545065613857
       template_speed_mps: 3.0910350089181553
       anchor_speed_mps: 2.2843905059036453
-      anchor_flight_fraction: 0.532
+      anchor_flight_fraction: 0.6232932223682927
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.753 T 166 ms
@@ -366,7 +366,7 @@ models:
       flight_s: 0.10613876520696604
       template_speed_mps: 3.2256136817734875
       anchor_speed_mps: 1.3951597308228993
-      anchor_flight_fraction: 0.5346666666666666
+      anchor_flight_fraction: 0.5902503749836824
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.855 T 156 ms
@@ -374,7 +374,7 @@ models:
       flight_s: 0.09747801183187806
       template_speed_mps: 3.3570992488016262
       anchor_speed_mps: 2.0104225458456093
-      anchor_flight_fraction: 0.4493333333333333
+      anchor_flight_fraction: 0.5738386256683543
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.957 T 146 ms
@@ -382,7 +382,7 @@ models:
       flight_s: 0.09019356065316363
       template_speed_mps: 3.486470516104397
       anchor_speed_mps: 2.2485822461545224
-      anchor_flight_fraction: 0.5
+      anchor_flight_fraction: 0.5630364209103857
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 3.060 T 139 ms
@@ -406,7 +406,7 @@ models:
       flight_s: 0.07391778403075144
       template_speed_mps: 3.86707660630801
       anchor_speed_mps: 2.019906883916894
-      anchor_flight_fraction: 0.5266666666666666
+      anchor_flight_fraction: 0.5591791180684632
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 3.366 T 120 ms
@@ -430,7 +430,7 @@ models:
       flight_s: 0.06285054687823523
       template_speed_mps: 4.24170960835117
       anchor_speed_mps: 2.518108167181827
-      anchor_flight_fraction: 0.692
+      anchor_flight_fraction: 0.7019199368677941
       fault: null
       setting: none
     - label: 500k tau~0.5 beta 86.0 deg v~ 2.125 T 117 ms
@@ -438,7 +438,7 @@ models:
       flight_s: 0.07068288456179589
       template_speed_mps: 2.4783226536368126
       anchor_speed_mps: 2.54344476653989
-      anchor_flight_fraction: 0.5013333333333333
+      anchor_flight_fraction: 0.6993666532581425
       fault: null
       setting: 500k
     - label: 500k tau~0.5 beta 88.0 deg v~ 1.029 T 156 ms
@@ -446,7 +446,7 @@ models:
       flight_s: 0.07259600627339756
       template_speed_mps: 1.0419444575217542
       anchor_speed_mps: 0.9387320274254728
-      anchor_flight_fraction: 0.36533333333333334
+      anchor_flight_fraction: 0.5293975583102952
       fault: null
       setting: 500k
     - label: 500k tau~0.7 beta 88.0 deg v~ 3.074 T 105 ms
@@ -454,7 +454,7 @@ models:
       flight_s: 0.07247219690039455
       template_speed_mps: 3.632101258817234
       anchor_speed_mps: 1.1391059557268712
-      anchor_flight_fraction: 0.5653333333333334
+      anchor_flight_fraction: 0.8057834099852458
       fault: null
       setting: 500k
     - label: 1M tau~0.5 beta 86.0 deg v~ 1.344 T 127 ms
@@ -462,7 +462,7 @@ models:
       flight_s: 0.06108117447373451
       template_speed_mps: 1.486700274330746
       anchor_speed_mps: 1.5207287034387829
-      anchor_flight_fraction: 0.44133333333333336
+      anchor_flight_fraction: 0.604926308936027
       fault: null
       setting: 1M
     - label: 1M tau~0.5 beta 88.0 deg v~ 1.277 T 138 ms
@@ -470,7 +470,7 @@ models:
       flight_s: 0.05922658313246999
       template_speed_mps: 1.3642349305607229
       anchor_speed_mps: 1.25564568234734
-      anchor_flight_fraction: 0.44266666666666665
+      anchor_flight_fraction: 0.5798310461798999
       fault: null
       setting: 1M
     - label: 1M tau~0.7 beta 86.0 deg v~ 1.951 T 111 ms
@@ -478,7 +478,7 @@ models:
       flight_s: 0.07102475566241362
       template_speed_mps: 2.263096304851821
       anchor_speed_mps: 2.143924602498086
-      anchor_flight_fraction: 0.5346666666666666
+      anchor_flight_fraction: 0.7107093653883801
       fault: null
       setting: 1M
     - label: 1M tau~0.7 beta 88.0 deg v~ 1.571 T 129 ms
@@ -486,7 +486,7 @@ models:
       flight_s: 0.07776368591331145
       template_speed_mps: 1.7690474964702363
       anchor_speed_mps: 1.8597156427935209
-      anchor_flight_fraction: 0.512
+      anchor_flight_fraction: 0.6726597472785368
       fault: null
       setting: 1M
     - label: 1M tau~0.9 beta 88.0 deg v~ 2.179 T 118 ms
@@ -507,10 +507,10 @@ models:
       residual_sd: 0.061684746510379466
     flight_fraction:
       coef:
-      - 0.4826666666666666
+      - 0.642031616945711
       - 0.0
       - 0.0
-      residual_sd: 0.04786400487801832
+      residual_sd: 0.060278327738708073
     stance_range_s:
     - 0.03992459759798653
     - 0.07913170322512593
@@ -523,7 +523,7 @@ models:
       flight_s: 0.06108117447373451
       template_speed_mps: 1.486700274330746
       anchor_speed_mps: 1.5207287034387829
-      anchor_flight_fraction: 0.44133333333333336
+      anchor_flight_fraction: 0.604926308936027
       fault: null
       setting: 1M
     - label: 1M tau~0.5 beta 88.0 deg v~ 1.277 T 138 ms
@@ -531,7 +531,7 @@ models:
       flight_s: 0.05922658313246999
       template_speed_mps: 1.3642349305607229
       anchor_speed_mps: 1.25564568234734
-      anchor_flight_fraction: 0.44266666666666665
+      anchor_flight_fraction: 0.5798310461798999
       fault: null
       setting: 1M
     - label: 1M tau~0.7 beta 86.0 deg v~ 1.951 T 111 ms
@@ -539,7 +539,7 @@ models:
       flight_s: 0.07102475566241362
       template_speed_mps: 2.263096304851821
       anchor_speed_mps: 2.143924602498086
-      anchor_flight_fraction: 0.5346666666666666
+      anchor_flight_fraction: 0.7107093653883801
       fault: null
       setting: 1M
     - label: 1M tau~0.7 beta 88.0 deg v~ 1.571 T 129 ms
@@ -547,7 +547,7 @@ models:
       flight_s: 0.07776368591331145
       template_speed_mps: 1.7690474964702363
       anchor_speed_mps: 1.8597156427935209
-      anchor_flight_fraction: 0.512
+      anchor_flight_fraction: 0.6726597472785368
       fault: null
       setting: 1M
     - label: 1M tau~0.9 beta 88.0 deg v~ 2.179 T 118 ms
@@ -568,10 +568,10 @@ models:
       residual_sd: 0.38046711791093063
     flight_fraction:
       coef:
-      - 0.4773333333333334
+      - 0.6781825405178945
       - 0.0
       - 0.0
-      residual_sd: 0.10213716267842964
+      residual_sd: 0.13940537911417047
     stance_range_s:
     - 0.03210022702949422
     - 0.08355501957250477
@@ -584,7 +584,7 @@ models:
       flight_s: 0.07068288456179589
       template_speed_mps: 2.4783226536368126
       anchor_speed_mps: 2.54344476653989
-      anchor_flight_fraction: 0.5013333333333333
+      anchor_flight_fraction: 0.6993666532581425
       fault: null
       setting: 500k
     - label: 500k tau~0.5 beta 88.0 deg v~ 1.029 T 156 ms
@@ -592,7 +592,7 @@ models:
       flight_s: 0.07259600627339756
       template_speed_mps: 1.0419444575217542
       anchor_speed_mps: 0.9387320274254728
-      anchor_flight_fraction: 0.36533333333333334
+      anchor_flight_fraction: 0.5293975583102952
       fault: null
       setting: 500k
     - label: 500k tau~0.7 beta 88.0 deg v~ 3.074 T 105 ms
@@ -600,7 +600,7 @@ models:
       flight_s: 0.07247219690039455
       template_speed_mps: 3.632101258817234
       anchor_speed_mps: 1.1391059557268712
-      anchor_flight_fraction: 0.5653333333333334
+      anchor_flight_fraction: 0.8057834099852458
       fault: null
       setting: 500k
   none:
@@ -613,10 +613,10 @@ models:
       residual_sd: 0.13479969964531766
     flight_fraction:
       coef:
-      - 0.7210712841755178
-      - -2.793675674670549
-      - -0.3783881317891694
-      residual_sd: 0.09006293849227702
+      - 0.7890089538361109
+      - -1.498227367746789
+      - -0.7101428966514824
+      residual_sd: 0.07783889336891546
     stance_range_s:
     - 0.04722272165212475
     - 0.09193243279933398
@@ -629,7 +629,7 @@ models:
       flight_s: 0.05657078560019796
       template_speed_mps: 1.2818723625864727
       anchor_speed_mps: 1.5146404875303923
-      anchor_flight_fraction: 0.408
+      anchor_flight_fraction: 0.5179229250266313
       fault: null
       setting: none
     - label: none tau~0 beta 76.0 deg v~ 1.323 T 141 ms
@@ -637,7 +637,7 @@ models:
       flight_s: 0.05556081083266039
       template_speed_mps: 1.5329925467208658
       anchor_speed_mps: 1.9315148757610774
-      anchor_flight_fraction: 0.376
+      anchor_flight_fraction: 0.5546922477530944
       fault: null
       setting: none
     - label: none tau~0 beta 78.0 deg v~ 1.426 T 199 ms
@@ -645,7 +645,7 @@ models:
       flight_s: 0.1160038791943915
       template_speed_mps: 1.5734674591610263
       anchor_speed_mps: 1.6675044100693865
-      anchor_flight_fraction: 0.47733333333333333
+      anchor_flight_fraction: 0.6162559690331308
       fault: null
       setting: none
     - label: none tau~0 beta 78.0 deg v~ 1.528 T 146 ms
@@ -653,7 +653,7 @@ models:
       flight_s: 0.06616368116402846
       template_speed_mps: 1.771640276631691
       anchor_speed_mps: 1.9463781954420203
-      anchor_flight_fraction: 0.44666666666666666
+      anchor_flight_fraction: 0.5948817129362259
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.630 T 187 ms
@@ -661,7 +661,7 @@ models:
       flight_s: 0.10849428188322625
       template_speed_mps: 1.8434990777291322
       anchor_speed_mps: 1.9399489312076628
-      anchor_flight_fraction: 0.464
+      anchor_flight_fraction: 0.6410618175433618
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.732 T 153 ms
@@ -669,7 +669,7 @@ models:
       flight_s: 0.0777703060751787
       template_speed_mps: 2.0090722204940676
       anchor_speed_mps: 2.390826758949159
-      anchor_flight_fraction: 0.5493333333333333
+      anchor_flight_fraction: 0.6154059609295367
       fault: null
       setting: none
     - label: none tau~0 beta 80.0 deg v~ 1.834 T 132 ms
@@ -677,7 +677,7 @@ models:
       flight_s: 0.059930927737691646
       template_speed_mps: 2.149935252744085
       anchor_speed_mps: 2.1860984287574565
-      anchor_flight_fraction: 0.4053333333333333
+      anchor_flight_fraction: 0.638899160367
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.732 T 235 ms
@@ -685,7 +685,7 @@ models:
       flight_s: 0.15742479896869974
       template_speed_mps: 1.8842864411561304
       anchor_speed_mps: 1.468711383356463
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.5422426663263261
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.834 T 188 ms
@@ -693,7 +693,7 @@ models:
       flight_s: 0.1135155153140099
       template_speed_mps: 2.0903781918355944
       anchor_speed_mps: 1.8053547706839654
-      anchor_flight_fraction: 0.4746666666666667
+      anchor_flight_fraction: 0.6449152206320694
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 1.936 T 162 ms
@@ -701,7 +701,7 @@ models:
       flight_s: 0.08988166665236601
       template_speed_mps: 2.2458178310992185
       anchor_speed_mps: 1.889802967920873
-      anchor_flight_fraction: 0.4653333333333333
+      anchor_flight_fraction: 0.6445881284828933
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.038 T 143 ms
@@ -709,7 +709,7 @@ models:
       flight_s: 0.07427102135635202
       template_speed_mps: 2.385657073545913
       anchor_speed_mps: 2.383446006313025
-      anchor_flight_fraction: 0.5333333333333333
+      anchor_flight_fraction: 0.6566669180002049
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.140 T 129 ms
@@ -717,7 +717,7 @@ models:
       flight_s: 0.06312399867242066
       template_speed_mps: 2.5184737686882728
       anchor_speed_mps: 2.3427355519219204
-      anchor_flight_fraction: 0.47733333333333333
+      anchor_flight_fraction: 0.611331158799409
       fault: null
       setting: none
     - label: none tau~0 beta 82.0 deg v~ 2.243 T 118 ms
@@ -725,7 +725,7 @@ models:
       flight_s: 0.05478634676574668
       template_speed_mps: 2.6476069020729076
       anchor_speed_mps: 2.7324745379505115
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.6609702976597582
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 1.834 T 325 ms
@@ -733,7 +733,7 @@ models:
       flight_s: 0.24927081061439593
       template_speed_mps: 1.7722152114946357
       anchor_speed_mps: 0.9500417136026595
-      anchor_flight_fraction: 0.6226666666666667
+      anchor_flight_fraction: 0.6366487559390033
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 1.936 T 228 ms
@@ -741,7 +741,7 @@ models:
       flight_s: 0.1537892639330357
       template_speed_mps: 2.153146688312573
       anchor_speed_mps: 1.7667032472863997
-      anchor_flight_fraction: 0.49466666666666664
+      anchor_flight_fraction: 0.6321138700231046
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.038 T 194 ms
@@ -749,7 +749,7 @@ models:
       flight_s: 0.12250089700804462
       template_speed_mps: 2.3311477812711643
       anchor_speed_mps: 1.8612475008828306
-      anchor_flight_fraction: 0.5533333333333333
+      anchor_flight_fraction: 0.6790520756294848
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.140 T 171 ms
@@ -757,7 +757,7 @@ models:
       flight_s: 0.10249165994053823
       template_speed_mps: 2.48190996348496
       anchor_speed_mps: 1.808062786372582
-      anchor_flight_fraction: 0.5133333333333333
+      anchor_flight_fraction: 0.6021817846828402
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.243 T 154 ms
@@ -765,7 +765,7 @@ models:
       flight_s: 0.08820675856626023
       template_speed_mps: 2.6212452459966804
       anchor_speed_mps: 1.9377006704117266
-      anchor_flight_fraction: 0.45866666666666667
+      anchor_flight_fraction: 0.6379525837831577
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.345 T 141 ms
@@ -773,7 +773,7 @@ models:
       flight_s: 0.0774287165499944
       template_speed_mps: 2.7546571163072344
       anchor_speed_mps: 3.0064894351617935
-      anchor_flight_fraction: 0.5133333333333333
+      anchor_flight_fraction: 0.6150236692308148
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.447 T 130 ms
@@ -781,7 +781,7 @@ models:
       flight_s: 0.06900091354802346
       template_speed_mps: 2.884643066606244
       anchor_speed_mps: 2.808546541373212
-      anchor_flight_fraction: 0.484
+      anchor_flight_fraction: 0.6115194534591605
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.549 T 121 ms
@@ -789,7 +789,7 @@ models:
       flight_s: 0.062235918323320476
       template_speed_mps: 3.0125008932734882
       anchor_speed_mps: 2.9166035460452555
-      anchor_flight_fraction: 0.5066666666666667
+      anchor_flight_fraction: 0.6681770519307145
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.651 T 114 ms
@@ -797,7 +797,7 @@ models:
       flight_s: 0.056692393321782324
       template_speed_mps: 3.13896534560094
       anchor_speed_mps: 3.192023964568361
-      anchor_flight_fraction: 0.508
+      anchor_flight_fraction: 0.663525361587486
       fault: null
       setting: none
     - label: none tau~0 beta 84.0 deg v~ 2.753 T 107 ms
@@ -805,7 +805,7 @@ models:
       flight_s: 0.05207203304001641
       template_speed_mps: 3.2644786981826113
       anchor_speed_mps: 3.4638579190634338
-      anchor_flight_fraction: 0.5693333333333334
+      anchor_flight_fraction: 0.7569075500102777
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.038 T 277 ms
@@ -813,7 +813,7 @@ models:
       flight_s: 0.20345161783337842
       template_speed_mps: 2.1821032391973607
       anchor_speed_mps: 1.4429942913192089
-      anchor_flight_fraction: 0.544
+      anchor_flight_fraction: 0.5877079219601263
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.140 T 230 ms
@@ -821,7 +821,7 @@ models:
       flight_s: 0.15927084101381014
       template_speed_mps: 2.402036542170797
       anchor_speed_mps: 2.146708774830539
-      anchor_flight_fraction: 0.5746666666666667
+      anchor_flight_fraction: 0.6302567477454959
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.243 T 202 ms
@@ -829,7 +829,7 @@ models:
       flight_s: 0.13361618036791173
       template_speed_mps: 2.5689239963461716
       anchor_speed_mps: 1.907403155554029
-      anchor_flight_fraction: 0.484
+      anchor_flight_fraction: 0.6265432444496067
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.345 T 182 ms
@@ -837,7 +837,7 @@ models:
       flight_s: 0.11569299352151076
       template_speed_mps: 2.7172611034611007
       anchor_speed_mps: 1.1914181608092138
-      anchor_flight_fraction: 0.376
+      anchor_flight_fraction: 0.4040708973043382
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.447 T 166 ms
@@ -845,7 +845,7 @@ models:
       flight_s: 0.10221893021008337
       template_speed_mps: 2.8564477230940324
       anchor_speed_mps: 2.3568110053817652
-      anchor_flight_fraction: 0.5226666666666666
+      anchor_flight_fraction: 0.6157633696286089
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.549 T 153 ms
@@ -853,7 +853,7 @@ models:
       flight_s: 0.09165345460091798
       template_speed_mps: 2.99042285983946
       anchor_speed_mps: 2.177189913490521
-      anchor_flight_fraction: 0.5546666666666666
+      anchor_flight_fraction: 0.6718868156231188
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.651 T 143 ms
@@ -869,7 +869,7 @@ models:
       flight_s: 0.07609785922675126
       template_speed_mps: 3.2497973866916245
       anchor_speed_mps: 3.1212296705226
-      anchor_flight_fraction: 0.508
+      anchor_flight_fraction: 0.6613436923881225
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 2.855 T 126 ms
@@ -901,7 +901,7 @@ models:
       flight_s: 0.05711294667215339
       template_speed_mps: 3.75334986476591
       anchor_speed_mps: 3.6296545307869756
-      anchor_flight_fraction: 0.5786666666666667
+      anchor_flight_fraction: 0.7384977664083217
       fault: null
       setting: none
     - label: none tau~0 beta 86.0 deg v~ 3.264 T 103 ms
@@ -917,7 +917,7 @@ models:
       flight_s: 0.29724254248263504
       template_speed_mps: 2.051691956070055
       anchor_speed_mps: 0.1829764630899136
-      anchor_flight_fraction: 0.034666666666666665
+      anchor_flight_fraction: 0.19608240438738425
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.243 T 273 ms
@@ -925,7 +925,7 @@ models:
       flight_s: 0.20316300872857396
       template_speed_mps: 2.44930581983163
       anchor_speed_mps: 1.5168811079451527
-      anchor_flight_fraction: 0.492
+      anchor_flight_fraction: 0.6566770407307204
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.345 T 237 ms
@@ -933,7 +933,7 @@ models:
       flight_s: 0.168927280536457
       template_speed_mps: 2.6431470148060936
       anchor_speed_mps: 1.8356730439870739
-      anchor_flight_fraction: 0.5986666666666667
+      anchor_flight_fraction: 0.6453839522060384
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.447 T 212 ms
@@ -941,7 +941,7 @@ models:
       flight_s: 0.14631706196269584
       template_speed_mps: 2.8045754845707678
       anchor_speed_mps: 1.7853688474766773
-      anchor_flight_fraction: 0.44666666666666666
+      anchor_flight_fraction: 0.5626992941582472
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.549 T 194 ms
@@ -949,7 +949,7 @@ models:
       flight_s: 0.12963082806682555
       template_speed_mps: 2.951707667825299
       anchor_speed_mps: 1.7385555879719403
-      anchor_flight_fraction: 0.43333333333333335
+      anchor_flight_fraction: 0.6171964468933577
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.651 T 179 ms
@@ -957,7 +957,7 @@ models:
       flight_s: 0.11662545065613857
       template_speed_mps: 3.0910350089181553
       anchor_speed_mps: 2.2843905059036453
-      anchor_flight_fraction: 0.532
+      anchor_flight_fraction: 0.6232932223682927
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.753 T 166 ms
@@ -965,7 +965,7 @@ models:
       flight_s: 0.10613876520696604
       template_speed_mps: 3.2256136817734875
       anchor_speed_mps: 1.3951597308228993
-      anchor_flight_fraction: 0.5346666666666666
+      anchor_flight_fraction: 0.5902503749836824
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.855 T 156 ms
@@ -973,7 +973,7 @@ models:
       flight_s: 0.09747801183187806
       template_speed_mps: 3.3570992488016262
       anchor_speed_mps: 2.0104225458456093
-      anchor_flight_fraction: 0.4493333333333333
+      anchor_flight_fraction: 0.5738386256683543
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 2.957 T 146 ms
@@ -981,7 +981,7 @@ models:
       flight_s: 0.09019356065316363
       template_speed_mps: 3.486470516104397
       anchor_speed_mps: 2.2485822461545224
-      anchor_flight_fraction: 0.5
+      anchor_flight_fraction: 0.5630364209103857
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 3.060 T 139 ms
@@ -1005,7 +1005,7 @@ models:
       flight_s: 0.07391778403075144
       template_speed_mps: 3.86707660630801
       anchor_speed_mps: 2.019906883916894
-      anchor_flight_fraction: 0.5266666666666666
+      anchor_flight_fraction: 0.5591791180684632
       fault: null
       setting: none
     - label: none tau~0 beta 88.0 deg v~ 3.366 T 120 ms
@@ -1029,6 +1029,6 @@ models:
       flight_s: 0.06285054687823523
       template_speed_mps: 4.24170960835117
       anchor_speed_mps: 2.518108167181827
-      anchor_flight_fraction: 0.692
+      anchor_flight_fraction: 0.7019199368677941
       fault: null
       setting: none

@@ -65,6 +65,7 @@ class OfflineRun:
     fault: str | None
     com: np.ndarray | None = None  # (n, 3) whole-robot CoM (world, m), with `whole_robot_com=True`
     com_velocity: np.ndarray | None = None  # (n, 3) its velocity (m/s)
+    ground_fz: np.ndarray | None = None  # (n,) vertical contact force on the robot (N), with the CoM
 
     def window(self, t0: float, t1: float) -> np.ndarray:
         return (self.t >= t0) & (self.t <= t1)
@@ -95,7 +96,8 @@ def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None =
     h = sim.physics_step_s
     t_grid = (np.arange(n) + 1) * h  # the command applied in step i is for the state after it
     cmd = gait.command(t_grid)
-    names = ('t', 'x', 'y', 'z', 'vx', 'roll', 'pitch', 'yaw', 'fz', 'rim', 'q', 'qref', 'tau', 'com', 'vcom')
+    names = ('t', 'x', 'y', 'z', 'vx', 'roll', 'pitch', 'yaw', 'fz', 'rim', 'q', 'qref', 'tau', 'com', 'vcom',
+             'gfz')
     rec: dict[str, list[object]] = {k: [] for k in names}
     fault = None
     with World(robot, sim) as world:
@@ -124,6 +126,7 @@ def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None =
                     com, vcom = world.center_of_mass()
                     rec['com'].append(com)
                     rec['vcom'].append(vcom)
+                    rec['gfz'].append(world.ground_force()[2])
             if i % 10 == 9:
                 fault = world.fault()
                 if fault is not None:
@@ -133,4 +136,5 @@ def run_gait(gait: TripodGait, duration_s: float, *, robot: RobotConfig | None =
     return OfflineRun(t=a['t'], x=a['x'], y=a['y'], z=a['z'], vx=a['vx'], roll=a['roll'], pitch=a['pitch'],
                       yaw=a['yaw'], plate_fz=a['fz'], rim_contact=a['rim'], hip_q=a['q'], hip_q_ref=a['qref'],
                       hip_torque=a['tau'], fault=fault, com=a['com'] if whole_robot_com else None,
-                      com_velocity=a['vcom'] if whole_robot_com else None)
+                      com_velocity=a['vcom'] if whole_robot_com else None,
+                      ground_fz=a['gfz'] if whole_robot_com else None)

@@ -468,6 +468,23 @@ class World:
             out[:, 3:] += s.plate_moment_noise * z[:, 3:]
         return out
 
+    def ground_force(self) -> np.ndarray:
+        """Total contact force (3,) on the robot from everything it touches (N, world frame): what
+        plates under every foot would measure."""
+        out = np.zeros(3)
+        rob = self.robot
+        for cp in self._contacts:
+            if cp[1] == rob:
+                sign = 1.0  # contact normal points from B to A: the force on A
+            elif cp[2] == rob:
+                sign = -1.0
+            else:
+                continue
+            nb, d1, d2 = cp[7], cp[11], cp[13]
+            for i in range(3):
+                out[i] += sign * (cp[9] * nb[i] + cp[10] * d1[i] + cp[12] * d2[i])
+        return out
+
     def center_of_mass(self) -> tuple[np.ndarray, np.ndarray]:
         """Whole-robot centre of mass and its velocity (world, m and m/s): pybullet's link
         states (each link's CoM) weighted by the link masses; the body origin is the body's CoM."""

@@ -104,6 +104,13 @@ class AnchorPrediction:
     speed_ratio_sd: float
     flight_fraction_sd: float
     inside: bool  # the plan's (T_s, T_f) lies in the box the model was identified on
+    speed_ratio_se: float = 0.0  # standard error of the fitted ratio: sd sqrt(coefficients / runs)
+
+    @property
+    def significant_ratio(self) -> float:
+        """The ratio where it differs from 1 by more than twice its standard error, else 1: a
+        correction smaller than the identification can resolve is not applied."""
+        return self.speed_ratio if abs(self.speed_ratio - 1.0) > 2.0 * self.speed_ratio_se else 1.0
 
     @property
     def flight_gap(self) -> float:
@@ -148,7 +155,18 @@ class AnchorModel:
         return AnchorPrediction(speed_ratio=ratio, flight_fraction=ff,
                                 template_flight_fraction=flight_s / (stance_s + flight_s),
                                 speed_ratio_sd=self.ratio_sd, flight_fraction_sd=self.flight_sd,
-                                inside=s0 <= stance_s <= s1 and f0 <= flight_s <= f1)
+                                inside=s0 <= stance_s <= s1 and f0 <= flight_s <= f1,
+                                speed_ratio_se=self.ratio_sd
+                                * math.sqrt(self.coefficients / max(self.runs, 1)))
+
+    @property
+    def runs(self) -> int:
+        return sum(s.usable for s in self.samples)
+
+    @property
+    def coefficients(self) -> int:
+        """Fitted coefficients of the ratio: 3 for a plane, 1 for a constant."""
+        return 1 if self.ratio_coef[1:] == (0.0, 0.0) else 3
 
     def to_dict(self) -> dict[str, Any]:
         return {'format': FORMAT,
@@ -245,7 +263,9 @@ def fit_anchor_set(samples: Sequence[AnchorSample]) -> AnchorSet:
 
 def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[float, float] | None],
                        model: AnchorModel, *, iterations: int = 20, rtol: float = 1e-3) -> tuple[float, int]:
-    """The template speed v_t with v_t rho(plan(v_t)) = request, and the iterations used.
+    """The template speed v_t with v_t rho(plan(v_t)) = request, and the iterations used; rho is
+    ``AnchorPrediction.significant_ratio`` (1 where the identified ratio is within two standard
+    errors of 1).
 
     ``plan_times(v)``: the (T_s, T_f) of the plan the planner picks at template speed v, or None
     when it has none. Fixed-point iteration v_t <- request / rho from v_t = request; raises
@@ -260,7 +280,7 @@ def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[f
         if times is None:
             msg = f'no plan at template speed {v:.3f} m/s (anchor-corrected from {request_mps:g} m/s)'
             raise AnchorError(msg)
-        rho = model.predict(*times).speed_ratio
+        rho = model.predict(*times).significant_ratio
         if not rho > 0.0:
             msg = f'anchor model predicts speed ratio {rho:.3g} at template speed {v:.3f} m/s'
             raise AnchorError(msg)

@@ -80,6 +80,18 @@ def test_template_speed_makes_the_predicted_anchor_speed_the_request():
         template_speed_for(2.0, lambda v: None, model)
 
 
+def test_a_ratio_within_two_standard_errors_of_one_is_not_applied():
+    ratios = [0.93, 1.05, 0.97, 0.99]  # mean 0.985, sd 0.05: the identification cannot tell it from 1
+    runs = [AnchorSample(f'p{i}', 0.06, 0.07 + 0.01 * i, 2.0, 2.0 * r, 0.5) for i, r in enumerate(ratios)]
+    model = fit_anchor_model(runs)
+    p = model.predict(0.06, 0.08)
+    assert p.speed_ratio == pytest.approx(0.985) and p.speed_ratio_se == pytest.approx(p.speed_ratio_sd / 2)
+    assert p.significant_ratio == 1.0
+    assert template_speed_for(1.5, lambda v: (0.06, 0.08), model) == (1.5, 1)
+    exact = fit_anchor_model(_samples())  # no noise: every deviation from 1 is resolved
+    assert exact.predict(0.06, 0.1).significant_ratio == exact.predict(0.06, 0.1).speed_ratio
+
+
 def test_plan_for_anchor_plans_the_corrected_template_speed():
     from dataclasses import dataclass
 

@@ -105,3 +105,16 @@ def test_posed_and_tilted_robot_com_and_its_velocity(robot):
     assert np.max(np.abs(ref)) > 0.1  # the legs really swing the CoM
     np.testing.assert_allclose(vel[5:-5], ref[5:-5], atol=0.02 * np.max(np.abs(ref)))
     assert len(HIP_JOINTS) == q_pose.size
+
+
+def test_ground_force_of_a_standing_robot_is_its_weight(robot):
+    with World(robot, load_sim_config()) as world:
+        for _ in range(800):
+            world.step()
+        forces = []
+        for _ in range(200):
+            world.step()
+            forces.append(world.ground_force())
+        f = np.mean(forces, axis=0)
+    assert f[2] == pytest.approx(robot.mass * 9.81, rel=0.01)
+    assert abs(f[0]) < 0.01 * robot.mass * 9.81

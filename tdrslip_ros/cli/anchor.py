@@ -154,13 +154,30 @@ def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: fl
     sel = run.window(t0, t1)
     complete = run.t.size > 0 and run.t[-1] >= t1 - 2 * sim.physics_step_s
     speed = ff = math.nan
-    if complete and run.com is not None and sel.sum() > 2:
+    if complete and run.com is not None and run.ground_fz is not None and sel.sum() > 2:
         i, j = int(sel.nonzero()[0][0]), int(sel.nonzero()[0][-1])
         speed = float((run.com[j, 0] - run.com[i, 0]) / (run.t[j] - run.t[i]))
-        ff = run.flight_fraction(t0, t1)
+        ff = flight_fraction(run.t, run.ground_fz, t0, t1, robot.mass * sim.gravity)
     return AnchorSample(label=label, stance_s=plan.stance_s, flight_s=plan.flight_s,
                         template_speed=template_speed, anchor_speed=speed, anchor_flight_fraction=ff,
                         fault=None if complete else (run.fault or 'run ended early'), setting=robot.damper)
+
+
+def flight_fraction(t: Any, fz: Any, t0: float, t1: float, weight: float) -> float:
+    """Mean flight fraction of the strides within [t0, t1], strides found as the analysis finds
+    them on the plates (tdrslip_core.analysis_report.AnalysisOptions: hysteresis 0.2 / 0.05 m g,
+    bounces and grazes under 10 ms ignored), here on the robot's whole vertical ground force."""
+    import numpy as np
+
+    from tdrslip_core.analysis import segment_contacts, strides_from_contacts
+    from tdrslip_core.analysis_report import AnalysisOptions
+
+    o = AnalysisOptions()
+    c = segment_contacts(t, fz, on=o.on_fraction * weight, off=o.off_fraction * weight, min_gap_s=o.min_gap_s,
+                         min_contact_s=o.min_contact_s)
+    st = strides_from_contacts(c)
+    inside = (st.start >= t0) & (st.end <= t1)
+    return float(np.mean(st.flight_fraction[inside])) if np.any(inside) else math.nan
 
 
 def _identify(args: argparse.Namespace) -> int:
