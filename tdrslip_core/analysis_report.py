@@ -16,6 +16,9 @@ by run.json's 'config' when it sets plate_x / plate_length, else ``AnalysisOptio
 defaults to the runway of config/sim.yaml (plates at x = 2.0 and 2.61, 0.6 m long each).
 Experiment name: run.json's 'experiment' when present, else from the folders as above.
 R-SLIP or TDR-SLIP: the plan's 'c_t_per_leg_nms' (> 0: TDR-SLIP), else its hip torque (!= 0).
+Velocities: the body's (/odom, what the paper's cameras saw) and the whole robot's CoM (URDF link
+masses, /odom, /joint_states: tdrslip_core.analysis.whole_robot_com), the model's point mass; both
+are compared with the model, the verdicts use the CoM when the bag has the URDF.
 """
 
 from __future__ import annotations

@@ -163,3 +163,33 @@ def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
     assert model.stance_range_s[0] == pytest.approx(min(s.stance_s for s in usable))
     assert cli_main(['anchor', 'identify', '--out', str(out), '--dampers', '2M']) == 2
     assert '2M' in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path):
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from model_plans import small_1m_atlas
+
+    from tdrslip_core.atlas import Atlas
+    from tdrslip_core.params import RobotParams
+    from tdrslip_core.planner import plan_running
+
+    atlas_file = small_1m_atlas(tmp_path / 'atlas.json')
+    probe = plan_running(RobotParams(), 100.0, '1M', atlas=Atlas.load(atlas_file))
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    template = 0.5 * (lo + hi)
+    rho = 0.9  # four identical 1M runs: sd 0, so the ratio is significant and applied
+    runs = [AnchorSample(f'r{i}', 0.06, 0.07 + 0.01 * i, 2.0, 2.0 * rho, 0.5, setting='1M') for i in range(4)]
+    path = tmp_path / 'anchor.yaml'
+    path.write_text(yaml.safe_dump(fit_anchor_set(runs).to_dict()))
+    r = subprocess.run([str(Path(sys.prefix) / 'bin' / 'tdrslip'), 'plan', '--speed', repr(rho * template),
+                        '--damper', '1M', '--atlas', str(atlas_file), '--anchor', str(path), '--json'],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    assert d['anchor_template_speed_mps'] == pytest.approx(template, rel=1e-3)
+    assert d['average_speed_mps'] == pytest.approx(d['anchor_template_speed_mps'], rel=1e-6)
