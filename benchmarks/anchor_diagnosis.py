@@ -117,7 +117,8 @@ def main() -> None:
             print(head, r['fault'])
             continue
         print(head, f"CoM {r['v_com']:.2f} m/s, no contact {r['no_contact']:.2f}, "
-              f"tracking {r['track_rms']:.3f} rad, pitch {r['pitch_mean']:+.3f} (p-p {r['pitch_pp']:.2f}) rad, "
+              f"tracking {r['track_rms']:.3f} rad, pitch {r['pitch_mean']:+.3f} "
+              f"(p-p {r['pitch_pp']:.2f}) rad, "
               f"slip {r['slip_median']:.2f} m/s, "
               f"peak Fz {r['peak_fz_mg']:.1f} m g")
 
