@@ -512,7 +512,8 @@ def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], war
               'planar kinematics (odometry + joint states). Fz / mg: mean plate force over whole strides '
               'against the weight (momentum balance). CoM Vx, Vz: the whole robot\'s centre of mass (URDF '
               'link masses, /odom and /joint_states), the model\'s point mass; body Vx, Vz: /odom, the body '
-              'box alone, as the paper\'s cameras saw it.', '']
+              'box alone, as the paper\'s cameras saw it. The plate Fz RMSE is dominated by the touchdown '
+              'spike of the legs\' mass meeting the ground, which the massless-leg model cannot have.', '']
     return '\n'.join(lines)
 
 
