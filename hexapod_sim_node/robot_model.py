@@ -56,7 +56,8 @@ RIM_SEGMENTS = 48  # facets: circular to r (1 - cos(pi / 96)) ~ 37 um; contact c
 #: RobotConfig fields that must be finite and > 0, and >= 0 (also the simulator's parameter ranges).
 ROBOT_POSITIVE = ('mass', 'hip_y', 'hip_y_middle', 'leg_l', 'leg_r', 'leg_width', 'leg_bar_width',
                   'leg_mass', 'rim_mass', 'k_t', 'hip_torque_limit', 'hip_speed_limit')
-ROBOT_NON_NEGATIVE = ('hip_kp', 'hip_kd', 'friction', 'rolling_friction')
+ROBOT_NON_NEGATIVE = ('hip_kp', 'hip_kd', 'friction', 'rolling_friction', 'rim_contact_stiffness',
+                      'rim_contact_damping')
 
 
 class ConfigError(ValueError):
@@ -89,6 +90,8 @@ class RobotConfig:
     hip_speed_limit: float
     friction: float
     rolling_friction: float
+    rim_contact_stiffness: float
+    rim_contact_damping: float
 
     def __post_init__(self) -> None:
         for name in ROBOT_POSITIVE:

@@ -291,6 +291,9 @@ class World:
         for k in self.knee_ids:
             pb.changeDynamics(self.robot, k, lateralFriction=r.friction, rollingFriction=r.rolling_friction,
                               spinningFriction=0.0, restitution=0.0, physicsClientId=c)
+            if r.rim_contact_stiffness > 0.0:  # the rubber tread (config/robot.yaml); 0: rigid contact
+                pb.changeDynamics(self.robot, k, contactStiffness=r.rim_contact_stiffness,
+                                  contactDamping=r.rim_contact_damping, physicsClientId=c)
         pb.setJointMotorControlArray(self.robot, self.joint_ids, pb.VELOCITY_CONTROL, forces=[0.0] * 12,
                                      physicsClientId=c)
         for j, q in zip(self.hip_ids, s.initial_hip_positions, strict=True):
@@ -305,6 +308,9 @@ class World:
                 low = min(low, float(np.min((arc @ rot.T)[:, 2])) + st[4][2])
             base_height = 1.0 - low + 0.003
         pb.resetBasePositionAndOrientation(self.robot, [x, y, base_height], orn, physicsClientId=c)
+        self._links = list(range(pb.getNumJoints(self.robot, physicsClientId=c)))
+        self._link_mass = np.array([pb.getDynamicsInfo(self.robot, j, physicsClientId=c)[0]
+                                    for j in [-1, *self._links]])
         self._read_state()
 
     def add_box(self, size: tuple[float, float, float], mass: float, position: tuple[float, float, float],
@@ -466,6 +472,34 @@ class World:
             out[:, :3] += s.plate_force_noise * z[:, :3]
             out[:, 3:] += s.plate_moment_noise * z[:, 3:]
         return out
+
+    def ground_force(self) -> np.ndarray:
+        """Total contact force (3,) on the robot from everything it touches (N, world frame): what
+        plates under every foot would measure."""
+        out = np.zeros(3)
+        rob = self.robot
+        for cp in self._contacts:
+            if cp[1] == rob:
+                sign = 1.0  # contact normal points from B to A: the force on A
+            elif cp[2] == rob:
+                sign = -1.0
+            else:
+                continue
+            nb, d1, d2 = cp[7], cp[11], cp[13]
+            for i in range(3):
+                out[i] += sign * (cp[9] * nb[i] + cp[10] * d1[i] + cp[12] * d2[i])
+        return out
+
+    def center_of_mass(self) -> tuple[np.ndarray, np.ndarray]:
+        """Whole-robot centre of mass and its velocity (world, m and m/s): pybullet's link
+        states (each link's CoM) weighted by the link masses; the body origin is the body's CoM."""
+        c = self.client
+        states = pb.getLinkStates(self.robot, self._links, computeLinkVelocity=1, computeForwardKinematics=1,
+                                  physicsClientId=c)
+        pos = np.array([self.base_position, *(s[0] for s in states)])
+        vel = np.array([self.base_linear_velocity, *(s[6] for s in states)])
+        m = self._link_mass
+        return m @ pos / m.sum(), m @ vel / m.sum()
 
     def rotation_matrix(self) -> np.ndarray:
         """Body-to-world rotation (3, 3)."""
