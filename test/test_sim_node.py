@@ -103,7 +103,11 @@ class Listener:
         return {'level': finals[-1].level, **{v.key: v.value for v in finals[-1].values}}
 
     def close(self) -> None:
+        # The publisher is transient local: leave nothing behind that a later simulator would receive.
+        self.executor.remove_node(self.node)
+        self.node.destroy_publisher(self.pub)
         self.node.destroy_node()
+        self.executor.shutdown()
 
 
 def _trajectory(names: list[str], t: np.ndarray, q: np.ndarray):
