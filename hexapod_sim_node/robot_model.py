@@ -38,7 +38,7 @@ import os
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import yaml
@@ -155,7 +155,54 @@ class RobotConfig:
         return RobotConfig(**values)
 
 
-def rim_arc_points(cfg: RobotConfig, n: int = RIM_SEGMENTS) -> np.ndarray:
+class LegLike(Protocol):
+    """What the leg's mass properties depend on (a RobotConfig or a LegGeometry)."""
+
+    @property
+    def leg_l(self) -> float: ...
+    @property
+    def leg_r(self) -> float: ...
+    @property
+    def leg_width(self) -> float: ...
+    @property
+    def leg_bar_width(self) -> float: ...
+    @property
+    def rim_mass(self) -> float: ...
+    @property
+    def beam_mass(self) -> float: ...
+    @property
+    def phi0(self) -> float: ...
+    @property
+    def rim_center(self) -> tuple[float, float, float]: ...
+
+
+@dataclass(frozen=True)
+class LegGeometry:
+    """The robot.* values a leg's mass properties need, for consumers without a whole RobotConfig
+    (the planner node declares only these)."""
+
+    leg_l: float
+    leg_r: float
+    leg_width: float
+    leg_bar_width: float
+    phi0_deg: float
+    leg_mass: float
+    rim_mass: float
+
+    @property
+    def beam_mass(self) -> float:
+        return self.leg_mass - self.rim_mass
+
+    @property
+    def phi0(self) -> float:
+        return math.radians(self.phi0_deg)
+
+    @property
+    def rim_center(self) -> tuple[float, float, float]:
+        return (self.leg_r * math.sin(self.phi0), 0.0, self.leg_r * math.cos(self.phi0))
+
+
+def rim_arc_points(cfg: LegLike, n: int = RIM_SEGMENTS) -> np.ndarray:
     """Points (n + 1, 3) of the rim arc in the rim frame, from the passive joint round the bottom."""
     cx, _, cz = cfg.rim_center
     a_joint = math.atan2(-math.cos(cfg.phi0), -math.sin(cfg.phi0))
@@ -163,7 +210,7 @@ def rim_arc_points(cfg: RobotConfig, n: int = RIM_SEGMENTS) -> np.ndarray:
     return np.stack([cx + cfg.leg_r * np.cos(a), np.zeros_like(a), cz + cfg.leg_r * np.sin(a)], axis=1)
 
 
-def rim_inertia(cfg: RobotConfig) -> tuple[np.ndarray, np.ndarray]:
+def rim_inertia(cfg: LegLike) -> tuple[np.ndarray, np.ndarray]:
     """Centre of mass (3,) and inertia tensor about it (3, 3) of the thin half-ring rim."""
     n = 4096
     pts = rim_arc_points(cfg, n)
@@ -179,7 +226,7 @@ def rim_inertia(cfg: RobotConfig) -> tuple[np.ndarray, np.ndarray]:
     return com, inertia
 
 
-def rim_inertia_about_joint(cfg: RobotConfig) -> float:
+def rim_inertia_about_joint(cfg: LegLike) -> float:
     """Moment of inertia of the rim about the passive joint's axis (kg m^2)."""
     com, inertia = rim_inertia(cfg)
     return float(inertia[1, 1] + cfg.rim_mass * (com[0] ** 2 + com[2] ** 2))
@@ -187,6 +234,21 @@ def rim_inertia_about_joint(cfg: RobotConfig) -> float:
 
 def _box_inertia(mass: float, sx: float, sy: float, sz: float) -> tuple[float, float, float]:
     return (mass * (sy**2 + sz**2) / 12.0, mass * (sx**2 + sz**2) / 12.0, mass * (sx**2 + sy**2) / 12.0)
+
+
+def beam_inertia(cfg: LegLike) -> np.ndarray:
+    """Inertia tensor (3, 3) of the beam about its centre (a bar, leg_bar_width x BEAM_THICKNESS x l)."""
+    return np.diag(_box_inertia(cfg.beam_mass, cfg.leg_bar_width, BEAM_THICKNESS, cfg.leg_l))
+
+
+def leg_inertia_about_hip(cfg: LegLike) -> float:
+    """Moment of inertia of one leg (beam + rim, spring at rest) about the hip axis (kg m^2): the
+    URDF's links (``generate_urdf``) by the parallel-axis theorem. What the hip motor accelerates
+    in recirculation."""
+    beam = float(beam_inertia(cfg)[1, 1]) + cfg.beam_mass * (cfg.leg_l / 2.0) ** 2
+    com, rim = rim_inertia(cfg)
+    # The rim frame's origin (passive joint) is at z = -leg_l from the hip.
+    return beam + float(rim[1, 1]) + cfg.rim_mass * (float(com[0]) ** 2 + (float(com[2]) - cfg.leg_l) ** 2)
 
 
 def rim_mesh_obj(cfg: RobotConfig) -> str:
@@ -229,7 +291,7 @@ def generate_urdf(cfg: RobotConfig, rim_mesh_uri: str) -> str:
              f'    <visual><geometry><box size="{sx} {sy} {sz}"/></geometry></visual>\n',
              f'    <collision><geometry><box size="{sx} {sy} {sz}"/></geometry></collision>\n',
              '  </link>\n']
-    beam_i = np.diag(_box_inertia(cfg.beam_mass, cfg.leg_bar_width, BEAM_THICKNESS, cfg.leg_l))
+    beam_i = beam_inertia(cfg)
     rim_com, rim_i = rim_inertia(cfg)
     for leg, (hx, hy, hz) in cfg.hip_positions.items():
         parts += [

@@ -8,12 +8,14 @@ period is T = T_s + T_f; its stances alternate between tripod A (L1, R2, L3) and
 - stance, T_s: the hip angle follows the plan, q = pi/2 - theta(t) (level body; q = 0 is the
   beam straight down, q increasing turns the leg forward), feedforward effort +tau_per_leg
   (it does positive work on forward running, which is +q);
-- recirculation, T_s + 2 T_f (two model flights and the other tripod's stance): a cubic Hermite
-  from (q_LO, qdot_LO) to (q_TD + 2 pi, qdot_TD), continuous in position and velocity, effort 0.
-  Its velocity is a quadratic in time with the two end rates; it is non-negative (the leg
-  keeps turning forward) whenever both end rates are >= 0 and the mean rate
-  (2 pi - sweep) / (T_s + 2 T_f) is at least the mean of the end rates - true by a wide margin
-  for running plans (see ``recirculation_speed_range``).
+- recirculation, T_s + 2 T_f (two model flights and the other tripod's stance): from
+  (q_LO, qdot_LO) to (q_TD + 2 pi, qdot_TD), continuous in position and velocity, effort 0, with
+  the flat-topped rate profile of ``recirculation`` (shape p = ``ModelPlan.recirculation_shape``):
+  qdot = linear between the end rates + c (1 - |2s - 1|^p), s the fraction of the recirculation.
+  p = 2 is the cubic Hermite (parabolic rate); a larger p flattens the top towards the mean
+  rate, lowering the peak hip speed at the cost of a larger acceleration near the ends (the
+  planner picks p against the motor's torque-speed line). The rate is non-negative whenever both
+  end rates are >= 0 and the mean rate exceeds their mean - true for running plans.
 
 All three legs of a tripod get the identical trajectory, and q_B(t) = q_A(t - T) in steady
 running, so the tripods are synchronized and in antiphase by construction.
@@ -78,6 +80,10 @@ TRIPOD_COLUMNS: tuple[tuple[int, ...], tuple[int, ...]] = (
     tuple(HIP_JOINTS.index(f'{leg}_hip') for leg in TRIPOD_B),
 )
 TWO_PI = 2.0 * math.pi
+#: Range of the recirculation's shape exponent p: 2 is the cubic Hermite; beyond ~64 the rate
+#: profile is a rectangle with near-vertical edges (unbounded acceleration).
+RECIRCULATION_SHAPE_MIN = 2.0
+RECIRCULATION_SHAPE_MAX = 64.0
 
 Tripod = Literal[0, 1]
 Phase = Literal['standing', 'ramp', 'running']
@@ -133,7 +139,8 @@ class ModelPlan:
     theta, theta_dot, phi, phi_dot: the model's coordinates (rad) and rates (rad/s) at t;
     stance_s, flight_s: model stance and flight times (s); beta: landing angle (rad, = theta[0]);
     tau_per_leg: hip torque of one leg (N m, > 0 does positive work on forward running; the
-    model's tripod torque is TRIPOD_LEGS times this); plan_id: increments per new plan.
+    model's tripod torque is TRIPOD_LEGS times this); plan_id: increments per new plan;
+    recirculation_shape: the exponent p of the recirculation's rate profile (``recirculation``).
     """
 
     plan_id: int
@@ -146,6 +153,7 @@ class ModelPlan:
     flight_s: float
     beta: float
     tau_per_leg: float
+    recirculation_shape: float = 2.0
 
     def __post_init__(self) -> None:
         if isinstance(self.plan_id, bool) or not isinstance(self.plan_id, (int, np.integer)):
@@ -157,6 +165,12 @@ class ModelPlan:
         object.__setattr__(self, 'flight_s', _finite('flight_s', self.flight_s, positive=True))
         object.__setattr__(self, 'beta', _finite('beta', self.beta))
         object.__setattr__(self, 'tau_per_leg', _finite('tau_per_leg', self.tau_per_leg))
+        p = _finite('recirculation_shape', self.recirculation_shape)
+        if not RECIRCULATION_SHAPE_MIN <= p <= RECIRCULATION_SHAPE_MAX:
+            msg = (f'recirculation_shape = {self.recirculation_shape!r} must be in '
+                   f'[{RECIRCULATION_SHAPE_MIN:g}, {RECIRCULATION_SHAPE_MAX:g}]')
+            raise GaitError(msg)
+        object.__setattr__(self, 'recirculation_shape', p)
         t = self.t
         if t[0] != 0.0 or np.any(np.diff(t) <= 0.0):
             msg = 't must start at 0 (touchdown) and strictly increase'
@@ -241,7 +255,8 @@ class StridePrediction:
 
 
 def plan_from_fixed_point(fp: FixedPoint, robot: RobotParams, *, plan_id: int, samples: int = 201,
-                          flight_samples: int = 0) -> tuple[ModelPlan, StridePrediction]:
+                          flight_samples: int = 0, recirculation_shape: float = 2.0
+                          ) -> tuple[ModelPlan, StridePrediction]:
     """The plan and the stride prediction of a fixed point, in the units of ``robot``.
 
     ``fp.params`` is dimensionless with the length unit robot.l0 / fp.params.l0 (exactly
@@ -266,7 +281,8 @@ def plan_from_fixed_point(fp: FixedPoint, robot: RobotParams, *, plan_id: int, s
     tau_leg = fp.params.tau * force * length / TRIPOD_LEGS
     plan = ModelPlan(plan_id=plan_id, t=st.t * time, theta=st.theta, theta_dot=st.theta_dot / time,
                      phi=st.phi, phi_dot=st.phi_dot / time, stance_s=stride.stance_time * time,
-                     flight_s=stride.flight_time * time, beta=fp.beta, tau_per_leg=tau_leg)
+                     flight_s=stride.flight_time * time, beta=fp.beta, tau_per_leg=tau_leg,
+                     recirculation_shape=recirculation_shape)
     nf = flight_samples or max(2, round(samples * stride.flight_time / stride.stance_time))
     tf = np.linspace(0.0, stride.flight_time, nf)[1:]
     lo = stride.liftoff
@@ -292,20 +308,91 @@ def _hermite(s: FloatArray, h: FloatArray | float, q0: FloatArray | float, v0: F
     return np.asarray(q, dtype=np.float64), np.asarray(v, dtype=np.float64)
 
 
+def recirculation(s: ArrayLike, duration: FloatArray | float, q0: FloatArray | float,
+                  v0: FloatArray | float, q1: FloatArray | float, v1: FloatArray | float,
+                  shape: FloatArray | float) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The recirculation from (q0, v0) to (q1, v1) over ``duration`` at fractions s in [0, 1]:
+    position, rate and acceleration (d/dt).
+
+    Rate: v(s) = v0 + (v1 - v0) s + c g(s), g(s) = 1 - |2s - 1|^p (p = ``shape`` >= 2), with c
+    from the travel, mean of g = p / (p + 1):  c = (p + 1) / p ((q1 - q0) / duration - (v0 + v1) / 2).
+    p = 2 is the cubic Hermite. As p grows the peak rate falls towards the mean rate and the
+    acceleration at the ends, (v1 - v0 + 2 p c) / duration, grows: the shape trades hip speed for
+    hip torque (leg inertia).
+    """
+    s = np.asarray(s, dtype=np.float64)
+    p = np.asarray(shape, dtype=np.float64)
+    h = np.asarray(duration, dtype=np.float64)
+    q0a, v0a, v1a = (np.asarray(x, dtype=np.float64) for x in (q0, v0, v1))
+    c = (p + 1.0) / p * ((np.asarray(q1, dtype=np.float64) - q0a) / h - 0.5 * (v0a + v1a))
+    u = 2.0 * s - 1.0
+    au = np.abs(u)
+    aup = au**p
+    g = 1.0 - aup
+    big_g = s - (u * aup + 1.0) / (2.0 * (p + 1.0))  # integral of g from 0 to s
+    dg = -2.0 * p * np.sign(u) * au ** (p - 1.0)
+    q = q0a + h * (v0a * s + 0.5 * (v1a - v0a) * s * s + c * big_g)
+    v = v0a + (v1a - v0a) * s + c * g
+    a = ((v1a - v0a) + c * dg) / h
+    return (np.asarray(q, dtype=np.float64), np.asarray(v, dtype=np.float64),
+            np.asarray(a, dtype=np.float64))
+
+
+#: Samples of the recirculation in ``recirculation_speed_range`` and ``leg_cycle``.
+RECIRCULATION_SAMPLES = 2001
+
+
 def recirculation_speed_range(plan: ModelPlan, next_plan: ModelPlan | None = None) -> tuple[float, float]:
     """Lowest and highest hip rate (rad/s) of the recirculation from ``plan``'s liftoff to
-    ``next_plan``'s touchdown (default: the same plan) over T_s + 2 T_f of the next plan."""
+    ``next_plan``'s touchdown (default: the same plan) over T_s + 2 T_f of the next plan, in
+    ``plan``'s recirculation shape."""
     nxt = plan if next_plan is None else next_plan
     duration = nxt.stance_s + 2.0 * nxt.flight_s
-    a, b = plan.qdot_liftoff, nxt.qdot_touchdown
-    mean = (nxt.q_touchdown + TWO_PI - plan.q_liftoff) / duration
-    c = 6.0 * mean - 3.0 * (a + b)  # v(s) = a + (b - a) s + c s (1 - s)
-    candidates = [a, b]
-    if c != 0.0:
-        s = 0.5 + (b - a) / (2.0 * c)
-        if 0.0 < s < 1.0:
-            candidates.append(a + (b - a) * s + c * s * (1.0 - s))
-    return min(candidates), max(candidates)
+    _, v, _ = recirculation(np.linspace(0.0, 1.0, RECIRCULATION_SAMPLES), duration, plan.q_liftoff,
+                            plan.qdot_liftoff, nxt.q_touchdown + TWO_PI, nxt.qdot_touchdown,
+                            plan.recirculation_shape)
+    return float(np.min(v)), float(np.max(v))
+
+
+@dataclass(frozen=True, eq=False)
+class LegCycle:
+    """One leg's commanded cycle in steady running (2 T, from its touchdown): times t (s), hip
+    angle q (rad, the cycle's first touchdown at q_TD), rate qdot (rad/s), acceleration qddot
+    (rad/s^2), feedforward effort (N m) and a stance mask. What ``TripodGait`` commands after the
+    ramp, from the same functions (the stance's acceleration by finite differences of its rates)."""
+
+    t: FloatArray
+    q: FloatArray
+    qdot: FloatArray
+    qddot: FloatArray
+    effort: FloatArray
+    stance: NDArray[np.bool_]
+
+    @property
+    def peak_recirculation_speed(self) -> float:
+        return float(np.max(np.abs(self.qdot[~self.stance])))
+
+
+def leg_cycle(plan: ModelPlan, *, shape: float | None = None, samples: int = RECIRCULATION_SAMPLES
+              ) -> LegCycle:
+    """The leg cycle of ``plan`` in steady running (``shape`` overrides the plan's recirculation
+    shape, e.g. to compare shapes)."""
+    p = plan.recirculation_shape if shape is None else shape
+    th = plan.theta
+    q_st = math.pi / 2.0 - th
+    v_st = -plan.theta_dot
+    a_st = np.gradient(v_st, plan.t, edge_order=2)
+    duration = plan.stance_s + 2.0 * plan.flight_s
+    s = np.linspace(0.0, 1.0, samples)[1:]
+    q_r, v_r, a_r = recirculation(s, duration, plan.q_liftoff, plan.qdot_liftoff,
+                                  plan.q_touchdown + TWO_PI, plan.qdot_touchdown, p)
+    n_st, n_r = plan.t.size, s.size
+    return LegCycle(
+        t=np.concatenate([plan.t, plan.stance_s + s * duration]),
+        q=np.concatenate([q_st, q_r]), qdot=np.concatenate([v_st, v_r]),
+        qddot=np.concatenate([a_st, a_r]),
+        effort=np.concatenate([np.full(n_st, plan.tau_per_leg), np.zeros(n_r)]),
+        stance=np.concatenate([np.ones(n_st, dtype=np.bool_), np.zeros(n_r, dtype=np.bool_)]))
 
 
 @dataclass(frozen=True)
@@ -532,6 +619,7 @@ class TripodGait:
         QLO = np.array([e.plan.q_liftoff for e in epochs])
         VLO = np.array([e.plan.qdot_liftoff for e in epochs])
         TAU = np.array([e.plan.tau_per_leg for e in epochs])
+        P = np.array([e.plan.recirculation_shape for e in epochs])
 
         turns = TWO_PI * (k // 2)
         td = W0[e_of_k] + (k - K0[e_of_k]) * T[e_of_k]
@@ -565,14 +653,13 @@ class TripodGait:
             qb = np.where(retarget, q1_old, q1)
             vb = np.where(retarget, v1_old, v1)
             h = tb - t0
-            qa, va = _hermite((wr - t0) / h, h, q0, v0, qb, vb)
+            qa, va, _ = recirculation((wr - t0) / h, h, q0, v0, qb, vb, P[er])
             if np.any(retarget):
                 late = retarget & (wr > t_sw)
                 hs = t_old - t0
-                qs, vs = _hermite((t_sw - t0) / hs, hs, q0, v0, q1_old, v1_old)
-                h2 = t1 - t_sw
-                q2, v2 = _hermite((wr - t_sw) / np.where(late, h2, 1.0), np.where(late, h2, 1.0),
-                                  qs, vs, q1, v1)
+                qs, vs, _ = recirculation((t_sw - t0) / hs, hs, q0, v0, q1_old, v1_old, P[er])
+                h2 = np.where(late, t1 - t_sw, 1.0)
+                q2, v2, _ = recirculation((wr - t_sw) / h2, h2, qs, vs, q1, v1, P[en])
                 qa = np.where(late, q2, qa)
                 va = np.where(late, v2, va)
             q[rec] = qa

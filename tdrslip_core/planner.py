@@ -12,6 +12,18 @@ are searched afresh. Along each branch of fixed points (consecutive landing angl
 average speed is interpolated to bracket the request, and Newton's method on
 (v, alpha, beta) solves P(v, alpha | beta) = (v, alpha) together with v_avg = v_request.
 
+Anchor-aware (``limits``, a ``RobotLimits``): every stable candidate at the requested speed is
+judged over the gait's whole leg cycle as ``tdrslip_core.gait.leg_cycle`` commands it (model
+stance, then the recirculation), for each recirculation shape of RECIRCULATION_SHAPES; the shape
+with the largest smallest hard margin is kept (``assess_limits``). Hard limits: hip speed (peak
+|qdot| <= no-load speed) and hip torque (stance torque per leg plus leg inertia x commanded
+acceleration within the torque-speed line tau <= tau_stall (1 - |qdot| / w_noload) when driving,
+|tau| <= tau_stall when braking). Soft: friction demand (peak |Fx| / Fy of the stance against
+the rim's times the ground's coefficient), reported and preferred lower among near-equally robust
+candidates. Criteria: 'robust' (largest stability margin) or 'similar_ics' (the paper's choice:
+across the leg settings of SIMILAR_ICS_DAMPERS at one speed, the feasible set with the closest
+touchdown states, ``plan_similar_ics``).
+
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
 that is not the energy eigenvalue 1.
@@ -29,6 +41,7 @@ import numpy as np
 
 from tdrslip_core.atlas import Atlas, AtlasPoint
 from tdrslip_core.damper import resolve_damper
+from tdrslip_core.gait import GaitError, leg_cycle, plan_from_fixed_point
 from tdrslip_core.params import ModelParams, RobotParams
 from tdrslip_core.return_map import (
     ASYMPTOTICALLY_STABLE,
@@ -45,6 +58,124 @@ SPEED_RTOL = 1e-6
 DEFAULT_TAUS = tuple(round(0.1 * i, 10) for i in range(1, 11))
 DEFAULT_BETAS = tuple(math.radians(b) for b in range(60, 90))
 DEFAULT_RSLIP_V = tuple(round(0.6 + 0.05 * i, 10) for i in range(49))
+#: Recirculation shapes p the planner tries (``tdrslip_core.gait.recirculation``; 2 = cubic Hermite).
+RECIRCULATION_SHAPES = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0)
+#: Candidates whose robustness is within this of the best count as equally robust; among them
+#: the lowest friction demand wins (friction is a soft limit).
+ROBUSTNESS_TIE = 0.02
+CRITERIA = ('robust', 'similar_ics')
+#: Stance samples of a plan's stride (gait.plan_from_fixed_point's default).
+PLAN_SAMPLES = 201
+#: The paper's three leg settings, planned together by the similar-ICs criterion.
+SIMILAR_ICS_DAMPERS = ('none', '500k', '1M')
+LIMIT_UNITS = {'hip_speed': 'rad/s', 'hip_torque': 'N m', 'friction': ''}
+LIMIT_TEXT = {'hip_speed': 'hip speed', 'hip_torque': 'hip stall torque (torque-speed line)',
+              'friction': 'friction coefficient'}
+
+
+@dataclass(frozen=True)
+class RobotLimits:
+    """What the robot can do (config/robot.yaml): hip no-load speed (rad/s) and stall torque (N m,
+    one motor per leg, torque falling linearly to 0 at the no-load speed), one leg's inertia about
+    the hip (kg m^2, hexapod_sim_node.robot_model.leg_inertia_about_hip) and the friction
+    coefficient available at the rim (the rim's times the ground's)."""
+
+    hip_speed: float
+    hip_torque: float
+    leg_inertia: float
+    friction: float
+
+    def __post_init__(self) -> None:
+        for name in ('hip_speed', 'hip_torque', 'leg_inertia', 'friction'):
+            x = getattr(self, name)
+            if not isinstance(x, (int, float)) or not math.isfinite(x) or x <= 0.0:
+                msg = f'{name} = {x!r} must be a finite number > 0'
+                raise ValueError(msg)
+
+
+@dataclass(frozen=True)
+class LimitCheck:
+    """One limit: the plan's demand against the available value (margin = available - demand)."""
+
+    name: str
+    demand: float
+    available: float
+    hard: bool
+
+    @property
+    def margin(self) -> float:
+        return self.available - self.demand
+
+    @property
+    def relative_margin(self) -> float:
+        return self.margin / self.available
+
+    @property
+    def unit(self) -> str:
+        return LIMIT_UNITS[self.name]
+
+
+@dataclass(frozen=True)
+class LimitsReport:
+    """A plan's limits over its leg cycle, with the recirculation shape chosen for it."""
+
+    checks: tuple[LimitCheck, ...]
+    recirculation_shape: float
+    peak_recirculation_speed: float  # rad/s, with that shape
+    peak_recirculation_speed_hermite: float  # rad/s, with the cubic Hermite (shape 2)
+
+    @property
+    def feasible(self) -> bool:
+        return all(c.margin >= 0.0 for c in self.checks if c.hard)
+
+    @property
+    def binding(self) -> LimitCheck:
+        """The hard limit with the smallest relative margin."""
+        return min((c for c in self.checks if c.hard), key=lambda c: c.relative_margin)
+
+    def check(self, name: str) -> LimitCheck:
+        return next(c for c in self.checks if c.name == name)
+
+
+def _torque_checks(cycle: Any, limits: RobotLimits) -> tuple[LimitCheck, LimitCheck]:
+    """Hip speed and the stall torque the cycle needs on the torque-speed line."""
+    w = np.abs(cycle.qdot)
+    speed = LimitCheck('hip_speed', float(np.max(w)), limits.hip_speed, True)
+    tau = cycle.effort + limits.leg_inertia * cycle.qddot
+    driving = tau * cycle.qdot > 0.0
+    room = 1.0 - w / limits.hip_speed  # fraction of the stall torque left at that speed
+    with np.errstate(divide='ignore'):
+        need = np.where(driving, np.where(room > 0.0, np.abs(tau) / np.maximum(room, 1e-300), math.inf),
+                        np.abs(tau))
+    return speed, LimitCheck('hip_torque', float(np.max(need)), limits.hip_torque, True)
+
+
+def assess_limits(fp: FixedPoint, robot: RobotParams, limits: RobotLimits, *,
+                  shapes: Sequence[float] = RECIRCULATION_SHAPES) -> LimitsReport:
+    """The fixed point's demands over the gait's leg cycle against ``limits``, in the
+    recirculation shape (of ``shapes``) with the largest smallest relative hard margin."""
+    from tdrslip_core.stride import simulate_stride
+
+    plan, _ = plan_from_fixed_point(fp, robot, plan_id=0)
+    # The sampled stride, as the plan reports its peak_friction (the kernel's figure depends on
+    # the sampling near liftoff, where the demand grows without bound).
+    demand = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=PLAN_SAMPLES).peak_friction
+    friction = LimitCheck('friction', float(demand), limits.friction, False)
+    best: tuple[float, float, tuple[LimitCheck, LimitCheck], float] | None = None
+    hermite = math.nan
+    for p in shapes:
+        cycle = leg_cycle(plan, shape=p)
+        checks = _torque_checks(cycle, limits)
+        peak = cycle.peak_recirculation_speed
+        if p == 2.0:
+            hermite = peak
+        score = min(c.relative_margin for c in checks)
+        if best is None or score > best[0]:
+            best = (score, p, checks, peak)
+    assert best is not None
+    if math.isnan(hermite):
+        hermite = leg_cycle(plan, shape=2.0).peak_recirculation_speed
+    return LimitsReport((*best[2], friction), best[1], best[3], hermite)
 
 
 @dataclass(frozen=True)
@@ -52,7 +183,9 @@ class Plan:
     """The planner's answer. ``ok`` False: ``reason`` names why and nothing else is meaningful
     except ``feasible_speed_mps`` (overall span, None when no stable running exists for the
     damper) and ``feasible_intervals_mps`` (the speed intervals between neighbouring stable
-    fixed points on the search grid, merged)."""
+    fixed points on the search grid, merged; the template's, robot limits not applied), and for
+    reason 'exceeds_robot_limits' ``limits`` (the checks of the stable point closest to
+    feasible)."""
 
     ok: bool
     reason: str
@@ -63,6 +196,12 @@ class Plan:
     feasible_speed_mps: tuple[float, float] | None
     fixed_point: FixedPoint | None = field(default=None, repr=False)
     feasible_intervals_mps: tuple[tuple[float, float], ...] = ()
+    limits: LimitsReport | None = None  # None: planned without robot limits
+    criterion: str = 'robust'
+
+    @property
+    def recirculation_shape(self) -> float:
+        return 2.0 if self.limits is None else self.limits.recirculation_shape
 
     @property
     def model(self) -> ModelParams | None:
@@ -333,15 +472,20 @@ def _pairs_with_free(cands: list[_Candidate], conservative: bool
             + neighbours(lambda c: c.beta, lambda c: c.params.tau, 'tau'))
 
 
-def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
-                 atlas: Atlas | None = None, taus: Sequence[float] | None = None,
-                 betas: Sequence[float] | None = None) -> Plan:
-    """The most robust stable fixed point running at ``speed_mps`` with ``damper``.
+@dataclass
+class _Search:
+    """The stable fixed points running at one requested speed with one damper (or the refusal)."""
 
-    ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
-    c_t and the planned torque. Raises ValueError only for malformed input (NaN, negative
-    speed, unknown damper); an infeasible request returns ``ok=False`` with a reason.
-    """
+    label: str
+    base: RobotParams
+    intervals: list[tuple[float, float]]
+    solutions: list[tuple[FixedPoint, LimitsReport | None]]
+    refusal: Plan | None = None
+
+
+def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas: Atlas | None,
+            taus: Sequence[float] | None, betas: Sequence[float] | None,
+            limits: RobotLimits | None) -> _Search:
     if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
         msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
         raise ValueError(msg)
@@ -368,12 +512,12 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     intervals = [(lo * base.speed_scale, hi * base.speed_scale)
                  for lo, hi in feasible_intervals(cands, conservative)]
     feasible = (intervals[0][0], intervals[-1][1]) if intervals else None
+    out = _Search(label, base, intervals, [])
     if not stable:
-        return Plan(False, 'no_stable_fixed_point',
-                    f'no stable fixed point for damper {label} (c~ = {model_c.c:.4g}) over the '
-                    f'searched torques and landing angles', speed_mps, label, base, None)
-    best: FixedPoint | None = None
-    best_r = -math.inf
+        out.refusal = Plan(False, 'no_stable_fixed_point',
+                           f'no stable fixed point for damper {label} (c~ = {model_c.c:.4g}) over the '
+                           f'searched torques and landing angles', speed_mps, label, base, None)
+        return out
     for a, b, free in _pairs_with_free(cands, conservative):
         if not (a.stable or b.stable):
             continue
@@ -390,27 +534,154 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
             continue
         if abs(fp.average_speed - target) > SPEED_RTOL * target:
             continue
-        r = robustness(fp)
-        if r > best_r:
-            best, best_r = fp, r
-    if best is None:
+        report = None
+        if limits is not None:
+            try:
+                report = assess_limits(fp, _robot_of(fp, base), limits)
+            except GaitError:
+                continue  # no stance to command
+        out.solutions.append((fp, report))
+    if not out.solutions:
         assert feasible is not None
         spans = ', '.join(f'{lo:.3f}-{hi:.3f}' for lo, hi in intervals)
-        return Plan(False, 'speed_out_of_range',
-                    f'no stable fixed point runs at {speed_mps:g} m/s with damper {label}; stable '
-                    f'running found at {spans} m/s', speed_mps, label, base, feasible,
-                    feasible_intervals_mps=tuple(intervals))
-    robot_used = RobotParams.from_model(best.params, mass=base.mass, l0=base.l0,
-                                        legs_in_stance=base.legs_in_stance, g=base.g)
-    full = fixed_point_at(best.params, best.beta, best.v, best.alpha)
+        out.refusal = Plan(False, 'speed_out_of_range',
+                           f'no stable fixed point runs at {speed_mps:g} m/s with damper {label}; stable '
+                           f'running found at {spans} m/s', speed_mps, label, base, feasible,
+                           feasible_intervals_mps=tuple(intervals))
+        return out
+    if limits is not None and not any(r is not None and r.feasible for _, r in out.solutions):
+        out.refusal = _limits_refusal(out, speed_mps, feasible)
+    return out
+
+
+def _robot_of(fp: FixedPoint, base: RobotParams) -> RobotParams:
+    return RobotParams.from_model(fp.params, mass=base.mass, l0=base.l0,
+                                  legs_in_stance=base.legs_in_stance, g=base.g)
+
+
+def _fmt(x: float) -> str:
+    return f'{x:.3g}' if math.isfinite(x) else 'unbounded'
+
+
+def _limits_refusal(search: _Search, speed_mps: float, feasible: tuple[float, float] | None) -> Plan:
+    """Every stable point breaks a hard limit: name the one the closest-to-feasible point breaks,
+    with the least demand of it over all the points."""
+    reports = [r for _, r in search.solutions if r is not None]
+    closest = max(reports, key=lambda r: r.binding.relative_margin)
+    name = closest.binding.name
+    least = min(r.check(name).demand for r in reports)
+    unit = LIMIT_UNITS[name]
+    fp = next(f for f, r in search.solutions if r is closest)
+    msg = (f'every stable fixed point at {speed_mps:g} m/s with damper {search.label} needs >= '
+           f'{_fmt(least)} {unit} of {LIMIT_TEXT[name]} (limit {closest.binding.available:.3g} {unit})')
+    return Plan(False, 'exceeds_robot_limits', msg, speed_mps, search.label, search.base, feasible,
+                fp, feasible_intervals_mps=tuple(search.intervals), limits=closest)
+
+
+def _feasible(search: _Search) -> list[tuple[FixedPoint, LimitsReport | None]]:
+    return [(fp, r) for fp, r in search.solutions if r is None or r.feasible]
+
+
+def _most_robust(options: list[tuple[FixedPoint, LimitsReport | None]]
+                 ) -> tuple[FixedPoint, LimitsReport | None]:
+    """Largest stability margin; among those within ROBUSTNESS_TIE of it, the lowest friction
+    demand (friction is soft) when limits were applied."""
+    best_r = max(robustness(fp) for fp, _ in options)
+    close = [(fp, r) for fp, r in options if robustness(fp) >= best_r - ROBUSTNESS_TIE]
+    if all(r is not None for _, r in close):
+        return min(close, key=lambda o: (o[1].check('friction').demand if o[1] else 0.0,
+                                         -robustness(o[0])))
+    return max(options, key=lambda o: robustness(o[0]))
+
+
+def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsReport | None,
+            criterion: str, note: str = '') -> Plan:
+    robot_used = _robot_of(fp, search.base)
+    full = fixed_point_at(fp.params, fp.beta, fp.v, fp.alpha)
     from tdrslip_core.stride import simulate_stride
 
-    stride = simulate_stride(best.params, best.beta, best.v, best.alpha, samples=201)
+    stride = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=PLAN_SAMPLES)
     full = FixedPoint(params=full.params, beta=full.beta, v=full.v, alpha=full.alpha,
                       residual=full.residual, eigenvalues=full.eigenvalues,
                       stability=full.stability, stride=stride)
-    return Plan(True, 'ok', f'{full.stability} fixed point at {speed_mps:g} m/s', speed_mps, label,
-                robot_used, feasible, full, feasible_intervals_mps=tuple(intervals))
+    iv = search.intervals
+    feasible = (iv[0][0], iv[-1][1]) if iv else None
+    return Plan(True, 'ok', f'{full.stability} fixed point at {speed_mps:g} m/s{note}', speed_mps,
+                search.label, robot_used, feasible, full, feasible_intervals_mps=tuple(iv),
+                limits=report, criterion=criterion)
+
+
+def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
+                 atlas: Atlas | None = None, taus: Sequence[float] | None = None,
+                 betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
+                 criterion: str = 'robust') -> Plan:
+    """The stable fixed point running at ``speed_mps`` with ``damper`` that ``criterion`` picks.
+
+    ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
+    c_t and the planned torque. With ``limits`` only points the robot can execute qualify
+    (module docstring). criterion 'robust': the largest stability margin; 'similar_ics': this
+    damper's member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
+    ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
+    infeasible request returns ``ok=False`` with a reason.
+    """
+    if criterion not in CRITERIA:
+        msg = f'criterion = {criterion!r} is not one of {", ".join(CRITERIA)}'
+        raise ValueError(msg)
+    if criterion == 'similar_ics':
+        label = damper if isinstance(damper, str) else f'{float(damper):g}'
+        dampers: tuple[str | float, ...] = tuple(SIMILAR_ICS_DAMPERS)
+        if label not in SIMILAR_ICS_DAMPERS:
+            dampers = (*dampers, damper)
+        return plan_similar_ics(robot, speed_mps, dampers, atlas=atlas, taus=taus, betas=betas,
+                                limits=limits)[label]
+    search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits)
+    if search.refusal is not None:
+        return search.refusal
+    fp, report = _most_robust(_feasible(search))
+    return _finish(search, speed_mps, fp, report, criterion)
+
+
+def ic_distance(a: FixedPoint, b: FixedPoint) -> float:
+    """Distance of two touchdown states for the similar-ICs criterion: sqrt((dv / v_mean)^2 +
+    dalpha^2 + dbeta^2), speed relative to the pair's mean, angles in radians (so 0.1 of relative
+    speed weighs as 0.1 rad = 5.7 deg). Dimensionless v: independent of the robot's scale."""
+    dv = (a.v - b.v) / (0.5 * (a.v + b.v))
+    return math.sqrt(dv * dv + (a.alpha - b.alpha) ** 2 + (a.beta - b.beta) ** 2)
+
+
+def plan_similar_ics(robot: RobotParams, speed_mps: float,
+                     dampers: Sequence[str | float] = SIMILAR_ICS_DAMPERS,
+                     *, atlas: Atlas | None = None, taus: Sequence[float] | None = None,
+                     betas: Sequence[float] | None = None, limits: RobotLimits | None = None
+                     ) -> dict[str, Plan]:
+    """The paper's choice (Section IV): one feasible stable fixed point per leg setting at
+    ``speed_mps``, the set whose touchdown states (v, alpha, beta) are closest - the smallest sum
+    of pairwise ``ic_distance``; ties go to the larger summed robustness. A setting with no
+    feasible point gets its refusal and the others are matched among themselves. Keys: the
+    damper labels."""
+    searches = {}
+    for d in dampers:
+        srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits)
+        searches[srch.label] = srch
+    options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
+    out: dict[str, Plan] = {k: srch.refusal for k, srch in searches.items() if srch.refusal is not None}
+    if not options:
+        return out
+    keys = list(options)
+    best: tuple[float, float, tuple[int, ...]] | None = None
+    for combo in itertools.product(*(range(len(options[k])) for k in keys)):
+        fps = [options[k][i][0] for k, i in zip(keys, combo, strict=True)]
+        spread = sum(ic_distance(a, b) for a, b in itertools.combinations(fps, 2))
+        score = (spread, -sum(robustness(fp) for fp in fps), combo)
+        if best is None or score[:2] < best[:2]:
+            best = score
+    assert best is not None
+    spread = best[0]
+    for k, i in zip(keys, best[2], strict=True):
+        fp, report = options[k][i]
+        note = f' (similar ICs across {", ".join(keys)}: summed distance {spread:.3g})'
+        out[k] = _finish(searches[k], speed_mps, fp, report, 'similar_ics', note)
+    return out
 
 
 def default_grid() -> SearchGrid:

@@ -8,10 +8,13 @@ Three topics, all RELIABLE + TRANSIENT_LOCAL, depth 1 (``PLAN_QOS``):
   [tau_tripod] (N m, the model's hip torque, a whole tripod; > 0 does positive work).
 - ``/plan/summary`` diagnostic_msgs/DiagnosticStatus name 'tdrslip_plan', KeyValue strings:
   from the plan 'plan_id', 'period_s', 'stance_s', 'flight_s', 'beta_deg', 'tau_per_leg_nm',
-  'tau_tripod_nm', 'duty_factor', 'flight_fraction', 'trajectory_points', 'trajectory_crc32';
+  'tau_tripod_nm', 'duty_factor', 'flight_fraction', 'recirculation_shape', 'trajectory_points',
+  'trajectory_crc32';
   from the planner (``extra``, at least REQUIRED_EXTRA) 'speed_mps' (requested),
-  'average_speed_mps', 'stability', and anything else it wants to report. Floats are written
-  with repr(), so they parse back exactly.
+  'average_speed_mps', 'stability', and anything else it wants to report, e.g. the robot limits
+  (``limits_values``: 'limits' = the names, then per name 'limit_<name>_demand', '_available',
+  '_margin', '_unit', '_hard', and 'limits_binding', 'limits_feasible'). Floats are written with
+  repr(), so they parse back exactly.
 - ``/plan/prediction`` std_msgs/Float64MultiArray: dim[0] label PREDICTION_LABEL size 5, dim[1]
   label 'sample' size N, data row-major (5 x N) over one stride (stance then flight).
 
@@ -26,6 +29,7 @@ from __future__ import annotations
 import math
 import zlib
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 from builtin_interfaces.msg import Duration, Time
@@ -35,6 +39,9 @@ from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from tdrslip_core.gait import TRIPOD_LEGS, ModelPlan, StridePrediction
+
+if TYPE_CHECKING:
+    from tdrslip_core.planner import LimitsReport
 
 TRAJECTORY_TOPIC = '/plan/trajectory'
 SUMMARY_TOPIC = '/plan/summary'
@@ -124,6 +131,7 @@ def make_plan_messages(plan: ModelPlan, prediction: StridePrediction, extra: Map
         'tau_tripod_nm': repr(tau),
         'duty_factor': repr(plan.duty_factor),
         'flight_fraction': repr(plan.flight_fraction),
+        'recirculation_shape': repr(plan.recirculation_shape),
         'trajectory_points': str(plan.t.size),
         'trajectory_crc32': str(trajectory_crc32(traj)),
     }
@@ -144,6 +152,33 @@ def make_plan_messages(plan: ModelPlan, prediction: StridePrediction, extra: Map
                        MultiArrayDimension(label='sample', size=data.shape[1], stride=data.shape[1])]
     pred.data = data.ravel().tolist()
     return traj, summary, pred
+
+
+def limits_values(report: LimitsReport) -> dict[str, str]:
+    """Summary key-values of a plan's robot limits (module docstring)."""
+    out = {'limits': ' '.join(c.name for c in report.checks)}
+    for c in report.checks:
+        out.update({f'limit_{c.name}_demand': repr(c.demand), f'limit_{c.name}_available': repr(c.available),
+                    f'limit_{c.name}_margin': repr(c.margin), f'limit_{c.name}_unit': c.unit,
+                    f'limit_{c.name}_hard': str(c.hard).lower()})
+    out['limits_binding'] = report.binding.name
+    out['limits_feasible'] = str(report.feasible).lower()
+    out['peak_recirculation_speed_radps'] = repr(report.peak_recirculation_speed)
+    out['peak_recirculation_speed_hermite_radps'] = repr(report.peak_recirculation_speed_hermite)
+    return out
+
+
+def parse_limits(values: Mapping[str, str]) -> dict[str, dict[str, float | str | bool]]:
+    """The limits block of summary key-values: {name: {demand, available, margin, unit, hard}}
+    ({} for a plan made without limits)."""
+    out: dict[str, dict[str, float | str | bool]] = {}
+    for name in values.get('limits', '').split():
+        out[name] = {'demand': _number(values, f'limit_{name}_demand'),
+                     'available': _number(values, f'limit_{name}_available'),
+                     'margin': _number(values, f'limit_{name}_margin'),
+                     'unit': values.get(f'limit_{name}_unit', ''),
+                     'hard': values.get(f'limit_{name}_hard') == 'true'}
+    return out
 
 
 def summary_values(summary: DiagnosticStatus) -> dict[str, str]:
@@ -186,6 +221,8 @@ def parse_plan(traj: JointTrajectory, summary: DiagnosticStatus) -> ModelPlan:
         msg = f"{SUMMARY_TOPIC}: value 'plan_id' = {values.get('plan_id')!r} is not an integer"
         raise PlanMessageError(msg) from None
     tau_leg = _number(values, 'tau_per_leg_nm')
+    # Absent in bags recorded before the shape existed: the cubic Hermite they used.
+    shape = _number(values, 'recirculation_shape') if 'recirculation_shape' in values else 2.0
     if not np.allclose(eff, eff[0], rtol=0.0, atol=1e-12) or not math.isclose(
             float(eff[0]), TRIPOD_LEGS * tau_leg, rel_tol=1e-9, abs_tol=1e-12):
         msg = (f'{TRAJECTORY_TOPIC}: effort is not the constant {TRIPOD_LEGS} x tau_per_leg_nm = '
@@ -195,7 +232,8 @@ def parse_plan(traj: JointTrajectory, summary: DiagnosticStatus) -> ModelPlan:
         return ModelPlan(plan_id=plan_id, t=ns * 1e-9, theta=pos[:, 0], theta_dot=vel[:, 0], phi=pos[:, 1],
                          phi_dot=vel[:, 1], stance_s=_number(values, 'stance_s'),
                          flight_s=_number(values, 'flight_s'),
-                         beta=math.radians(_number(values, 'beta_deg')), tau_per_leg=tau_leg)
+                         beta=math.radians(_number(values, 'beta_deg')), tau_per_leg=tau_leg,
+                         recirculation_shape=shape)
     except ValueError as exc:
         msg = f'plan {plan_id}: {exc}'
         raise PlanMessageError(msg) from None

@@ -22,7 +22,9 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
   model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
   alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
-  feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
+  feasible_speeds_mps, atlas, criterion, and the robot limits block (plan_msgs.limits_values:
+  per limit demand, available, margin; the binding one; the recirculation shape's peak hip
+  speed). Floats are repr() strings (exact round trip).
 The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
 experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
 following /clock through its MultiThreadedExecutor cost ~1.4 ms of CPU a tick).
@@ -36,6 +38,13 @@ bad params file stops the node at start-up with a one-line error naming the key,
 - damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number;
   default '1M').
 - atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
+- robot.hip_speed_limit, robot.hip_torque_limit, robot.friction, robot.leg_mass, robot.rim_mass,
+  robot.leg_width, robot.leg_bar_width (read-only, config/robot.yaml) and ground_friction
+  (read-only, default 1.0 as config/sim.yaml): the robot's limits; a plan must keep the hip
+  speed and torque over the whole leg cycle within them (refusal: 'exceeds_robot_limits', naming
+  the binding limit); friction demand is reported.
+- criterion (read-only): 'robust' (largest stability margin) or 'similar_ics' (the touchdown
+  state closest to the other leg settings' at the speed, the paper's choice).
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
 Latency and responsiveness: a request takes ~1-2 s with an atlas and ~30-60 s without (the
@@ -69,16 +78,19 @@ from rclpy.parameter_service import ParameterService
 from std_msgs.msg import Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
+from hexapod_sim_node.robot_model import LegGeometry
 from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
-from tdrslip_core.planner import Plan, plan_running, robustness
+from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
+from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     PREDICTION_TOPIC,
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
+    limits_values,
     make_plan_messages,
 )
 
@@ -95,6 +107,14 @@ ROBOT_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
     'leg_r': (0.070, 1e-3, 10.0, 'rim radius [m]'),
     'phi0_deg': (60.0, 0.1, 179.9, 'rest angle of the passive joint [deg]'),
     'k_t': (7.0, 1e-3, 1e4, 'torsional spring per leg [N m/rad]'),
+    # The robot's limits the plan must respect (tdrslip_core.planner.RobotLimits).
+    'hip_speed_limit': (40.0, 1e-3, 1e4, 'hip motor no-load speed [rad/s]'),
+    'hip_torque_limit': (6.0, 1e-3, 1e4, 'hip motor stall torque [N m]'),
+    'friction': (0.9, 1e-3, 100.0, "rim friction coefficient (times the ground's)"),
+    'leg_mass': (0.26, 1e-4, 100.0, 'mass of one leg [kg]'),
+    'rim_mass': (0.18, 1e-4, 100.0, 'mass of the rim of one leg [kg]'),
+    'leg_width': (0.030, 1e-4, 10.0, 'rim width [m]'),
+    'leg_bar_width': (0.018, 1e-4, 10.0, 'beam width [m]'),
 }
 REQUEST_PARAMETERS = ('speed', 'damper')
 
@@ -141,11 +161,22 @@ class PlannerNode(Node):
             dynamic_typing=True,
             description=f'leg damper: one of {", ".join(DAMPER_PRESETS)} or a c_t >= 0 [N m s/rad per '
                         'leg] (string or number)'))
+        self.declare_parameter('ground_friction', DEFAULT_GROUND_FRICTION, ParameterDescriptor(
+            description="the ground's friction factor (config/sim.yaml), times robot.friction",
+            read_only=True, floating_point_range=[FloatingPointRange(from_value=1e-3, to_value=100.0)]))
+        self.declare_parameter('criterion', 'robust', ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING, read_only=True,
+            description=f'which feasible stable fixed point: {" | ".join(CRITERIA)}'))
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
 
         self._robot = self._robot_params()
+        self._limits = self._robot_limits()
+        self._criterion = str(self.get_parameter('criterion').value)
+        if self._criterion not in CRITERIA:
+            msg = f"parameter 'criterion' = {self._criterion!r} must be one of {', '.join(CRITERIA)}"
+            raise StartupError(msg)
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._atlas = self._load_atlas(path) if path else None
@@ -153,7 +184,7 @@ class PlannerNode(Node):
         speed = float(self.get_parameter('speed').value)
         damper = self.get_parameter('damper').value
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        plan = self._plan_for(speed, damper)
         self._remember(plan, damper)
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
@@ -189,6 +220,23 @@ class PlannerNode(Node):
         except ValueError as exc:
             msg = f'parameters robot.leg_l, robot.leg_r, robot.phi0_deg: {exc}'
             raise StartupError(msg) from None
+
+    def _robot_limits(self) -> RobotLimits:
+        p = {name: float(self.get_parameter(f'robot.{name}').value) for name in ROBOT_PARAMETERS}
+        leg = LegGeometry(leg_l=p['leg_l'], leg_r=p['leg_r'], leg_width=p['leg_width'],
+                          leg_bar_width=p['leg_bar_width'], phi0_deg=p['phi0_deg'], leg_mass=p['leg_mass'],
+                          rim_mass=p['rim_mass'])
+        if leg.rim_mass >= leg.leg_mass:
+            msg = f"parameter 'robot.rim_mass' = {leg.rim_mass!r} kg must be below robot.leg_mass"
+            raise StartupError(msg)
+        limits: RobotLimits = robot_limits(
+            leg=leg, hip_speed_limit=p['hip_speed_limit'], hip_torque_limit=p['hip_torque_limit'],
+            friction=p['friction'], ground_friction=float(self.get_parameter('ground_friction').value))
+        return limits
+
+    def _plan_for(self, speed: float, damper: Any) -> Plan:
+        return plan_running(self._robot, speed, damper, atlas=self._atlas, limits=self._limits,
+                            criterion=self._criterion)
 
     def _load_atlas(self, path: str) -> Atlas:
         try:
@@ -261,7 +309,7 @@ class PlannerNode(Node):
             self.get_logger().warning(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        plan = self._plan_for(speed, damper)
         self._remember(plan, damper)
         if not plan.ok:
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
@@ -292,6 +340,8 @@ class PlannerNode(Node):
 
     @staticmethod
     def _refusal(plan: Plan) -> str:
+        if plan.reason == 'exceeds_robot_limits':
+            return f'{plan.message} ({plan.reason})'
         if plan.feasible_intervals_mps:
             return (f'no stable fixed point runs at {plan.speed_mps:g} m/s with damper {plan.damper} '
                     f'({plan.reason}); feasible speed range with damper {plan.damper}: '
@@ -303,7 +353,8 @@ class PlannerNode(Node):
     def _publish(self, plan: Plan, damper: Any, seconds: float) -> None:
         fp = plan.fixed_point
         assert fp is not None
-        model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=self._plan_id + 1)
+        model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=self._plan_id + 1,
+                                                       recirculation_shape=plan.recirculation_shape)
         self._plan_id += 1
         m = fp.params
         extra = {
@@ -329,6 +380,8 @@ class PlannerNode(Node):
             'c_t_per_leg_nms': _num(plan.robot.c_t),
             'feasible_speeds_mps': _ranges(plan.feasible_intervals_mps),
             'atlas': self._atlas_path,
+            'criterion': plan.criterion,
+            **(limits_values(plan.limits) if plan.limits is not None else {}),
         }
         traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
                                                  stamp=self.get_clock().now().to_msg())

@@ -1,4 +1,4 @@
-"""``tdrslip plan``: the most robust stable fixed point for a speed and a damper setting."""
+"""``tdrslip plan``: the stable fixed point for a speed and a damper setting that the robot can run."""
 
 from __future__ import annotations
 
@@ -11,6 +11,9 @@ from typing import Any
 from tdrslip_ros.cli import CliError
 
 DEFAULT_ROBOT = Path('config/robot.yaml')
+#: The ground's friction factor when no simulator config says otherwise (config/sim.yaml's
+#: hexapod_sim ground_friction); the rim's robot.friction multiplies it.
+DEFAULT_GROUND_FRICTION = 1.0
 
 
 def register(subparsers: Any) -> None:
@@ -23,6 +26,14 @@ def register(subparsers: Any) -> None:
     p.add_argument('--atlas', type=Path, default=None, help='atlas file (default: search afresh)')
     p.add_argument('--robot', type=Path, default=None,
                    help=f'robot params file (default {DEFAULT_ROBOT} if present, else Table I defaults)')
+    p.add_argument('--criterion', default='robust', choices=('robust', 'similar_ics'),
+                   help='robust: largest stability margin; similar_ics: the paper\'s choice, touchdown '
+                        'states closest to those of the other leg settings (none, 500k, 1M) at the speed')
+    p.add_argument('--ground-friction', type=float, default=DEFAULT_GROUND_FRICTION,
+                   help="the ground's friction factor (config/sim.yaml ground_friction); the available "
+                        "friction coefficient is robot.friction times it")
+    p.add_argument('--no-limits', action='store_true',
+                   help='plan the template alone, without the robot limits of --robot')
     p.add_argument('--json', action='store_true')
     p.set_defaults(func=cmd_plan)
 
@@ -47,6 +58,50 @@ def load_robot(path: Path | None) -> Any:
                        phi0=phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
 
 
+def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, friction: float,
+                 ground_friction: float) -> Any:
+    """RobotLimits from robot.* values (``leg``: a RobotConfig or LegGeometry): the leg's inertia
+    about the hip as the simulator's URDF has it."""
+    from hexapod_sim_node.robot_model import leg_inertia_about_hip
+    from tdrslip_core.planner import RobotLimits
+
+    return RobotLimits(hip_speed=hip_speed_limit, hip_torque=hip_torque_limit,
+                       leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction)
+
+
+def load_limits(path: Path | None, ground_friction: float) -> Any:
+    """RobotLimits of the robot params file (default config/robot.yaml, else the shipped one)."""
+    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
+
+    if not math.isfinite(ground_friction) or ground_friction <= 0.0:
+        msg = f'--ground-friction = {ground_friction!r} must be a finite number > 0'
+        raise CliError(msg)
+    if path is None and DEFAULT_ROBOT.exists():
+        path = DEFAULT_ROBOT
+    try:
+        cfg = load_robot_config(path)
+    except (ConfigError, OSError) as exc:
+        msg = f'--robot: {exc}'
+        raise CliError(msg) from None
+    return robot_limits(leg=cfg, hip_speed_limit=cfg.hip_speed_limit, hip_torque_limit=cfg.hip_torque_limit,
+                        friction=cfg.friction, ground_friction=ground_friction)
+
+
+def limits_json(report: Any) -> dict[str, Any] | None:
+    """The limits block: per limit demand, available value, margin (and unit, hard), plus the
+    binding limit and the recirculation shape and peak speed."""
+    if report is None:
+        return None
+    d: dict[str, Any] = {c.name: {'demand': c.demand, 'available': c.available, 'margin': c.margin,
+                                  'unit': c.unit, 'hard': c.hard} for c in report.checks}
+    d['binding'] = report.binding.name
+    d['feasible'] = report.feasible
+    d['recirculation_shape'] = report.recirculation_shape
+    d['peak_recirculation_speed_radps'] = report.peak_recirculation_speed
+    d['peak_recirculation_speed_hermite_radps'] = report.peak_recirculation_speed_hermite
+    return d
+
+
 def plan_json(plan: Any) -> dict[str, Any]:
     rb = plan.robot
     d: dict[str, Any] = {
@@ -54,11 +109,12 @@ def plan_json(plan: Any) -> dict[str, Any]:
         'speed_mps': plan.speed_mps, 'damper': plan.damper,
         'feasible_speed_mps': list(plan.feasible_speed_mps) if plan.feasible_speed_mps else None,
         'feasible_intervals_mps': [list(iv) for iv in plan.feasible_intervals_mps],
+        'criterion': plan.criterion, 'limits': limits_json(plan.limits),
         'robot': {'mass': rb.mass, 'l0': rb.l0, 'r': rb.r, 'phi0_deg': math.degrees(rb.phi0),
                   'k_t': rb.k_t, 'c_t': rb.c_t, 'tau_per_leg': rb.tau, 'legs_in_stance': rb.legs_in_stance,
                   'g': rb.g},
     }
-    fp = plan.fixed_point
+    fp = plan.fixed_point if plan.ok else None
     if fp is not None:
         d.update({
             'beta_deg': math.degrees(fp.beta), 'v': fp.v, 'alpha_deg': math.degrees(fp.alpha),
@@ -89,7 +145,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
             atlas = Atlas.load(args.atlas)
         except AtlasError as exc:
             raise CliError(f'--atlas: {exc}') from None
-    plan = plan_running(robot, args.speed, args.damper, atlas=atlas)
+    limits = None if args.no_limits else load_limits(args.robot, args.ground_friction)
+    plan = plan_running(robot, args.speed, args.damper, atlas=atlas, limits=limits, criterion=args.criterion)
     if args.json:
         print(json.dumps(plan_json(plan)))
         return 0 if plan.ok else 1
@@ -104,4 +161,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
     print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
     print(f'{"c_t per leg":<18} {plan.robot.c_t:.4g} N m s/rad')
+    if plan.limits is not None:
+        for c in plan.limits.checks:
+            print(f'{"limit " + c.name:<18} demand {c.demand:.4g} {c.unit}, available {c.available:.4g}, '
+                  f'margin {c.margin:.4g}{"" if c.hard else " (soft)"}')
+        print(f'{"recirculation":<18} shape p = {plan.limits.recirculation_shape:g}, peak '
+              f'{plan.limits.peak_recirculation_speed:.4g} rad/s (cubic Hermite '
+              f'{plan.limits.peak_recirculation_speed_hermite:.4g})')
     return 0
