@@ -130,8 +130,17 @@ class LimitsReport:
 
     @property
     def binding(self) -> LimitCheck:
-        """The hard limit with the smallest relative margin."""
+        """The hard limit with the smallest relative margin; the hip speed when it is exceeded
+        (the torque need is then unbounded, a consequence)."""
+        speed = self.check('hip_speed')
+        if speed.margin < 0.0:
+            return speed
         return min((c for c in self.checks if c.hard), key=lambda c: c.relative_margin)
+
+    @property
+    def score(self) -> float:
+        """The binding limit's relative margin: >= 0 feasible, larger is better."""
+        return self.binding.relative_margin
 
     def check(self, name: str) -> LimitCheck:
         return next(c for c in self.checks if c.name == name)
@@ -161,21 +170,16 @@ def assess_limits(fp: FixedPoint, robot: RobotParams, limits: RobotLimits, *,
     # the sampling near liftoff, where the demand grows without bound).
     demand = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=PLAN_SAMPLES).peak_friction
     friction = LimitCheck('friction', float(demand), limits.friction, False)
-    best: tuple[float, float, tuple[LimitCheck, LimitCheck], float] | None = None
-    hermite = math.nan
+    hermite = leg_cycle(plan, shape=2.0).peak_recirculation_speed
+    best: LimitsReport | None = None
     for p in shapes:
         cycle = leg_cycle(plan, shape=p)
-        checks = _torque_checks(cycle, limits)
-        peak = cycle.peak_recirculation_speed
-        if p == 2.0:
-            hermite = peak
-        score = min(c.relative_margin for c in checks)
-        if best is None or score > best[0]:
-            best = (score, p, checks, peak)
+        report = LimitsReport((*_torque_checks(cycle, limits), friction), p,
+                              cycle.peak_recirculation_speed, hermite)
+        if best is None or report.score > best.score:
+            best = report
     assert best is not None
-    if math.isnan(hermite):
-        hermite = leg_cycle(plan, shape=2.0).peak_recirculation_speed
-    return LimitsReport((*best[2], friction), best[1], best[3], hermite)
+    return best
 
 
 @dataclass(frozen=True)
@@ -567,7 +571,7 @@ def _limits_refusal(search: _Search, speed_mps: float, feasible: tuple[float, fl
     """Every stable point breaks a hard limit: name the one the closest-to-feasible point breaks,
     with the least demand of it over all the points."""
     reports = [r for _, r in search.solutions if r is not None]
-    closest = max(reports, key=lambda r: r.binding.relative_margin)
+    closest = max(reports, key=lambda r: r.score)
     name = closest.binding.name
     least = min(r.check(name).demand for r in reports)
     unit = LIMIT_UNITS[name]

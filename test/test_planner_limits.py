@@ -1,0 +1,250 @@
+"""Anchor-aware planning (issue 11): robot limits over the gait's leg cycle, the recirculation
+shape, the similar-ICs criterion, and refusals naming the binding limit from the CLI and over DDS."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import re
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+
+from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.gait import TripodGait, _hermite, plan_from_fixed_point, recirculation
+from tdrslip_core.planner import (
+    RobotLimits,
+    ic_distance,
+    plan_running,
+    plan_similar_ics,
+)
+from tdrslip_core.sweep import run_sweep
+from tdrslip_ros.cli.plan import load_limits, load_robot
+
+REPO = Path(__file__).resolve().parent.parent
+ROBOT_YAML = REPO / 'config' / 'robot.yaml'
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope='module')
+def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A small atlas around the 500k (c~ 0.61) and 1M (c~ 1.0) dampings and R-SLIP."""
+    spec = AtlasSpec(c_values=(0.6, 1.0), tau_values=(0.4, 0.6, 0.8),
+                     beta_values=tuple(math.radians(b) for b in range(84, 90)),
+                     rslip_v_values=(1.6, 1.7, 1.8))
+    out = tmp_path_factory.mktemp('limits') / 'atlas.json'
+    run_sweep(spec, out, workers=1)
+    return out
+
+
+@pytest.fixture(scope='module')
+def atlas(atlas_file: Path) -> Atlas:
+    return Atlas.load(atlas_file)
+
+
+@pytest.fixture(scope='module')
+def limits() -> RobotLimits:
+    return load_limits(ROBOT_YAML, 1.0)
+
+
+def test_recirculation_meets_its_ends_and_shape_2_is_the_cubic_hermite() -> None:
+    s = np.linspace(0.0, 1.0, 4001)
+    h, q0, v0, q1, v1 = 0.17, 1.3, 12.0, 1.3 + 5.6, 9.0
+    qh, vh = _hermite(s, h, q0, v0, q1, v1)
+    q, v, a = recirculation(s, h, q0, v0, q1, v1, 2.0)
+    np.testing.assert_allclose(q, qh, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v, vh, rtol=0, atol=1e-9)
+    peaks = []
+    for p in (2.0, 3.0, 4.0, 8.0, 16.0):
+        q, v, a = recirculation(s, h, q0, v0, q1, v1, p)
+        assert (q[0], v[0]) == pytest.approx((q0, v0), abs=1e-12)
+        assert (q[-1], v[-1]) == pytest.approx((q1, v1), abs=1e-9)
+        # Rate and acceleration are the derivatives of the position (independent finite differences).
+        np.testing.assert_allclose(np.gradient(q, s * h)[1:-1], v[1:-1], atol=2e-3 * np.max(v))
+        np.testing.assert_allclose(np.gradient(v, s * h)[2:-2], a[2:-2], atol=2e-2 * np.max(np.abs(a)))
+        peaks.append(float(np.max(v)))
+    assert all(b < a for a, b in itertools.pairwise(peaks))  # flatter: lower peak
+    assert peaks[-1] > (q1 - q0) / h  # never below the mean rate
+
+
+def test_feasibility_matches_the_commanded_trajectory(atlas: Atlas, limits: RobotLimits) -> None:
+    """The planner's hip speed and torque demand against an independent computation: finite
+    differences of TripodGait.command positions over one steady leg cycle."""
+    robot = load_robot(ROBOT_YAML)
+    plan = plan_running(robot, 2.0, '1M', atlas=atlas, limits=limits)
+    assert plan.ok and plan.limits is not None and plan.limits.feasible, plan.message
+    assert plan.fixed_point is not None
+    model_plan, _ = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=1,
+                                          recirculation_shape=plan.recirculation_shape)
+    gait = TripodGait(model_plan, start_s=0.0, ramp_s=0.5)
+    t0 = gait.ramp_end_s + 4.0 * model_plan.period_s
+    dt = 2e-6
+    t = np.arange(t0, t0 + 2.0 * model_plan.period_s, dt)
+    q = gait.command(t).q[:, 0]
+    qdot = np.diff(q) / dt
+    qddot = np.diff(q, 2) / dt**2
+    speed = plan.limits.check('hip_speed')
+    assert float(np.max(np.abs(qdot))) == pytest.approx(speed.demand, rel=2e-3)
+    assert speed.available == 40.0 and speed.margin == pytest.approx(40.0 - speed.demand)
+    # Torque: feedforward in stance plus leg inertia x acceleration, on the torque-speed line.
+    effort = gait.command(t[1:-1]).effort[:, 0]
+    w = 0.5 * (qdot[1:] + qdot[:-1])
+    tau = effort + limits.leg_inertia * qddot
+    driving = tau * w > 0
+    need = np.where(driving, np.abs(tau) / (1.0 - np.abs(w) / limits.hip_speed), np.abs(tau))
+    torque = plan.limits.check('hip_torque')
+    assert float(np.max(need)) == pytest.approx(torque.demand, rel=0.03)
+    assert torque.margin > 0.0
+    # The chosen shape lowers the peak below the cubic Hermite's.
+    assert plan.recirculation_shape > 2.0
+    assert plan.limits.peak_recirculation_speed < plan.limits.peak_recirculation_speed_hermite
+
+
+def test_limit_breaking_request_is_refused_naming_the_limit(atlas: Atlas, limits: RobotLimits) -> None:
+    robot = load_robot(ROBOT_YAML)
+    slow = RobotLimits(hip_speed=20.0, hip_torque=limits.hip_torque, leg_inertia=limits.leg_inertia,
+                       friction=limits.friction)
+    free = plan_running(robot, 2.0, '1M', atlas=atlas)
+    assert free.ok
+    plan = plan_running(robot, 2.0, '1M', atlas=atlas, limits=slow)
+    assert not plan.ok and plan.reason == 'exceeds_robot_limits'
+    m = re.fullmatch(r'every stable fixed point at 2 m/s with damper 1M needs >= ([0-9.]+) rad/s of '
+                     r'hip speed \(limit 20 rad/s\)', plan.message)
+    assert m, plan.message
+    assert plan.limits is not None and plan.limits.binding.name == 'hip_speed'
+    assert 20.0 < float(m.group(1)) <= plan.limits.check('hip_speed').demand * (1 + 1e-3)
+    # The template-only plan would have needed more than the limit too.
+    unlimited = plan_running(robot, 2.0, '1M', atlas=atlas, limits=limits)
+    assert unlimited.limits is not None
+    assert unlimited.limits.check('hip_speed').demand > 20.0
+
+
+def test_similar_ics_picks_the_closest_touchdown_states(atlas: Atlas, limits: RobotLimits) -> None:
+    robot = load_robot(ROBOT_YAML)
+    speed = 2.0
+    similar = plan_similar_ics(robot, speed, ('500k', '1M'), atlas=atlas, limits=limits)
+    robust = {d: plan_running(robot, speed, d, atlas=atlas, limits=limits) for d in ('500k', '1M')}
+    assert all(p.ok for p in [*similar.values(), *robust.values()])
+    for p in similar.values():
+        assert p.criterion == 'similar_ics' and p.limits is not None and p.limits.feasible
+        assert p.average_speed_mps == pytest.approx(speed, rel=1e-6)
+    fs, fr = ([p[d].fixed_point for d in ('500k', '1M')] for p in (similar, robust))
+    assert ic_distance(fs[0], fs[1]) <= ic_distance(fr[0], fr[1])  # type: ignore[arg-type]
+    # The member for one damper through plan_running is the same point.
+    one = plan_running(robot, speed, '1M', atlas=atlas, limits=limits, criterion='similar_ics')
+    assert one.fixed_point is not None and similar['1M'].fixed_point is not None
+    assert one.fixed_point.beta == similar['1M'].fixed_point.beta
+    with pytest.raises(ValueError, match='criterion'):
+        plan_running(robot, speed, '1M', atlas=atlas, criterion='closest')
+
+
+def _slow_robot_yaml(tmp_path: Path) -> Path:
+    doc = yaml.safe_load(ROBOT_YAML.read_text())
+    doc['/**']['ros__parameters']['robot']['hip_speed_limit'] = 20.0
+    path = tmp_path / 'robot_slow.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def test_cli_plan_limits_block_and_refusal(tmp_path: Path, atlas_file: Path) -> None:
+    ok = subprocess.run([str(BIN / 'tdrslip'), 'plan', '--speed', '2.0', '--damper', '1M', '--atlas',
+                         str(atlas_file), '--robot', str(ROBOT_YAML), '--json'],
+                        capture_output=True, text=True, timeout=300)
+    assert ok.returncode == 0, ok.stderr
+    d = json.loads(ok.stdout)
+    for name in ('hip_speed', 'hip_torque', 'friction'):
+        block = d['limits'][name]
+        assert block['margin'] == pytest.approx(block['available'] - block['demand'])
+    assert d['limits']['hip_speed']['available'] == 40.0 and d['limits']['feasible'] is True
+    assert d['limits']['friction']['demand'] == pytest.approx(d['peak_friction'])
+    bad = subprocess.run([str(BIN / 'tdrslip'), 'plan', '--speed', '2.0', '--damper', '1M', '--atlas',
+                          str(atlas_file), '--robot', str(_slow_robot_yaml(tmp_path))],
+                         capture_output=True, text=True, timeout=300)
+    assert bad.returncode == 1, bad.stderr
+    assert 'exceeds_robot_limits' in bad.stdout and 'rad/s of hip speed (limit 20 rad/s)' in bad.stdout
+    err = subprocess.run([str(BIN / 'tdrslip'), 'plan', '--speed', '2.0', '--ground-friction', '-1'],
+                         capture_output=True, text=True, timeout=300)
+    assert err.returncode == 2 and '--ground-friction' in err.stderr
+
+
+# ---------------------------------------------------------------- over DDS
+
+
+@pytest.fixture
+def slow_planner(tmp_path: Path, atlas_file: Path, ros_domain: int) -> Iterator[subprocess.Popen[bytes]]:
+    """A real planner_node whose hips are slow (32 rad/s): it starts at 1M, 1.4 m/s, and must refuse
+    faster requests."""
+    params = tmp_path / 'planner.yaml'
+    params.write_text(yaml.safe_dump({'planner': {'ros__parameters': {
+        'speed': 1.4, 'damper': '1M', 'atlas': str(atlas_file), 'robot': {'hip_speed_limit': 32.0}}}}))
+    log = (tmp_path / 'planner.log').open('wb')
+    proc = subprocess.Popen([str(BIN / 'planner_node'), '--ros-args', '--params-file', str(ROBOT_YAML),
+                             '--params-file', str(params)], stdout=log, stderr=subprocess.STDOUT)
+    try:
+        yield proc
+    finally:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        log.close()
+    assert proc.returncode == 0, (tmp_path / 'planner.log').read_text()
+
+
+@pytest.mark.ros
+@pytest.mark.slow
+def test_refusal_over_dds_names_the_binding_limit(rclpy_context: Any,
+                                                  slow_planner: subprocess.Popen[bytes]) -> None:
+    from diagnostic_msgs.msg import DiagnosticStatus
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+
+    from tdrslip_ros.plan_msgs import PLAN_QOS, SUMMARY_TOPIC, parse_limits, summary_values
+
+    node = Node('limits_test_client', context=rclpy_context)
+    executor = SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+    try:
+        got: list[Any] = []
+        node.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, got.append, PLAN_QOS)
+        client = node.create_client(SetParameters, '/planner/set_parameters')
+        deadline = time.monotonic() + 120.0
+        while not (got and client.service_is_ready()):
+            assert slow_planner.poll() is None, f'planner_node exited with {slow_planner.returncode}'
+            assert time.monotonic() < deadline, 'no plan summary / parameter service from planner_node'
+            executor.spin_once(timeout_sec=0.1)
+        values = summary_values(got[-1])
+        lim = parse_limits(values)
+        assert set(lim) == {'hip_speed', 'hip_torque', 'friction'}
+        assert lim['hip_speed']['available'] == 32.0
+        assert 0.0 <= float(lim['hip_speed']['margin']) == pytest.approx(
+            32.0 - float(lim['hip_speed']['demand']))
+        assert values['limits_feasible'] == 'true' and float(values['recirculation_shape']) >= 2.0
+
+        future = client.call_async(SetParameters.Request(
+            parameters=[Parameter('speed', value=2.4).to_parameter_msg()]))
+        while not future.done():
+            assert time.monotonic() < deadline + 120.0, 'no answer from planner_node'
+            executor.spin_once(timeout_sec=0.05)
+        result = future.result().results[0]
+        assert not result.successful
+        assert re.search(r'every stable fixed point at 2\.4 m/s with damper 1M needs >= [0-9.]+ rad/s of '
+                         r'hip speed \(limit 32 rad/s\)', result.reason), result.reason
+        assert 'stays in use' in result.reason
+    finally:
+        executor.shutdown()
+        node.destroy_node()
