@@ -324,8 +324,52 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'runs_failed': sum(not r.ok for r in runs) + len(exp.failed_unreadable),
         'failures': [f'{r.path}: {r.reason}' for r in runs if not r.ok] + exp.failed_unreadable,
         'messages': sum(r.messages for r in runs),
+        'planned_ics': planned_ics(plan.values if plan else {}),
         '_traces': {'s': s, 'stats': stats, 'model': model, 'pitch': pitch},
     }
+
+
+#: Plan summary keys of the chosen fixed point and its robot limits (tdrslip_ros.plan_msgs), as
+#: (label, key); the limits block lists its names under 'limits'.
+_ICS_KEYS = (('beta deg', 'beta_deg'), ('alpha deg', 'alpha_star_deg'), ('v m/s', 'v_star_mps'),
+             ('v~', 'v_star'), ('tau~', 'tau'), ('period ms', 'period_s'), ('flight %', 'flight_fraction'),
+             ('recirculation rad/s', 'peak_recirculation_speed_radps'))
+
+
+def planned_ics(values: dict[str, str]) -> dict[str, Any]:
+    """The plan's touchdown state (the ICs), timing, criterion and limit margins, from the
+    /plan/summary key-values recorded in the bag (numbers as floats, absent keys left out)."""
+    out: dict[str, Any] = {}
+    for _, key in _ICS_KEYS:
+        try:
+            out[key] = float(values[key])
+        except (KeyError, ValueError):
+            continue
+    out['criterion'] = values.get('criterion')
+    out['margins'] = {}
+    for name in values.get('limits', '').split():
+        try:
+            out['margins'][name] = float(values[f'limit_{name}_margin'])
+        except (KeyError, ValueError):
+            continue
+    return out
+
+
+def ics_table(summary: dict[str, dict[str, Any]]) -> list[str]:
+    """Markdown lines: the planned ICs of the experiments side by side (the paper compares leg
+    settings at similar ICs), with the margins of the robot limits."""
+    names = sorted({n for v in summary.values() for n in v.get('planned_ics', {}).get('margins', {})})
+    lines = ['', '## Planned fixed points (from /plan/summary)', '',
+             '| experiment | criterion | ' + ' | '.join(label for label, _ in _ICS_KEYS)
+             + ''.join(f' | margin {n}' for n in names) + ' |',
+             '|---|---|' + '---|' * (len(_ICS_KEYS) + len(names))]
+    scale = {'period_s': 1e3, 'flight_fraction': 100.0}
+    for k, v in summary.items():
+        ics = v.get('planned_ics', {})
+        cells = [_fmt(ics[key] * scale.get(key, 1.0), '.4g') if key in ics else '-' for _, key in _ICS_KEYS]
+        cells += [_fmt(ics['margins'].get(n), '.3g') for n in names]
+        lines.append(f"| {k} | {ics.get('criterion') or '-'} | " + ' | '.join(cells) + ' |')
+    return lines
 
 
 def _verdict(oks: Sequence[bool]) -> str:
@@ -413,6 +457,7 @@ def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], war
             f"| {_fmt(v['vertical_force_over_weight'])} | {_fmt(v['slip_speed_mps']['mean'])} "
             f"| {_fmt(v['rmse']['vx'])} / {_fmt(v['rmse']['vz'])} | {_fmt(v['rmse']['fx'], '.2f')} / "
             f"{_fmt(v['rmse']['fz'], '.2f')} |")
+    lines += ics_table(summary)
     lines += ['', '## The paper\'s observations', '', '| observation | computed | verdict |', '|---|---|---|']
     lines += [f"| {r['observation']} | {r['computed']} | {r['verdict']} |" for r in rows]
     failures = [f for v in summary.values() for f in v['failures']]

@@ -248,3 +248,21 @@ def test_refusal_over_dds_names_the_binding_limit(rclpy_context: Any,
     finally:
         executor.shutdown()
         node.destroy_node()
+
+
+def test_analysis_states_the_planned_ics_side_by_side() -> None:
+    from tdrslip_core.analysis_report import ics_table, planned_ics
+
+    summary = {}
+    for name, beta in (('tdr_1m_2p0mps', 87.5), ('rslip_2p0mps', 86.25)):
+        values = {'beta_deg': repr(beta), 'alpha_star_deg': '12.5', 'v_star_mps': '2.1', 'v_star': '1.75',
+                  'tau': '0.6', 'period_s': '0.125', 'flight_fraction': '0.5', 'criterion': 'similar_ics',
+                  'peak_recirculation_speed_radps': '33.0', 'limits': 'hip_speed friction',
+                  'limit_hip_speed_margin': '7.0', 'limit_friction_margin': 'x'}
+        summary[name] = {'planned_ics': planned_ics(values)}
+    assert summary['rslip_2p0mps']['planned_ics']['beta_deg'] == 86.25
+    assert summary['rslip_2p0mps']['planned_ics']['margins'] == {'hip_speed': 7.0}
+    lines = ics_table(summary)
+    row = next(line for line in lines if line.startswith('| rslip_2p0mps'))
+    assert row.split(' | ')[1:4] == ['similar_ics', '86.25', '12.5'] and '125' in row and '| 7 |' in row
+    assert ics_table({'old': {}})[-1].startswith('| old | - |')  # a summary without plan values

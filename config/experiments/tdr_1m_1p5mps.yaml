@@ -24,6 +24,9 @@ planner:
     speed: 1.5                             # m/s, requested average forward speed
     damper: '1M'                           # none | 500k | 1M | a c_t value; same leg setting as robot.damper
     atlas: ''                              # atlas file (tdrslip atlas); '' = search afresh (~30-60 s a plan)
+    criterion: 'similar_ics'               # the paper's choice: of the points the robot can run (robot limits
+                                           # of config/robot.yaml), those with touchdown states closest across
+                                           # none / 500k / 1M at this speed, so the settings compare like with like
 
 # hexapod_sim_node: owns /clock. duration_s and seed come from the experiment section below,
 # per run; everything else from config/sim.yaml except what is set here.
