@@ -489,7 +489,7 @@ class _Search:
 
 def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas: Atlas | None,
             taus: Sequence[float] | None, betas: Sequence[float] | None,
-            limits: RobotLimits | None) -> _Search:
+            limits: RobotLimits | None, shapes: Sequence[float] = RECIRCULATION_SHAPES) -> _Search:
     if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
         msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
         raise ValueError(msg)
@@ -541,7 +541,7 @@ def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas:
         report = None
         if limits is not None:
             try:
-                report = assess_limits(fp, _robot_of(fp, base), limits)
+                report = assess_limits(fp, _robot_of(fp, base), limits, shapes=shapes)
             except GaitError:
                 continue  # no stance to command
         out.solutions.append((fp, report))
@@ -618,13 +618,14 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
 def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
                  atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                  betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
-                 criterion: str = 'robust') -> Plan:
+                 criterion: str = 'robust', shapes: Sequence[float] = RECIRCULATION_SHAPES) -> Plan:
     """The stable fixed point running at ``speed_mps`` with ``damper`` that ``criterion`` picks.
 
     ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
     c_t and the planned torque. With ``limits`` only points the robot can execute qualify
-    (module docstring). criterion 'robust': the largest stability margin; 'similar_ics': this
-    damper's member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
+    (module docstring), each with the best of the recirculation ``shapes``. criterion 'robust':
+    the largest stability margin; 'similar_ics': this damper's member of ``plan_similar_ics``
+    over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
     ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
     infeasible request returns ``ok=False`` with a reason.
     """
@@ -637,8 +638,9 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
         if label not in SIMILAR_ICS_DAMPERS:
             dampers = (*dampers, damper)
         return plan_similar_ics(robot, speed_mps, dampers, atlas=atlas, taus=taus, betas=betas,
-                                limits=limits)[label]
-    search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits)
+                                limits=limits, shapes=shapes)[label]
+    search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
+                     shapes=shapes)
     if search.refusal is not None:
         return search.refusal
     fp, report = _most_robust(_feasible(search))
@@ -656,8 +658,8 @@ def ic_distance(a: FixedPoint, b: FixedPoint) -> float:
 def plan_similar_ics(robot: RobotParams, speed_mps: float,
                      dampers: Sequence[str | float] = SIMILAR_ICS_DAMPERS,
                      *, atlas: Atlas | None = None, taus: Sequence[float] | None = None,
-                     betas: Sequence[float] | None = None, limits: RobotLimits | None = None
-                     ) -> dict[str, Plan]:
+                     betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
+                     shapes: Sequence[float] = RECIRCULATION_SHAPES) -> dict[str, Plan]:
     """The paper's choice (Section IV): one feasible stable fixed point per leg setting at
     ``speed_mps``, the set whose touchdown states (v, alpha, beta) are closest - the smallest sum
     of pairwise ``ic_distance``; ties go to the larger summed robustness. A setting with no
@@ -665,7 +667,8 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
     damper labels."""
     searches = {}
     for d in dampers:
-        srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits)
+        srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits,
+                       shapes=shapes)
         searches[srch.label] = srch
     options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
     out: dict[str, Plan] = {k: srch.refusal for k, srch in searches.items() if srch.refusal is not None}

@@ -33,7 +33,8 @@ def register(subparsers: Any) -> None:
                    help="the ground's friction factor (config/sim.yaml ground_friction); the available "
                         "friction coefficient is robot.friction times it")
     p.add_argument('--no-limits', action='store_true',
-                   help='plan the template alone, without the robot limits of --robot')
+                   help='plan the template alone (most robust, robot limits not applied); the limits block '
+                        'still reports its demands with the cubic Hermite recirculation it is commanded with')
     p.add_argument('--json', action='store_true')
     p.set_defaults(func=cmd_plan)
 
@@ -89,10 +90,15 @@ def load_limits(path: Path | None, ground_friction: float) -> Any:
 
 def limits_json(report: Any) -> dict[str, Any] | None:
     """The limits block: per limit demand, available value, margin (and unit, hard), plus the
-    binding limit and the recirculation shape and peak speed."""
+    binding limit and the recirculation shape and peak speed. An unbounded demand (a torque needed
+    beyond the no-load speed) is null."""
     if report is None:
         return None
-    d: dict[str, Any] = {c.name: {'demand': c.demand, 'available': c.available, 'margin': c.margin,
+
+    def num(x: float) -> float | None:
+        return x if math.isfinite(x) else None
+
+    d: dict[str, Any] = {c.name: {'demand': num(c.demand), 'available': c.available, 'margin': num(c.margin),
                                   'unit': c.unit, 'hard': c.hard} for c in report.checks}
     d['binding'] = report.binding.name
     d['feasible'] = report.feasible
@@ -136,7 +142,7 @@ def plan_json(plan: Any) -> dict[str, Any]:
 
 def cmd_plan(args: argparse.Namespace) -> int:
     from tdrslip_core.atlas import Atlas, AtlasError
-    from tdrslip_core.planner import plan_running
+    from tdrslip_core.planner import assess_limits, plan_running
 
     robot = load_robot(args.robot)
     atlas = None
@@ -145,10 +151,16 @@ def cmd_plan(args: argparse.Namespace) -> int:
             atlas = Atlas.load(args.atlas)
         except AtlasError as exc:
             raise CliError(f'--atlas: {exc}') from None
-    limits = None if args.no_limits else load_limits(args.robot, args.ground_friction)
-    plan = plan_running(robot, args.speed, args.damper, atlas=atlas, limits=limits, criterion=args.criterion)
+    limits = load_limits(args.robot, args.ground_friction)
+    plan = plan_running(robot, args.speed, args.damper, atlas=atlas,
+                        limits=None if args.no_limits else limits, criterion=args.criterion)
+    report = plan.limits
+    if args.no_limits and plan.ok and plan.fixed_point is not None:
+        report = assess_limits(plan.fixed_point, plan.robot, limits, shapes=(2.0,))
     if args.json:
-        print(json.dumps(plan_json(plan)))
+        d = plan_json(plan)
+        d['limits'] = limits_json(report)
+        print(json.dumps(d))
         return 0 if plan.ok else 1
     if not plan.ok:
         print(f'no plan: {plan.reason}: {plan.message}')
@@ -161,11 +173,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
     print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
     print(f'{"c_t per leg":<18} {plan.robot.c_t:.4g} N m s/rad')
-    if plan.limits is not None:
-        for c in plan.limits.checks:
+    if report is not None:
+        for c in report.checks:
             print(f'{"limit " + c.name:<18} demand {c.demand:.4g} {c.unit}, available {c.available:.4g}, '
                   f'margin {c.margin:.4g}{"" if c.hard else " (soft)"}')
-        print(f'{"recirculation":<18} shape p = {plan.limits.recirculation_shape:g}, peak '
-              f'{plan.limits.peak_recirculation_speed:.4g} rad/s (cubic Hermite '
-              f'{plan.limits.peak_recirculation_speed_hermite:.4g})')
+        print(f'{"recirculation":<18} shape p = {report.recirculation_shape:g}, peak '
+              f'{report.peak_recirculation_speed:.4g} rad/s (cubic Hermite '
+              f'{report.peak_recirculation_speed_hermite:.4g})')
     return 0
