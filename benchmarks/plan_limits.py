@@ -6,7 +6,14 @@ the similar-ICs plan the experiment files use; plus the peak recirculation speed
 plans, of the new ones and what the cubic Hermite would need on the new ones, and whether the
 new plans stay feasible with the cubic Hermite alone (the shape's share of the fix).
 
+With --simulate, the robot alone runs each old and new (similar-ICs) plan in pybullet
+(hexapod_sim_node.run_offline: 2 s ramp with start_duty 0.6 as tripod_gait_node, 5 s, seed of
+config/sim.yaml): speed and flight fraction over the last 1.5 s, and the hips' worst lag behind
+the commanded angle there, in stance and in recirculation (all six hips; open loop, no
+template-to-anchor correction).
+
 Usage: .venv/bin/python benchmarks/plan_limits.py [--atlas results/atlas.json] [--robot config/robot.yaml]
+       [--simulate]
 """
 
 from __future__ import annotations
@@ -16,6 +23,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from tqdm import tqdm
 
 EXPERIMENTS = (('rslip', 'none'), ('tdr_500k', '500k'), ('tdr_1m', '1M'))
@@ -33,6 +41,30 @@ def _row(name: str, label: str, plan: Any, report: Any) -> str:
             f'{checks["friction"].demand:.2f} |')
 
 
+def simulate(plan: Any, damper: str, robot_yaml: Path) -> str:
+    """Speed, flight fraction and hip lag of the robot alone on ``plan`` (module docstring)."""
+    from hexapod_sim_node.robot_model import load_robot_config
+    from hexapod_sim_node.run_offline import run_gait
+    from tdrslip_core.gait import TRIPOD_COLUMNS, WALK_START_DUTY, TripodGait, plan_from_fixed_point
+
+    model_plan, _ = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=1,
+                                          recirculation_shape=plan.recirculation_shape)
+    gait = TripodGait(model_plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
+    run = run_gait(gait, 5.0, robot=load_robot_config(robot_yaml).with_damper(damper), record_every=5)
+    if run.fault is not None:
+        return f'fault: {run.fault}'
+    w = run.window(3.5, 5.0)
+    lag = np.abs(run.hip_q_ref[w] - run.hip_q[w])
+    stance = np.empty(lag.shape, dtype=bool)
+    for x, cols in enumerate(TRIPOD_COLUMNS):
+        stance[:, list(cols)] = gait.in_stance(run.t[w], 0 if x == 0 else 1)[:, None]
+    speed = run.average_speed(3.5, 5.0)
+    flight = run.flight_fraction(3.5, 5.0)
+    return (f'{speed:.2f} m/s ({100 * (speed / plan.speed_mps - 1):+.0f} %), flight {100 * flight:.0f} % '
+            f'(plan {100 * model_plan.flight_fraction:.0f} %), hip lag <= {np.max(lag[stance]):.2f} rad in '
+            f'stance, {np.max(lag[~stance]):.2f} rad in recirculation')
+
+
 def main() -> int:
     from tdrslip_core import planner
     from tdrslip_core.atlas import Atlas
@@ -41,6 +73,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--atlas', type=Path, default=Path('results/atlas.json'))
     ap.add_argument('--robot', type=Path, default=Path('config/robot.yaml'))
+    ap.add_argument('--simulate', action='store_true', help='run the robot alone on the old and new plans')
     args = ap.parse_args()
     atlas = Atlas.load(args.atlas)
     robot = load_robot(args.robot)
@@ -50,6 +83,7 @@ def main() -> int:
           '| friction demand |')
     print('|' + '---|' * 14)
     hermite_only = []
+    sims = []
     jobs = [(s, e, d) for s in SPEEDS for e, d in EXPERIMENTS]
     for speed, stem, damper in tqdm(jobs, desc='experiments', leave=False):
         name = f'{stem}_{speed:.1f}'.replace('.', 'p') + 'mps'
@@ -62,6 +96,9 @@ def main() -> int:
                 print(f'| {name} | {criterion} | refused: {new.message} |')
                 continue
             print(_row(name, criterion, new, new.limits))
+            if args.simulate and criterion == 'similar_ics':
+                sims.append(f'{name}: before {simulate(old, damper, args.robot)}; '
+                            f'similar ICs {simulate(new, damper, args.robot)}')
         herm = planner.plan_running(robot, speed, damper, atlas=atlas, limits=limits,
                                     criterion='similar_ics', shapes=(2.0,))
         hermite_only.append(f'{name}: {"ok" if herm.ok else herm.message}'
@@ -70,6 +107,10 @@ def main() -> int:
     print('\nWith the cubic Hermite only (shapes = (2,)), similar ICs:')
     for line in hermite_only:
         print(f'- {line}')
+    if sims:
+        print('\nThe robot alone (run_offline, last 1.5 s of 5 s):')
+        for line in sims:
+            print(f'- {line}')
     return 0
 
 

@@ -44,9 +44,9 @@
                                       # about the hip)
       hip_torque_limit: 6.0           # N m, stall torque of a hip motor
                                       # (12 N m / 80 rad/s tried: runs no better, less repeatable)
-      hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there)
-                                      # The plans need more in recirculation: 1M 2.0 m/s up to 32 rad/s,
-                                      # 'none' 2.0 m/s 50, 500k 2.0 m/s 69 (tdrslip_core.gait
-                                      # .recirculation_speed_range); there the legs lag the schedule.
+      hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there). The
+                                      # planner keeps every plan's hip speed and torque over the whole leg
+                                      # cycle inside this torque-speed line (tdrslip_core.planner
+                                      # .RobotLimits): beyond it the legs lag the schedule.
       friction: 0.9                   # rim lateral friction (pybullet multiplies it by the ground's)
       rolling_friction: 0.0           # rim rolling friction (m)
