@@ -34,7 +34,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -671,7 +671,8 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
                        shapes=shapes)
         searches[srch.label] = srch
     options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
-    out: dict[str, Plan] = {k: srch.refusal for k, srch in searches.items() if srch.refusal is not None}
+    out: dict[str, Plan] = {k: replace(srch.refusal, criterion='similar_ics')
+                            for k, srch in searches.items() if srch.refusal is not None}
     if not options:
         return out
     keys = list(options)

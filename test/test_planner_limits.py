@@ -266,3 +266,25 @@ def test_analysis_states_the_planned_ics_side_by_side() -> None:
     row = next(line for line in lines if line.startswith('| rslip_2p0mps'))
     assert row.split(' | ')[1:4] == ['similar_ics', '86.25', '12.5'] and '125' in row and '| 7 |' in row
     assert ics_table({'old': {}})[-1].startswith('| old | - |')  # a summary without plan values
+
+
+def test_plan_messages_carry_the_recirculation_shape_and_limits(atlas: Atlas, limits: RobotLimits) -> None:
+    from tdrslip_ros.plan_msgs import (
+        limits_values,
+        make_plan_messages,
+        parse_limits,
+        parse_plan,
+        summary_values,
+    )
+
+    robot = load_robot(ROBOT_YAML)
+    plan = plan_running(robot, 2.0, '1M', atlas=atlas, limits=limits)
+    assert plan.ok and plan.fixed_point is not None and plan.limits is not None
+    model_plan, pred = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=3,
+                                             recirculation_shape=plan.recirculation_shape)
+    extra = {'speed_mps': '2.0', 'average_speed_mps': '2.0', 'stability': 'x', **limits_values(plan.limits)}
+    traj, summary, _ = make_plan_messages(model_plan, pred, extra)
+    assert parse_plan(traj, summary).recirculation_shape == plan.recirculation_shape
+    got = parse_limits(summary_values(summary))
+    assert got['hip_torque']['demand'] == plan.limits.check('hip_torque').demand
+    assert got['friction']['hard'] is False and got['hip_speed']['hard'] is True
