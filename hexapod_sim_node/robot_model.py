@@ -241,6 +241,17 @@ def beam_inertia(cfg: LegLike) -> np.ndarray:
     return np.diag(_box_inertia(cfg.beam_mass, cfg.leg_bar_width, BEAM_THICKNESS, cfg.leg_l))
 
 
+def leg_com_about_hip(cfg: LegLike) -> tuple[float, float]:
+    """Centre of mass (x, z) of one leg (beam + rim, spring at rest) from the hip, at hip angle 0
+    (beam straight down), in m: the URDF's links. Its lever arm makes the body's acceleration a
+    torque on a recirculating leg."""
+    com, _ = rim_inertia(cfg)
+    m = cfg.beam_mass + cfg.rim_mass
+    x = cfg.rim_mass * float(com[0]) / m
+    z = (cfg.beam_mass * (-cfg.leg_l / 2.0) + cfg.rim_mass * (float(com[2]) - cfg.leg_l)) / m
+    return x, z
+
+
 def leg_inertia_about_hip(cfg: LegLike) -> float:
     """Moment of inertia of one leg (beam + rim, spring at rest) about the hip axis (kg m^2): the
     URDF's links (``generate_urdf``) by the parallel-axis theorem. What the hip motor accelerates

@@ -18,11 +18,12 @@ stance, then the recirculation), for each recirculation shape of RECIRCULATION_S
 with the largest smallest hard margin is kept (``assess_limits``). Hard limits: hip speed (peak
 |qdot| <= no-load speed) and hip torque (stance torque per leg plus leg inertia x commanded
 acceleration within the torque-speed line tau <= tau_stall (1 - |qdot| / w_noload) when driving,
-|tau| <= tau_stall when braking). Soft: friction demand (peak |Fx| / Fy of the stance against
-the rim's times the ground's coefficient), reported and preferred lower among near-equally robust
-candidates. Criteria: 'robust' (largest stability margin) or 'similar_ics' (the paper's choice:
-across the leg settings of SIMILAR_ICS_DAMPERS at one speed, the feasible set with the closest
-touchdown states, ``plan_similar_ics``).
+|tau| <= tau_stall when braking). Soft, reported: the same torque with the load of the body's
+acceleration on the recirculating leg's mass (``body_load_torque``, 'hip_torque_loaded'), and
+friction demand (peak |Fx| / Fy of the stance against the rim's times the ground's coefficient),
+preferred lower among near-equally robust candidates. Criteria: 'robust' (largest stability
+margin) or 'similar_ics' (the paper's choice: across the leg settings of SIMILAR_ICS_DAMPERS at
+one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``).
 
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
@@ -68,8 +69,9 @@ CRITERIA = ('robust', 'similar_ics')
 PLAN_SAMPLES = 201
 #: The paper's three leg settings, planned together by the similar-ICs criterion.
 SIMILAR_ICS_DAMPERS = ('none', '500k', '1M')
-LIMIT_UNITS = {'hip_speed': 'rad/s', 'hip_torque': 'N m', 'friction': ''}
+LIMIT_UNITS = {'hip_speed': 'rad/s', 'hip_torque': 'N m', 'hip_torque_loaded': 'N m', 'friction': ''}
 LIMIT_TEXT = {'hip_speed': 'hip speed', 'hip_torque': 'hip stall torque (torque-speed line)',
+              'hip_torque_loaded': 'hip stall torque with the body acceleration load',
               'friction': 'friction coefficient'}
 
 
@@ -84,6 +86,8 @@ class RobotLimits:
     hip_torque: float
     leg_inertia: float
     friction: float
+    leg_mass: float = 0.0  # kg, one leg; 0: the body's acceleration puts no load on the legs
+    leg_com: tuple[float, float] = (0.0, 0.0)  # m, (x, z) of the leg's centre of mass from the hip at q = 0
 
     def __post_init__(self) -> None:
         for name in ('hip_speed', 'hip_torque', 'leg_inertia', 'friction'):
@@ -91,6 +95,12 @@ class RobotLimits:
             if not isinstance(x, (int, float)) or not math.isfinite(x) or x <= 0.0:
                 msg = f'{name} = {x!r} must be a finite number > 0'
                 raise ValueError(msg)
+        if not math.isfinite(self.leg_mass) or self.leg_mass < 0.0:
+            msg = f'leg_mass = {self.leg_mass!r} must be a finite number >= 0'
+            raise ValueError(msg)
+        if len(self.leg_com) != 2 or not all(math.isfinite(c) for c in self.leg_com):
+            msg = f'leg_com = {self.leg_com!r} must be two finite numbers (x, z)'
+            raise ValueError(msg)
 
 
 @dataclass(frozen=True)
@@ -146,17 +156,51 @@ class LimitsReport:
         return next(c for c in self.checks if c.name == name)
 
 
-def _torque_checks(cycle: Any, limits: RobotLimits) -> tuple[LimitCheck, LimitCheck]:
-    """Hip speed and the stall torque the cycle needs on the torque-speed line."""
-    w = np.abs(cycle.qdot)
-    speed = LimitCheck('hip_speed', float(np.max(w)), limits.hip_speed, True)
-    tau = cycle.effort + limits.leg_inertia * cycle.qddot
-    driving = tau * cycle.qdot > 0.0
+def body_load_torque(cycle: Any, prediction: Any, robot: RobotParams, limits: RobotLimits) -> np.ndarray:
+    """Hip torque (N m) that holds a recirculating leg against the body's acceleration and gravity.
+
+    In the hip's frame the leg (mass m, centre of mass r(q)) feels g - a_body = -F / M, F the ground
+    force on the robot of mass M (the other tripod's stance, the model's force; 0 in flight, when
+    the leg is weightless). The motor supplies (m / M) (r x F)_y, r = R_y(q) leg_com. In the leg's
+    own stance the model's tau carries the load (its mass is in the model's point mass): 0 there.
+    """
+    x0, z0 = limits.leg_com
+    if limits.leg_mass == 0.0 or (x0 == 0.0 and z0 == 0.0):
+        return np.zeros_like(cycle.t)
+    period = 0.5 * float(cycle.t[-1])  # the leg cycle is two model periods
+    stance = float(cycle.t[cycle.stance][-1])
+    # The other tripod touches down one period after this leg (the model's next stride).
+    u = cycle.t - period
+    other = (~cycle.stance) & (u >= 0.0) & (u <= stance)
+    fx = np.where(other, np.interp(u, prediction.t, prediction.fx), 0.0)
+    fz = np.where(other, np.interp(u, prediction.t, prediction.fz), 0.0)
+    c, s = np.cos(cycle.q), np.sin(cycle.q)
+    rx = x0 * c + z0 * s  # R_y(q) (x0, z0)
+    rz = -x0 * s + z0 * c
+    return np.asarray(limits.leg_mass / robot.mass * (rz * fx - rx * fz), dtype=np.float64)
+
+
+def _stall_torque_needed(tau: np.ndarray, qdot: np.ndarray, limits: RobotLimits) -> float:
+    """The stall torque for which tau(t) stays on the torque-speed line at the rates qdot(t)."""
+    w = np.abs(qdot)
+    driving = tau * qdot > 0.0
     room = 1.0 - w / limits.hip_speed  # fraction of the stall torque left at that speed
     with np.errstate(divide='ignore'):
         need = np.where(driving, np.where(room > 0.0, np.abs(tau) / np.maximum(room, 1e-300), math.inf),
                         np.abs(tau))
-    return speed, LimitCheck('hip_torque', float(np.max(need)), limits.hip_torque, True)
+    return float(np.max(need))
+
+
+def _torque_checks(cycle: Any, limits: RobotLimits, load: np.ndarray
+                   ) -> tuple[LimitCheck, LimitCheck, LimitCheck]:
+    """Hip speed, the stall torque the cycle needs (hard: stance torque + leg inertia x
+    acceleration) and the same with the body's acceleration on the recirculating leg (soft)."""
+    speed = LimitCheck('hip_speed', float(np.max(np.abs(cycle.qdot))), limits.hip_speed, True)
+    tau = cycle.effort + limits.leg_inertia * cycle.qddot
+    return (speed,
+            LimitCheck('hip_torque', _stall_torque_needed(tau, cycle.qdot, limits), limits.hip_torque, True),
+            LimitCheck('hip_torque_loaded', _stall_torque_needed(tau + load, cycle.qdot, limits),
+                       limits.hip_torque, False))
 
 
 def assess_limits(fp: FixedPoint, robot: RobotParams, limits: RobotLimits, *,
@@ -165,7 +209,7 @@ def assess_limits(fp: FixedPoint, robot: RobotParams, limits: RobotLimits, *,
     recirculation shape (of ``shapes``) with the largest smallest relative hard margin."""
     from tdrslip_core.stride import simulate_stride
 
-    plan, _ = plan_from_fixed_point(fp, robot, plan_id=0)
+    plan, prediction = plan_from_fixed_point(fp, robot, plan_id=0)
     # The sampled stride, as the plan reports its peak_friction (the kernel's figure depends on
     # the sampling near liftoff, where the demand grows without bound).
     demand = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=PLAN_SAMPLES).peak_friction
@@ -174,7 +218,8 @@ def assess_limits(fp: FixedPoint, robot: RobotParams, limits: RobotLimits, *,
     best: LimitsReport | None = None
     for p in shapes:
         cycle = leg_cycle(plan, shape=p)
-        report = LimitsReport((*_torque_checks(cycle, limits), friction), p,
+        load = body_load_torque(cycle, prediction, robot, limits)
+        report = LimitsReport((*_torque_checks(cycle, limits, load), friction), p,
                               cycle.peak_recirculation_speed, hermite)
         if best is None or report.score > best.score:
             best = report
@@ -569,11 +614,11 @@ def _fmt(x: float) -> str:
 
 def _limits_refusal(search: _Search, speed_mps: float, feasible: tuple[float, float] | None) -> Plan:
     """Every stable point breaks a hard limit: name the one the closest-to-feasible point breaks,
-    with the least demand of it over all the points."""
+    with the least demand of it over the points that break it."""
     reports = [r for _, r in search.solutions if r is not None]
     closest = max(reports, key=lambda r: r.score)
     name = closest.binding.name
-    least = min(r.check(name).demand for r in reports)
+    least = min(r.check(name).demand for r in reports if r.check(name).margin < 0.0)
     unit = LIMIT_UNITS[name]
     fp = next(f for f, r in search.solutions if r is closest)
     msg = (f'every stable fixed point at {speed_mps:g} m/s with damper {search.label} needs >= '

@@ -83,10 +83,14 @@ def test_feasibility_matches_the_commanded_trajectory(atlas: Atlas, limits: Robo
     plan = plan_running(robot, 2.0, '1M', atlas=atlas, limits=limits)
     assert plan.ok and plan.limits is not None and plan.limits.feasible, plan.message
     assert plan.fixed_point is not None
-    model_plan, _ = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=1,
-                                          recirculation_shape=plan.recirculation_shape)
+    model_plan, pred = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=1,
+                                             recirculation_shape=plan.recirculation_shape)
     gait = TripodGait(model_plan, start_s=0.0, ramp_s=0.5)
-    t0 = gait.ramp_end_s + 4.0 * model_plan.period_s
+    # One leg cycle of tripod A in steady running, from one of its touchdowns.
+    start = gait.ramp_end_s + 4.0 * model_plan.period_s
+    probe = np.arange(start, start + 3.0 * model_plan.period_s, 1e-5)
+    down = gait.in_stance(probe, 0)
+    t0 = float(probe[np.flatnonzero(down[1:] & ~down[:-1])[0] + 1])
     dt = 2e-6
     t = np.arange(t0, t0 + 2.0 * model_plan.period_s, dt)
     q = gait.command(t).q[:, 0]
@@ -98,12 +102,30 @@ def test_feasibility_matches_the_commanded_trajectory(atlas: Atlas, limits: Robo
     # Torque: feedforward in stance plus leg inertia x acceleration, on the torque-speed line.
     effort = gait.command(t[1:-1]).effort[:, 0]
     w = 0.5 * (qdot[1:] + qdot[:-1])
+    # The body's acceleration on the recirculating leg: tripod B's stance force, from B's touchdown
+    # one period after A's, on the leg's mass at its centre of mass rotated by q about +y.
+    tb = t[1:-1] - t0 - model_plan.period_s
+    b_down = gait.in_stance(t[1:-1], 1) & ~gait.in_stance(t[1:-1], 0)
+    fx = np.where(b_down, np.interp(tb, pred.t, pred.fx), 0.0)
+    fz = np.where(b_down, np.interp(tb, pred.t, pred.fz), 0.0)
+    qm = q[1:-1]
+    x0, z0 = limits.leg_com
+    com_x, com_z = x0 * np.cos(qm) + z0 * np.sin(qm), z0 * np.cos(qm) - x0 * np.sin(qm)
+    load = limits.leg_mass / robot.mass * (com_z * fx - com_x * fz)
+    assert np.max(np.abs(load)) > 0.1  # N m: comparable with the margins
+
+    def stall_needed(tau: np.ndarray) -> float:
+        driving = tau * w > 0
+        return float(np.max(np.where(driving, np.abs(tau) / (1.0 - np.abs(w) / limits.hip_speed),
+                                     np.abs(tau))))
+
     tau = effort + limits.leg_inertia * qddot
-    driving = tau * w > 0
-    need = np.where(driving, np.abs(tau) / (1.0 - np.abs(w) / limits.hip_speed), np.abs(tau))
     torque = plan.limits.check('hip_torque')
-    assert float(np.max(need)) == pytest.approx(torque.demand, rel=0.03)
-    assert torque.margin > 0.0
+    assert stall_needed(tau) == pytest.approx(torque.demand, rel=0.03)
+    assert torque.margin > 0.0 and torque.hard
+    loaded = plan.limits.check('hip_torque_loaded')
+    assert stall_needed(tau + load) == pytest.approx(loaded.demand, rel=0.03)
+    assert not loaded.hard and loaded.demand != pytest.approx(torque.demand, rel=0.03)
     # The chosen shape lowers the peak below the cubic Hermite's.
     assert plan.recirculation_shape > 2.0
     assert plan.limits.peak_recirculation_speed < plan.limits.peak_recirculation_speed_hermite
@@ -161,7 +183,7 @@ def test_cli_plan_limits_block_and_refusal(tmp_path: Path, atlas_file: Path) -> 
                         capture_output=True, text=True, timeout=300)
     assert ok.returncode == 0, ok.stderr
     d = json.loads(ok.stdout)
-    for name in ('hip_speed', 'hip_torque', 'friction'):
+    for name in ('hip_speed', 'hip_torque', 'hip_torque_loaded', 'friction'):
         block = d['limits'][name]
         assert block['margin'] == pytest.approx(block['available'] - block['demand'])
     assert d['limits']['hip_speed']['available'] == 40.0 and d['limits']['feasible'] is True
@@ -229,7 +251,7 @@ def test_refusal_over_dds_names_the_binding_limit(rclpy_context: Any,
             executor.spin_once(timeout_sec=0.1)
         values = summary_values(got[-1])
         lim = parse_limits(values)
-        assert set(lim) == {'hip_speed', 'hip_torque', 'friction'}
+        assert set(lim) == {'hip_speed', 'hip_torque', 'hip_torque_loaded', 'friction'}
         assert lim['hip_speed']['available'] == 32.0
         assert 0.0 <= float(lim['hip_speed']['margin']) == pytest.approx(
             32.0 - float(lim['hip_speed']['demand']))

@@ -61,13 +61,14 @@ def load_robot(path: Path | None) -> Any:
 
 def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, friction: float,
                  ground_friction: float) -> Any:
-    """RobotLimits from robot.* values (``leg``: a RobotConfig or LegGeometry): the leg's inertia
-    about the hip as the simulator's URDF has it."""
-    from hexapod_sim_node.robot_model import leg_inertia_about_hip
+    """RobotLimits from robot.* values (``leg``: a RobotConfig or LegGeometry): the leg's mass,
+    centre of mass and inertia about the hip as the simulator's URDF has them."""
+    from hexapod_sim_node.robot_model import leg_com_about_hip, leg_inertia_about_hip
     from tdrslip_core.planner import RobotLimits
 
     return RobotLimits(hip_speed=hip_speed_limit, hip_torque=hip_torque_limit,
-                       leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction)
+                       leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction,
+                       leg_mass=leg.beam_mass + leg.rim_mass, leg_com=leg_com_about_hip(leg))
 
 
 def load_limits(path: Path | None, ground_friction: float) -> Any:
