@@ -38,7 +38,7 @@ def _row(name: str, label: str, plan: Any, report: Any) -> str:
             f'{100 * fp.flight_fraction:.1f} | {report.recirculation_shape:g} | '
             f'{report.peak_recirculation_speed:.1f} | {report.peak_recirculation_speed_hermite:.1f} | '
             f'{checks["hip_speed"].margin:.2f} | {checks["hip_torque"].margin:.2f} | '
-            f'{checks["friction"].demand:.2f} |')
+            f'{checks["hip_torque_loaded"].margin:.2f} | {checks["friction"].demand:.2f} |')
 
 
 def simulate(plan: Any, damper: str, robot_yaml: Path) -> str:
@@ -80,8 +80,8 @@ def main() -> int:
     limits = load_limits(args.robot, 1.0)
     print('| experiment | plan | beta deg | alpha deg | v m/s | tau~ | period ms | flight % | shape p '
           '| peak recirc. rad/s | cubic Hermite rad/s | margin hip speed rad/s | margin hip torque N m '
-          '| friction demand |')
-    print('|' + '---|' * 14)
+          '| margin loaded N m (soft) | friction demand |')
+    print('|' + '---|' * 15)
     hermite_only = []
     sims = []
     jobs = [(s, e, d) for s in SPEEDS for e, d in EXPERIMENTS]
