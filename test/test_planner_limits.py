@@ -310,3 +310,32 @@ def test_plan_messages_carry_the_recirculation_shape_and_limits(atlas: Atlas, li
     got = parse_limits(summary_values(summary))
     assert got['hip_torque']['demand'] == plan.limits.check('hip_torque').demand
     assert got['friction']['hard'] is False and got['hip_speed']['hard'] is True
+
+
+def test_leg_mass_properties_are_those_pybullet_simulates(tmp_path: Path, limits: RobotLimits) -> None:
+    """The planner's leg inertia, centre of mass and rotation convention against pybullet's own
+    mass matrix and gravity torques of the generated URDF (fixed base)."""
+    import pybullet as pb
+
+    from hexapod_sim_node.robot_model import load_robot_config, write_robot_files
+
+    cfg = load_robot_config(ROBOT_YAML)
+    c = pb.connect(pb.DIRECT)
+    try:
+        rid = pb.loadURDF(str(write_robot_files(cfg, tmp_path)), useFixedBase=True, physicsClientId=c,
+                          flags=pb.URDF_USE_INERTIA_FROM_FILE)
+        n = pb.getNumJoints(rid, physicsClientId=c)
+        hip = [pb.getJointInfo(rid, i, physicsClientId=c)[1].decode() for i in range(n)].index('L1_hip')
+        mass_matrix = pb.calculateMassMatrix(rid, [0.0] * n, physicsClientId=c)
+        assert mass_matrix[hip][hip] == pytest.approx(limits.leg_inertia, rel=1e-9)
+        # Gravity as a body acceleration of -g: the load formula with F = M g up.
+        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=c)
+        x0, z0 = limits.leg_com
+        for q in (0.0, 0.7, math.pi / 2, 2.5):
+            pos = [0.0] * n
+            pos[hip] = q
+            tau = pb.calculateInverseDynamics(rid, pos, [0.0] * n, [0.0] * n, physicsClientId=c)[hip]
+            r_x = x0 * math.cos(q) + z0 * math.sin(q)
+            assert tau == pytest.approx(-limits.leg_mass * 9.81 * r_x, rel=1e-6, abs=1e-9)
+    finally:
+        pb.disconnect(c)
