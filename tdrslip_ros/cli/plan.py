@@ -1,4 +1,4 @@
-"""``tdrslip plan``: the most robust stable fixed point for a speed and a damper setting."""
+"""``tdrslip plan``: the stable fixed point for a speed and a damper setting that the robot can run."""
 
 from __future__ import annotations
 
@@ -12,6 +12,9 @@ from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.model import _non_negative
 
 DEFAULT_ROBOT = Path('config/robot.yaml')
+#: The ground's friction factor when no simulator config says otherwise (config/sim.yaml's
+#: hexapod_sim ground_friction); the rim's robot.friction multiplies it.
+DEFAULT_GROUND_FRICTION = 1.0
 
 
 def register(subparsers: Any) -> None:
@@ -31,6 +34,15 @@ def register(subparsers: Any) -> None:
     p.add_argument('--anchor', type=Path, default=None,
                    help='anchor correction (tdrslip anchor identify, e.g. config/anchor.yaml): plan the '
                         'template speed at which the robot is predicted to run at --speed')
+    p.add_argument('--criterion', default='robust', choices=('robust', 'similar_ics'),
+                   help='robust: largest stability margin; similar_ics: the paper\'s choice, touchdown '
+                        'states closest to those of the other leg settings (none, 500k, 1M) at the speed')
+    p.add_argument('--ground-friction', type=float, default=DEFAULT_GROUND_FRICTION,
+                   help="the ground's friction factor (config/sim.yaml ground_friction); the available "
+                        "friction coefficient is robot.friction times it")
+    p.add_argument('--no-limits', action='store_true',
+                   help='plan the template alone (most robust, robot limits not applied); the limits block '
+                        'still reports its demands with the cubic Hermite recirculation it is commanded with')
     p.add_argument('--json', action='store_true')
     p.set_defaults(func=cmd_plan)
 
@@ -55,6 +67,56 @@ def load_robot(path: Path | None) -> Any:
                        phi0=phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
 
 
+def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, friction: float,
+                 ground_friction: float) -> Any:
+    """RobotLimits from robot.* values (``leg``: a RobotConfig or LegGeometry): the leg's mass,
+    centre of mass and inertia about the hip as the simulator's URDF has them."""
+    from hexapod_sim_node.robot_model import leg_com_about_hip, leg_inertia_about_hip
+    from tdrslip_core.planner import RobotLimits
+
+    return RobotLimits(hip_speed=hip_speed_limit, hip_torque=hip_torque_limit,
+                       leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction,
+                       leg_mass=leg.beam_mass + leg.rim_mass, leg_com=leg_com_about_hip(leg))
+
+
+def load_limits(path: Path | None, ground_friction: float) -> Any:
+    """RobotLimits of the robot params file (default config/robot.yaml, else the shipped one)."""
+    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
+
+    if not math.isfinite(ground_friction) or ground_friction <= 0.0:
+        msg = f'--ground-friction = {ground_friction!r} must be a finite number > 0'
+        raise CliError(msg)
+    if path is None and DEFAULT_ROBOT.exists():
+        path = DEFAULT_ROBOT
+    try:
+        cfg = load_robot_config(path)
+    except (ConfigError, OSError) as exc:
+        msg = f'--robot: {exc}'
+        raise CliError(msg) from None
+    return robot_limits(leg=cfg, hip_speed_limit=cfg.hip_speed_limit, hip_torque_limit=cfg.hip_torque_limit,
+                        friction=cfg.friction, ground_friction=ground_friction)
+
+
+def limits_json(report: Any) -> dict[str, Any] | None:
+    """The limits block: per limit demand, available value, margin (and unit, hard), plus the
+    binding limit and the recirculation shape and peak speed. An unbounded demand (a torque needed
+    beyond the no-load speed) is null."""
+    if report is None:
+        return None
+
+    def num(x: float) -> float | None:
+        return x if math.isfinite(x) else None
+
+    d: dict[str, Any] = {c.name: {'demand': num(c.demand), 'available': c.available, 'margin': num(c.margin),
+                                  'unit': c.unit, 'hard': c.hard} for c in report.checks}
+    d['binding'] = report.binding.name
+    d['feasible'] = report.feasible
+    d['recirculation_shape'] = report.recirculation_shape
+    d['peak_recirculation_speed_radps'] = report.peak_recirculation_speed
+    d['peak_recirculation_speed_hermite_radps'] = report.peak_recirculation_speed_hermite
+    return d
+
+
 def plan_json(plan: Any) -> dict[str, Any]:
     rb = plan.robot
     d: dict[str, Any] = {
@@ -62,11 +124,12 @@ def plan_json(plan: Any) -> dict[str, Any]:
         'speed_mps': plan.speed_mps, 'damper': plan.damper,
         'feasible_speed_mps': list(plan.feasible_speed_mps) if plan.feasible_speed_mps else None,
         'feasible_intervals_mps': [list(iv) for iv in plan.feasible_intervals_mps],
+        'criterion': plan.criterion, 'limits': limits_json(plan.limits),
         'robot': {'mass': rb.mass, 'l0': rb.l0, 'r': rb.r, 'phi0_deg': math.degrees(rb.phi0),
                   'k_t': rb.k_t, 'c_t': rb.c_t, 'tau_per_leg': rb.tau, 'legs_in_stance': rb.legs_in_stance,
                   'g': rb.g, 'tau_rise_s': rb.tau_rise_s},
     }
-    fp = plan.fixed_point
+    fp = plan.fixed_point if plan.ok else None
     if fp is not None:
         d.update({
             'beta_deg': math.degrees(fp.beta), 'v': fp.v, 'alpha_deg': math.degrees(fp.alpha),
@@ -89,7 +152,7 @@ def plan_json(plan: Any) -> dict[str, Any]:
 
 def cmd_plan(args: argparse.Namespace) -> int:
     from tdrslip_core.atlas import Atlas, AtlasError
-    from tdrslip_core.planner import plan_running
+    from tdrslip_core.planner import Plan, assess_limits, plan_running
 
     robot = load_robot(args.robot)
     atlas = None
@@ -98,19 +161,30 @@ def cmd_plan(args: argparse.Namespace) -> int:
             atlas = Atlas.load(args.atlas)
         except AtlasError as exc:
             raise CliError(f'--atlas: {exc}') from None
+    limits = load_limits(args.robot, args.ground_friction)
+    applied = None if args.no_limits else limits
+
+    def plan_at(v: float) -> Plan:
+        return plan_running(robot, v, args.damper, atlas=atlas, limits=applied, criterion=args.criterion,
+                            tau_rise=args.tau_rise_s)
+
     template_speed = None
     if args.anchor is not None:
         from tdrslip_core.anchor import plan_for_anchor
         from tdrslip_ros.cli.anchor import load_model
 
         model = load_model(args.anchor).for_setting(str(args.damper))
-        plan, template_speed = plan_for_anchor(
-            lambda v: plan_running(robot, v, args.damper, atlas=atlas, tau_rise=args.tau_rise_s),
-            args.speed, model)
+        plan, template_speed = plan_for_anchor(plan_at, args.speed, model)
     else:
-        plan = plan_running(robot, args.speed, args.damper, atlas=atlas, tau_rise=args.tau_rise_s)
+        plan = plan_at(args.speed)
+    report = plan.limits
+    if args.no_limits and plan.ok and plan.fixed_point is not None:
+        report = assess_limits(plan.fixed_point, plan.robot, limits, shapes=(2.0,))
     if args.json:
-        print(json.dumps({**plan_json(plan), 'anchor_template_speed_mps': template_speed}))
+        d = plan_json(plan)
+        d['limits'] = limits_json(report)
+        d['anchor_template_speed_mps'] = template_speed
+        print(json.dumps(d))
         return 0 if plan.ok else 1
     if not plan.ok:
         print(f'no plan: {plan.reason}: {plan.message}')
@@ -123,6 +197,13 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'{key:<18} {val:.6g}' if isinstance(val, float) else f'{key:<18} {val}')
     print(f'{"tau per leg (N m)":<18} {plan.robot.tau:.4g}')
     print(f'{"c_t per leg":<18} {plan.robot.c_t:.4g} N m s/rad')
+    if report is not None:
+        for c in report.checks:
+            print(f'{"limit " + c.name:<18} demand {c.demand:.4g} {c.unit}, available {c.available:.4g}, '
+                  f'margin {c.margin:.4g}{"" if c.hard else " (soft)"}')
+        print(f'{"recirculation":<18} shape p = {report.recirculation_shape:g}, peak '
+              f'{report.peak_recirculation_speed:.4g} rad/s (cubic Hermite '
+              f'{report.peak_recirculation_speed_hermite:.4g})')
     if template_speed is not None:
         print(f'{"anchor":<18} template planned at {template_speed:.4g} m/s for the robot to run at '
               f'{args.speed:g} m/s')
