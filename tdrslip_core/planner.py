@@ -676,9 +676,9 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
     c_t and the planned torque, which rises over ``tau_rise`` seconds after touchdown
     (``RobotParams.tau_rise_s``; 0: full torque at touchdown). With ``limits`` only points the
-    robot can execute qualify (module docstring), each with the best of the recirculation ``shapes``. criterion 'robust':
-    the largest stability margin; 'similar_ics': this damper's member of ``plan_similar_ics``
-    over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
+    robot can execute qualify (module docstring), each with the best of the recirculation
+    ``shapes``. criterion 'robust': the largest stability margin; 'similar_ics': this damper's
+    member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
     ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
     infeasible request returns ``ok=False`` with a reason.
     """
