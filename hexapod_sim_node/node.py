@@ -104,6 +104,7 @@ from hexapod_sim_node.robot_model import (
 )
 from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
 from hexapod_sim_node.world import SIM_NODE_NAME, SimConfig, World, sim_config_from_params
+from tdrslip_ros import params_files
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -371,7 +372,7 @@ class HexapodSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    params_files.init(SIM_NODE_NAME, args)  # a bad params file: one line, exit 2
     node = None
     code = EXIT_OK
     try:
@@ -383,6 +384,7 @@ def main(args: list[str] | None = None) -> int:
         except rclpy.exceptions.InvalidParameterTypeException as exc:
             print(f'hexapod_sim: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
+        params_files.check_declared_or_exit(node)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         code = node.run(executor)

@@ -18,6 +18,13 @@ from dataclasses import dataclass, field
 
 G_EARTH = 9.80665
 
+#: Longest relaxation time c_t / k_t of a leg's spring-damper, in units of sqrt(l0 / g) (about one
+#: stance at the paper's speeds). The model's passive joint is massless, so its angle relaxes with
+#: exactly c / k (eq. (6) with no joint inertia): a slower damper keeps the spring from compressing
+#: within a stance, the leg acts rigid and there is no running for the template to find (a search
+#: for it only takes minutes to find nothing). In the model this is c~ <= k~ * MAX_DAMPER_RELAXATION.
+MAX_DAMPER_RELAXATION = 1.0
+
 
 def _check(name: str, value: float, *, low: float = 0.0, high: float = math.inf,
            low_open: bool = False, high_open: bool = True) -> float:
@@ -148,6 +155,11 @@ class RobotParams:
     def speed_scale(self) -> float:
         """m/s per dimensionless speed unit, sqrt(g l0)."""
         return math.sqrt(self.g * self.l0)
+
+    @property
+    def max_c_t(self) -> float:
+        """Largest meaningful per-leg c_t (N m s/rad): k_t * MAX_DAMPER_RELAXATION * sqrt(l0 / g)."""
+        return self.k_t * MAX_DAMPER_RELAXATION * self.time_scale
 
     @property
     def force_scale(self) -> float:

@@ -50,6 +50,8 @@ topics are served by the middleware throughout. SIGINT during a search exits whe
 from __future__ import annotations
 
 import math
+import os
+import signal
 import sys
 import threading
 import time
@@ -74,6 +76,7 @@ from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
 from tdrslip_core.planner import Plan, plan_running, robustness
+from tdrslip_ros import params_files, spinning
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     PREDICTION_TOPIC,
@@ -83,7 +86,7 @@ from tdrslip_ros.plan_msgs import (
 )
 
 NODE_NAME = 'planner'
-EXIT_BAD_PARAMS = 2
+EXIT_BAD_PARAMS = params_files.EXIT_BAD_PARAMS
 DEFAULT_SPEED = 1.5
 DEFAULT_DAMPER = '1M'
 EXECUTOR_THREADS = 4
@@ -97,6 +100,7 @@ ROBOT_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
     'k_t': (7.0, 1e-3, 1e4, 'torsional spring per leg [N m/rad]'),
 }
 REQUEST_PARAMETERS = ('speed', 'damper')
+ROBOT_DAMPER = 'robot.damper'  # config/robot.yaml's leg setting, which the simulator uses
 
 
 class StartupError(Exception):
@@ -124,6 +128,7 @@ class PlannerNode(Node):
         self._lock = threading.Lock()  # one set request at a time, on-set to post-set
         self._serving = False
         self._plan_id = 0
+        self._planning: str | None = None  # the request being planned, for a busy refusal
         self._plan: Plan | None = None
         self._damper: Any = None  # the damper parameter value of the plan in use
         self._feasible: dict[float, tuple[tuple[float, float], ...]] = {}  # c_t -> intervals (m/s)
@@ -133,14 +138,20 @@ class PlannerNode(Node):
             self.declare_parameter(f'robot.{name}', default, ParameterDescriptor(
                 description=text, read_only=True,
                 floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        self.declare_parameter(ROBOT_DAMPER, DEFAULT_DAMPER, ParameterDescriptor(
+            dynamic_typing=True, read_only=True,
+            description='the legs\' damper setting in the simulator (config/robot.yaml); the default '
+                        'of damper'))
+        # Dynamic typing: `ros2 param set /planner speed 2` sends an integer; the callback checks it.
         self.declare_parameter('speed', DEFAULT_SPEED, ParameterDescriptor(
-            type=ParameterType.PARAMETER_DOUBLE,
-            description='requested average forward speed [m/s], > 0; a request outside the feasible '
-                        'range of the damper is refused with that range'))
-        self.declare_parameter('damper', DEFAULT_DAMPER, ParameterDescriptor(
+            dynamic_typing=True,
+            description='requested average forward speed [m/s], a number > 0; a request outside the '
+                        'feasible range of the damper is refused with that range'))
+        self._robot_damper = self.get_parameter(ROBOT_DAMPER).value
+        self.declare_parameter('damper', self._robot_damper, ParameterDescriptor(
             dynamic_typing=True,
             description=f'leg damper: one of {", ".join(DAMPER_PRESETS)} or a c_t >= 0 [N m s/rad per '
-                        'leg] (string or number)'))
+                        f'leg] (string or number); default {ROBOT_DAMPER}'))
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
@@ -152,8 +163,16 @@ class PlannerNode(Node):
 
         speed = float(self.get_parameter('speed').value)
         damper = self.get_parameter('damper').value
+        bound = self._bound(damper)
+        if bound:
+            raise StartupError(f"parameter 'damper': {bound}")
+        self._warn_damper(damper)
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        try:
+            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        except (ValueError, ArithmeticError) as exc:
+            msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
+            raise StartupError(msg) from None
         self._remember(plan, damper)
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
@@ -209,59 +228,118 @@ class PlannerNode(Node):
     # ------------------------------------------------------------------ requests
 
     def _on_set(self, params: list[Parameter]) -> SetParametersResult:
-        """Validate every parameter; once serving, plan a speed/damper request (atomically)."""
+        """Validate every parameter; once serving, plan a speed/damper request (atomically). Any
+        error becomes a refusal with its reason: an exception here would leave the client unanswered."""
+        try:
+            return self._on_set_checked(params)
+        except Exception as exc:
+            if not self._serving:
+                raise
+            reason = f'request refused: {type(exc).__name__}: {exc}'
+            self.get_logger().error(reason)
+            return SetParametersResult(successful=False, reason=reason)
+
+    def _on_set_checked(self, params: list[Parameter]) -> SetParametersResult:
         values = {p.name: p.value for p in params}  # robot.*: type and range checked by rclpy
-        if 'damper' in values:
-            damper = values['damper']
+        for name in ('damper', ROBOT_DAMPER):
+            damper = values.get(name, '')
             if isinstance(damper, bool) or not isinstance(damper, (str, int, float)):
                 return SetParametersResult(successful=False, reason=(
-                    f"parameter 'damper' = {damper!r} must be one of {', '.join(DAMPER_PRESETS)} or a "
+                    f"parameter '{name}' = {damper!r} must be one of {', '.join(DAMPER_PRESETS)} or a "
                     'c_t >= 0 N m s/rad'))
         if not self._serving:
             return self._check_request(values)
         if not any(name in values for name in REQUEST_PARAMETERS):
             return SetParametersResult(successful=True)
-        self._lock.acquire()  # released here on refusal, else by _on_set_done once stored
+        check = self._check_request(values)  # cheap checks first, whether busy or not
+        if not check.successful:
+            reason = f'{check.reason}{self._known_ranges(values.get("damper", self._damper))}; {self._keep()}'
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        # Never wait for another request: a waiting set request would hold an executor thread,
+        # and enough of them would leave none for get_parameters.
+        if not self._lock.acquire(blocking=False):  # released here on refusal, else by _on_set_done
+            asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
+            reason = (f'parameter {asked}: refused, the planner is busy planning {self._planning}; '
+                      f'send it again once that is answered')
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
         try:
+            self._planning = ', '.join(f'{k} {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
             result = self._request(values)
         except BaseException:
+            self._planning = None
             self._lock.release()
             raise
         if not result.successful:
+            self._planning = None
             self._lock.release()
         return result
 
     def _on_set_done(self, params: list[Parameter]) -> None:
         if any(p.name in REQUEST_PARAMETERS for p in params):
+            self._planning = None
             self._lock.release()
+
+    @property
+    def busy(self) -> bool:
+        """A request is being planned."""
+        return self._planning is not None
 
     def _check_request(self, values: dict[str, Any]) -> SetParametersResult:
         """Syntax of speed and damper (start-up: the plan itself comes after declaring)."""
         if 'speed' in values:
             speed = values['speed']
-            if not math.isfinite(speed) or speed <= 0.0:
+            if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) \
+                    or speed <= 0.0:
                 return SetParametersResult(successful=False, reason=(
                     f"parameter 'speed' = {speed!r} m/s must be a finite number > 0"))
-        if 'damper' in values:
-            try:
-                resolve_damper(values['damper'])
-            except DamperError as exc:
-                return SetParametersResult(successful=False, reason=f"parameter 'damper': {exc}")
+        for name in ('damper', ROBOT_DAMPER):
+            if name in values:
+                try:
+                    resolve_damper(values[name])
+                except DamperError as exc:
+                    return SetParametersResult(successful=False, reason=f"parameter '{name}': {exc}")
+        if self._serving and 'damper' in values:
+            bound = self._bound(values['damper'])
+            if bound:
+                return SetParametersResult(successful=False, reason=f"parameter 'damper': {bound}")
         return SetParametersResult(successful=True)
+
+    def _bound(self, damper: Any) -> str:
+        """Why a (valid) damper lies beyond the model's meaningful range, or ''."""
+        c_t = resolve_damper(damper)
+        if c_t <= self._robot.max_c_t:
+            return ''
+        return (f'c_t = {c_t:g} N m s/rad per leg exceeds {self._robot.max_c_t:.4g}, the largest for '
+                f'which the spring can compress within a stance (c_t / k_t up to sqrt(l0 / g); '
+                f'tdrslip_core.params.MAX_DAMPER_RELAXATION)')
+
+    def _warn_damper(self, damper: Any) -> None:
+        """The planner plans for `damper`, the simulator runs robot.damper: say so when they differ."""
+        try:
+            same = resolve_damper(damper) == resolve_damper(self._robot_damper)
+        except DamperError:
+            same = False
+        if not same:
+            self.get_logger().warning(
+                f'damper {_damper_label(damper)} differs from {ROBOT_DAMPER} '
+                f'{_damper_label(self._robot_damper)} that the simulator uses: plans are made for legs '
+                'the robot does not have')
 
     def _request(self, values: dict[str, Any]) -> SetParametersResult:
         assert self._plan is not None
-        speed = float(values.get('speed', self._plan.speed_mps))
         damper = values.get('damper', self._damper)
-        keep = f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
-        check = self._check_request(values)
-        if not check.successful:
-            known = self._known_ranges(damper)
-            reason = f'{check.reason}{known}; {keep}'
-            self.get_logger().warning(f'refused: {reason}')
-            return SetParametersResult(successful=False, reason=reason)
+        keep = self._keep()
+        speed = float(values.get('speed', self._plan.speed_mps))
         t0 = time.perf_counter()
-        plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        try:
+            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        except Exception as exc:  # any failure of the search is a refusal, never the node's end
+            reason = (f'speed {speed!r} m/s with damper {_damper_label(damper)}: planning failed '
+                      f'({type(exc).__name__}: {exc}); {keep}')
+            self.get_logger().error(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
         self._remember(plan, damper)
         if not plan.ok:
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
@@ -270,11 +348,17 @@ class PlannerNode(Node):
             return SetParametersResult(successful=False, reason=reason)
         try:
             self._publish(plan, damper, time.perf_counter() - t0)
-        except GaitError as exc:
+        except (GaitError, ValueError, ArithmeticError) as exc:
             reason = f'speed {speed!r} m/s with damper {_damper_label(damper)}: {exc}; {keep}'
             self.get_logger().error(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
+        if 'damper' in values:
+            self._warn_damper(damper)
         return SetParametersResult(successful=True)
+
+    def _keep(self) -> str:
+        assert self._plan is not None
+        return f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
 
     def _remember(self, plan: Plan, damper: Any) -> None:
         self._feasible[resolve_damper(damper)] = plan.feasible_intervals_mps
@@ -343,24 +427,49 @@ class PlannerNode(Node):
             f'(planned in {seconds:.2f} s)')
 
 
+def _raise_interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    """Exit 0 on SIGINT or SIGTERM at any moment: during start-up (the first plan, in this thread)
+    the signal raises at once; once serving it is noted and the spin loop ends within
+    spinning.SPIN_PERIOD_S. A search in an executor thread cannot be interrupted (numba code) and
+    would hold the interpreter's exit until it ends, so the process then leaves with os._exit(0):
+    the planner has no file or message that needs a flush."""
+    # Python handlers, not rclpy's: rclpy's wake the executor from a C handler and one SIGINT in
+    # ~16 was lost, with the main thread blocked in rcl_wait.
+    signal.signal(signal.SIGINT, _raise_interrupt)
+    signal.signal(signal.SIGTERM, _raise_interrupt)
     node: PlannerNode | None = None
+    busy = False
     try:
+        params_files.init(NODE_NAME, args, signals=False)
         try:
             node = PlannerNode()
         except (rclpy.exceptions.ParameterException, StartupError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS)
-        executor.add_node(node)
-        executor.spin()
+        spinning.install_handlers()
+        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS, context=node.context)
+        try:
+            spinning.spin(node, executor=executor)
+        finally:
+            busy = node.busy
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        if node is not None:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not interrupt the clean-up
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if node is not None and not busy:
             node.destroy_node()
         rclpy.try_shutdown()
+    if busy:
+        if node is not None:
+            node.get_logger().info('stopped during a search; leaving without waiting for it')
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
     return 0
 
 

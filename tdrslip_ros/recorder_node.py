@@ -274,7 +274,7 @@ class RecorderNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    spinning.init(args)
+    spinning.init(args, 'recorder')
     node: RecorderNode | None = None
     status = 0
     try:

@@ -9,6 +9,11 @@ between callbacks once a signal came (never in the middle of one, e.g. of a bag 
 
     init(args)              # instead of rclpy.init(args=args)
     spin(node)              # instead of rclpy.spin(node); KeyboardInterrupt after a signal
+
+`init` also checks the params files first (tdrslip_ros.params_files: a missing, malformed or
+wrongly typed layered file is one line and exit 2) and `spin` compares them with the node's
+declared parameters before its first callback. A node that does long work in executor threads
+(the planner) passes its own executor to `spin`; `stopping()` tells it a stop signal came.
 """
 
 from __future__ import annotations
@@ -16,10 +21,10 @@ from __future__ import annotations
 import signal
 from types import FrameType
 
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import Executor, SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
+
+from tdrslip_ros import params_files
 
 SPIN_PERIOD_S = 0.1  # longest wait in rcl_wait before a pending stop signal is seen
 
@@ -31,17 +36,38 @@ def _on_signal(signum: int, frame: FrameType | None) -> None:
     _stop.append(signal.Signals(signum).name)
 
 
-def init(args: list[str] | None = None) -> None:
-    """rclpy.init without rclpy's signal handlers; SIGINT and SIGTERM stop `spin`."""
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+def init(args: list[str] | None = None, node_name: str | None = None) -> None:
+    """rclpy.init without rclpy's signal handlers, after checking the params files (SystemExit(2)
+    with one line on a bad one); SIGINT and SIGTERM stop `spin`."""
+    install_handlers()
+    params_files.init(node_name or _program(), args, signals=False)
+
+
+def install_handlers() -> None:
+    """SIGINT and SIGTERM are noted (see `stopping`), not raised."""
     signal.signal(signal.SIGINT, _on_signal)
     signal.signal(signal.SIGTERM, _on_signal)
 
 
-def spin(node: Node, period_s: float = SPIN_PERIOD_S) -> None:
+def stopping() -> str | None:
+    """The first stop signal received, if any."""
+    return _stop[0] if _stop else None
+
+
+def _program() -> str:
+    import os
+    import sys
+
+    return os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else 'node'
+
+
+def spin(node: Node, period_s: float = SPIN_PERIOD_S, executor: Executor | None = None) -> None:
     """Spin `node` until a stop signal (then KeyboardInterrupt, between callbacks) or the
-    context shuts down."""
-    executor = SingleThreadedExecutor(context=node.context)
+    context shuts down. The params files are checked against the node's declarations first
+    (a wrongly typed value: one line and SystemExit(2); an unknown key: a logged warning)."""
+    params_files.check_declared_or_exit(node)
+    if executor is None:
+        executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
     try:
         while node.context.ok() and not _stop:

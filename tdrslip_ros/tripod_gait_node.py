@@ -276,7 +276,7 @@ class TripodGaitNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    spinning.init(args)
+    spinning.init(args, NODE_NAME)
     node: TripodGaitNode | None = None
     code = 0
     try:

@@ -290,7 +290,7 @@ def test_infeasible_request_refused_old_plan_stays(client: Client, speeds: Speed
     ('speed', float('nan'), 'speed'),
     ('speed', -1.0, 'speed'),
     ('damper', 'oil9', 'oil9'),
-    ('speed', 2, 'DOUBLE'),  # an integer for a double
+    ('speed', 'fast', 'speed'),  # dynamically typed: the node's own reason, not rclpy's type error
     ('robot.mass', 3.5, 'robot.mass'),  # read-only
 ])
 def test_bad_requests_refused(client: Client, speeds: Speeds, name: str, value: Any, named: str) -> None:
@@ -341,3 +341,86 @@ def test_bad_params_file_fails_at_startup(tmp_path: Path, atlas_file: Path, ros_
     errors = [line for line in r.stderr.splitlines() if line.startswith('planner: error:')]
     assert r.returncode == 2, r.stderr
     assert len(errors) == 1 and named in errors[0], r.stderr
+
+
+def test_integer_speeds_accepted(client: Client, speeds: Speeds) -> None:
+    """`ros2 param set /planner speed 2` sends an INTEGER: planned like 2.0, or refused with the
+    planner's own reason (not rclpy's 'Wrong parameter type')."""
+    _, before, _ = client.latched()
+    pid = int(_values(before)['plan_id'])
+    whole = math.ceil(speeds.lo + 1e-6)
+    assert whole < speeds.hi, 'the test atlas has no integer speed in its feasible range'
+    result = client.set('speed', whole)
+    assert result.successful, result.reason
+    _, summary, _ = client.latched(newer_than=pid)
+    assert float(_values(summary)['speed_mps']) == whole
+    result = client.set('speed', 100)
+    assert not result.successful
+    assert 'Wrong parameter type' not in result.reason
+    assert f'{speeds.lo:.3f}-{speeds.hi:.3f} m/s' in result.reason, result.reason
+
+
+def _fuzz_values(n: int, seed: int) -> list[tuple[str, Any]]:
+    """(parameter, value) over types, magnitudes, NaN and inf; the damper cases of issue 12 first."""
+    import random
+
+    rng = random.Random(seed)
+    special = [1e308, '1e308', 2e307, '2e307', 1e200, '1e200', 5.0, '5', 5]
+    pool: list[Any] = [
+        0.0, -0.0, 1e-300, -1e-300, 1e-10, 0.05, 0.1674, 0.3, 1.0, -1.0, 3.0, 40.0, 1e3, 1e200, -1e200,
+        1e308, -1e308, 2e307, float('nan'), float('inf'), float('-inf'),
+        0, 1, 2, -1, 10**18, -(2**63), 2**63 - 1,
+        '', ' ', 'nan', 'inf', '-inf', '1e308', '2e307', '1e200', '5', '-1', 'oil9', '1M', '1m', ' none ',
+        '200k', '500,000', 'x' * 500, '0x10', '1_000', '\u00e9',
+        True, False, [1.0, 2.0], [1, 2], ['1M'], [True],
+    ]
+    out = [('damper', v) for v in special]
+    out += [(rng.choice(('speed', 'damper', 'speed+damper')), rng.choice(pool)) for _ in range(n - len(out))]
+    return out
+
+
+def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> None:
+    """Issue 12 items 2-3: a few hundred set requests (single and atomic, over types, magnitudes,
+    NaN/inf, sent without waiting for each other) leave the node alive, every get_parameters sent
+    meanwhile answered within 1 s, and the plan in use consistent with the parameters."""
+    from rcl_interfaces.srv import SetParametersAtomically
+    from rclpy.parameter import Parameter
+
+    atomic = client.node.create_client(SetParametersAtomically, '/planner/set_parameters_atomically')
+    assert atomic.wait_for_service(timeout_sec=START_TIMEOUT)
+    pending: list[tuple[str, Any, Any]] = []
+    reads = 0
+    for i, (name, value) in enumerate(_fuzz_values(300, seed=12)):
+        if name == 'speed+damper':
+            msgs = [Parameter('speed', value=speeds.first).to_parameter_msg(),
+                    Parameter('damper', value=value).to_parameter_msg()]
+            future = atomic.call_async(SetParametersAtomically.Request(parameters=msgs))
+        else:
+            future = client.set_async(name, value)
+        pending.append((name, value, future))
+        if i % 5 == 0:  # a read every few requests, whatever the queue holds
+            got = client.wait(client.get_async('speed', 'damper'), timeout=1.0)
+            assert len(got.values) == 2
+            reads += 1
+    deadline = time.monotonic() + REQUEST_TIMEOUT
+    refused = []
+    while any(not f.done() for _, _, f in pending):
+        assert time.monotonic() < deadline, 'set requests never answered'
+        client.wait(client.get_async('speed'), timeout=1.0)
+        reads += 1
+    for name, value, f in pending:
+        res = f.result()
+        results = [res.result] if name == 'speed+damper' else list(res.results)
+        for r in results:
+            if not r.successful:
+                assert r.reason, (name, value)
+                refused.append(r.reason)
+    # The damper values of the report are refused at once by the c_t bound, whatever their form.
+    assert sum('exceeds' in r and 'stance' in r for r in refused) >= 9, refused
+    assert reads > 60 and client.proc.poll() is None
+    got = client.wait(client.get_async('speed', 'damper'), timeout=1.0).values
+    _, summary, _ = client.latched()
+    v = _values(summary)
+    speed = got[0].double_value if got[0].type == 3 else got[0].integer_value
+    assert float(v['speed_mps']) == speed
+    client.node.destroy_client(atomic)
