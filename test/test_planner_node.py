@@ -424,3 +424,94 @@ def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> No
     speed = got[0].double_value if got[0].type == 3 else got[0].integer_value
     assert float(v['speed_mps']) == speed
     client.node.destroy_client(atomic)
+
+
+def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: Path, speeds: Speeds,
+                                                tmp_path: Path) -> None:
+    """Issue 13 item 3: SIGINT and SIGTERM during the start-up search (no atlas), while idle and while
+    a request is being planned (damper 0.85: ~20 s of continuation from the test atlas) each end the
+    node with exit 0 and no traceback (six planners at once, each its own name). The one of SIGINT
+    while planning runs on sim time: its plans are stamped with /clock's time."""
+    from builtin_interfaces.msg import Time
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+    from trajectory_msgs.msg import JointTrajectory
+
+    from tdrslip_ros.plan_msgs import PLAN_QOS
+
+    def start(name: str, *extra: str, atlas: bool) -> tuple[subprocess.Popen[bytes], Path]:
+        lines = ['/**:', '  ros__parameters:', f'    speed: {speeds.first!r}']  # /**: renamed nodes too
+        if atlas:
+            lines.append(f'    atlas: {str(atlas_file)!r}')
+        params = tmp_path / f'{name}.yaml'
+        params.write_text('\n'.join(lines) + '\n')
+        log = tmp_path / f'{name}.log'
+        cmd = [str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file', str(params),
+               '-r', f'__node:={name}', '-r', f'/plan/trajectory:=/{name}/trajectory', *extra]
+        with log.open('wb') as f:
+            return subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=tmp_path), log
+
+    cases = [(sig, moment) for sig in (signal.SIGINT, signal.SIGTERM)
+             for moment in ('startup', 'idle', 'planning')]
+    names = {c: f'planner_{c[1]}_{c[0].name.lower()}' for c in cases}
+    sim_case = (signal.SIGINT, 'planning')
+    procs = {c: start(names[c], *(['-p', 'use_sim_time:=true'] if c == sim_case else []),
+                      atlas=c[1] != 'startup') for c in cases}
+    node = Node('planner_signal_test', context=rclpy_context)
+    executor = SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+    clock = node.create_publisher(Clock, '/clock', 10)
+    stamps: list[Any] = []
+    node.create_subscription(JointTrajectory, f'/{names[sim_case]}/trajectory',
+                             lambda m: stamps.append(m.header.stamp), PLAN_QOS)
+
+    def spin_until(cond: Any, what: str, timeout: float = START_TIMEOUT) -> None:
+        deadline = time.monotonic() + timeout
+        while not cond():
+            assert time.monotonic() < deadline, what
+            for c, (proc, log) in procs.items():
+                assert proc.poll() is None, f'{names[c]} exited early ({proc.returncode}): {log.read_text()}'
+            clock.publish(Clock(clock=Time(sec=1234, nanosec=5)))
+            executor.spin_once(timeout_sec=0.05)
+
+    try:
+        for c in cases:  # start-up: on the graph means searching (no atlas: tens of seconds)
+            spin_until(lambda n=names[c]: n in node.get_node_names(), f'{names[c]} never on the graph')
+        setters = {c: node.create_client(SetParameters, f'/{names[c]}/set_parameters')
+                   for c in cases if c[1] != 'startup'}
+        for c, cli in setters.items():
+            spin_until(cli.service_is_ready, f'{names[c]} never served')
+        # Sim time: once /clock is heard, a new plan carries its stamp.
+        spin_until(lambda: len(stamps) >= 1, 'no plan from the sim-time planner')
+        faster = Parameter('speed', value=speeds.second).to_parameter_msg()
+        done = setters[sim_case].call_async(SetParameters.Request(parameters=[faster]))
+        spin_until(done.done, 'the sim-time planner never answered')
+        assert done.result().results[0].successful, done.result().results[0].reason
+        spin_until(lambda: len(stamps) >= 2, 'no second plan from the sim-time planner')
+        assert (stamps[-1].sec, stamps[-1].nanosec) == (1234, 5)
+        heavy = Parameter('damper', value=0.85).to_parameter_msg()
+        slow = [setters[c].call_async(SetParameters.Request(parameters=[heavy]))
+                for c in cases if c[1] == 'planning']
+        t_slow = time.monotonic() + 2.0
+        spin_until(lambda: time.monotonic() > t_slow, 'not reached')
+        assert not any(f.done() for f in slow), 'the slow request was answered before the signal came'
+        for c in cases:
+            procs[c][0].send_signal(c[0])
+        for c in cases:
+            proc, log = procs[c]
+            try:
+                code = proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                raise AssertionError(f'{names[c]}: still running 30 s after {c[0].name}') from None
+            text = log.read_text()
+            assert code == 0 and 'Traceback' not in text, f'{names[c]}: exit {code}\n{text}'
+    finally:
+        for proc, _ in procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+        executor.shutdown()
+        node.destroy_node()
