@@ -25,6 +25,19 @@ runs there are, the simulator seed of each run and which executables to start. P
    ``end_reason`` from /diagnostics, the plan summary, wall time, seed, pids); each node's
    stdout and stderr go to ``DIR/run_k/<exe>.log``, the bag to ``DIR/run_k/bag``.
 
+Isolation (a run sees only its own nodes, and nothing outlives it):
+- every run leases a ROS_DOMAIN_ID of its own (`DomainLease`: an flock'ed file per id under the
+  temp dir, ids `DOMAIN_IDS`, apart from the 1..101 that the tests pick), so a rerun or a
+  parallel run never sees another run's nodes;
+- every node gets the parent-death signal SIGTERM (prctl PR_SET_PDEATHSIG): if the
+  orchestrator is killed, even with SIGKILL, its nodes stop (the recorder closes its bag);
+- every node's DDS traffic stays on 127.0.0.1 (config/fastdds_loopback.xml, `dds_env`; the
+  environment variable TDRSLIP_DDS_PROFILE names another Fast DDS profile, '' for none: the
+  middleware's defaults and the caller's ROS_AUTOMATIC_DISCOVERY_RANGE).
+`check_params_files` type-checks the layered params files of every node before anything starts
+(tdrslip_ros.params_files: a value whose type differs from an earlier file's is an error naming
+the file and key; rcl would silently keep the earlier one).
+
 Extra node-scoped parameters (``with_params(config, ['planner:atlas:=results/atlas.json'])``,
 the CLI's ``-p``) are appended to that node's command line; ``experiment:duration_s:=2`` (and
 the timeouts) change the experiment section. The campaign calls `run_once` per run.
@@ -39,12 +52,15 @@ than SIGINT or exited non-zero on it), 'interrupted'. Every process started is g
 
 from __future__ import annotations
 
+import ctypes
+import fcntl
 import json
 import math
 import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
@@ -71,6 +87,11 @@ SIM_TIME_NODES = ('tripod_gait_node', 'recorder_node')
 START_LAST = ('planner_node',)  # started once the rest of the graph is up (see the module docstring)
 SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
 DIAGNOSTICS_NAME = 'hexapod_sim'
+#: ROS_DOMAIN_IDs leased to runs: the tests' conftest picks 1..101; 232 is the largest id whose
+#: Fast DDS ports fit below 65536.
+DOMAIN_IDS = range(102, 233)
+DDS_PROFILE = 'fastdds_loopback.xml'  # in the config dir
+_PR_SET_PDEATHSIG = 1
 
 Progress = Callable[[str], None]
 
@@ -121,6 +142,7 @@ class RunResult:
     bag: str | None = None
     duration_s: float = 0.0
     started_at: str = ''
+    ros_domain_id: int | None = None
 
     @property
     def ok(self) -> bool:
@@ -198,6 +220,7 @@ def load_experiment(path: str | Path) -> ExperimentConfig:
         raise _fail(path, 'planner.damper',
                     f'{planner_damper!r} differs from /**.robot.damper {robot_damper!r}')
     topics = _section(doc, 'recorder').get('topics') or []
+    check_params_files(path, [NODE_NAMES[exe] for exe in nodes])
     return ExperimentConfig(
         path=path.resolve(), name=path.name.removesuffix('.yaml'), duration_s=duration, runs=runs,
         seeds=tuple(seeds), nodes=tuple(nodes),
@@ -253,6 +276,67 @@ def base_params_files() -> tuple[Path, Path]:
 
     directory = default_config_dir()
     return directory / 'robot.yaml', directory / 'sim.yaml'
+
+
+def check_params_files(path: Path, node_names: Sequence[str],
+                       params_files: Sequence[Path] | None = None) -> None:
+    """Layer robot.yaml, sim.yaml and the experiment file for each node as rcl will; a missing or
+    malformed file or a value whose type differs from an earlier file's: ExperimentConfigError."""
+    from tdrslip_ros.params_files import ParamsFileError, check_files
+
+    files = [*(params_files if params_files is not None else base_params_files()), path]
+    for name in node_names:
+        try:
+            check_files(files, name)
+        except ParamsFileError as exc:
+            raise ExperimentConfigError(str(exc)) from None
+
+
+def dds_env(env: dict[str, str], domain_id: int) -> dict[str, str]:
+    """`env` with the run's domain id and the loopback-only Fast DDS profile (see the docstring)."""
+    from hexapod_sim_node.robot_model import default_config_dir
+
+    profile = os.environ.get('TDRSLIP_DDS_PROFILE', str(default_config_dir() / DDS_PROFILE))
+    if not profile:
+        return {**env, 'ROS_DOMAIN_ID': str(domain_id)}
+    return {**env, 'ROS_DOMAIN_ID': str(domain_id), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SYSTEM_DEFAULT',
+            'FASTRTPS_DEFAULT_PROFILES_FILE': profile, 'FASTDDS_DEFAULT_PROFILES_FILE': profile}
+
+
+def confine_this_process() -> None:
+    """The loopback-only Fast DDS profile for the orchestrator's own observer node as well (call
+    before the process creates any DDS participant: Fast DDS reads the profile once)."""
+    env = dds_env({}, 0)
+    del env['ROS_DOMAIN_ID']  # the observer gets the run's id explicitly
+    os.environ.update(env)
+
+
+class DomainLease:
+    """A ROS_DOMAIN_ID that no other run on this machine holds: an exclusive flock on
+    <tmp>/tdrslip_ros_domains/<id>.lock, held until `release` (or the process's end, even by SIGKILL)."""
+
+    def __init__(self, ids: Sequence[int] = DOMAIN_IDS, directory: Path | None = None) -> None:
+        folder = Path(directory or tempfile.gettempdir()) / 'tdrslip_ros_domains'
+        folder.mkdir(parents=True, exist_ok=True)
+        ids = list(ids)
+        start = (os.getpid() * 7919 + time.monotonic_ns()) % len(ids)  # spread parallel starts
+        for k in range(len(ids)):
+            domain = ids[(start + k) % len(ids)]
+            fd = os.open(folder / f'{domain}.lock', os.O_RDWR | os.O_CREAT, 0o666)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                continue
+            self.domain_id, self._fd = domain, fd
+            return
+        msg = f'no free ROS domain id in {ids[0]}..{ids[-1]} (each held by a run: {folder})'
+        raise ExperimentConfigError(msg)
+
+    def release(self) -> None:
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
 
 
 def resolve_executable(exe: str) -> Path:
@@ -325,15 +409,34 @@ class _Proc:
         return f'{self.exe} {how}: {_last_line(self.log)}'
 
 
-def _start(exe: str, cmd: list[str], run_dir: Path) -> _Proc:
+try:
+    _prctl = ctypes.CDLL(None, use_errno=True).prctl  # resolved here: no dlopen after fork
+except (OSError, AttributeError):  # not Linux
+    _prctl = None
+
+
+def _die_with(parent: int) -> Callable[[], None]:
+    """A preexec_fn: SIGTERM this child when the thread that forked it dies (prctl
+    PR_SET_PDEATHSIG, kept across exec); if the parent is already gone, at once."""
+    def preexec() -> None:
+        if _prctl is not None:
+            _prctl(_PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+        if os.getppid() != parent:
+            os.kill(os.getpid(), signal.SIGTERM)
+    return preexec
+
+
+def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None = None) -> _Proc:
     log = run_dir / f'{exe}.log'
     stream = log.open('wb')
     stream.write(('$ ' + ' '.join(cmd) + '\n').encode())
     stream.flush()
     # Own session: a Ctrl-C in the terminal reaches only the orchestrator, which stops the
     # nodes itself (in finally), so the recorder is never interrupted before the simulator ends.
+    # The parent-death signal covers an orchestrator that cannot: killed, or crashed. It fires
+    # when the forking *thread* ends, so run_once must run in a thread that outlives the run.
     popen = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=stream, stderr=subprocess.STDOUT,
-                             start_new_session=True)
+                             start_new_session=True, env=env, preexec_fn=_die_with(os.getpid()))
     return _Proc(exe, popen, log, stream)
 
 
@@ -368,7 +471,7 @@ def stop_processes(procs: Sequence[_Proc], timeout_s: float) -> dict[str, str]:
 class _Observer:
     """An rclpy node in its own context: sees the graph, the simulator's final status and the plan."""
 
-    def __init__(self) -> None:
+    def __init__(self, domain_id: int) -> None:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
         from rclpy.context import Context
@@ -379,7 +482,7 @@ class _Observer:
         self._rclpy = rclpy
         self.context = Context()
         # No rclpy signal handlers: Ctrl-C raises KeyboardInterrupt here and the run cleans up.
-        rclpy.init(args=['tdrslip_experiment'], context=self.context,
+        rclpy.init(args=['tdrslip_experiment'], context=self.context, domain_id=domain_id,
                    signal_handler_options=SignalHandlerOptions.NO)
         self.node = rclpy.create_node('tdrslip_experiment', context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -463,18 +566,21 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     procs: list[_Proc] = []
     observer: _Observer | None = None
     interrupted = False
+    lease = DomainLease()
+    env = dds_env(dict(os.environ), lease.domain_id)
+    result.ros_domain_id = lease.domain_id
     try:
-        observer = _Observer()
+        observer = _Observer(lease.domain_id)
         first = [exe for exe in config.nodes if exe not in START_LAST]
         last = [exe for exe in config.nodes if exe in START_LAST]
         progress(f'{tag}: starting {", ".join(first)}')
         for exe in first:
-            procs.append(_start(exe, commands[exe], run_dir))
+            procs.append(_start(exe, commands[exe], run_dir, env))
         _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in first], config, wall0)
         if last:
             progress(f'{tag}: graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
             for exe in last:
-                procs.append(_start(exe, commands[exe], run_dir))
+                procs.append(_start(exe, commands[exe], run_dir, env))
             _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic())
         result.pids = {p.exe: p.popen.pid for p in procs}
         progress(f'{tag}: all {len(procs)} nodes up after {time.monotonic() - wall0:.1f} s; running '
@@ -528,6 +634,7 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
                     result.sim_time_s = _end_from_log(clock.log)[1]
             result.plan = dict(observer.plan)
             observer.close()
+        lease.release()
         result.wall_time_s = round(time.monotonic() - wall0, 3)
         if result.ok:
             _check_stopped(result, procs)

@@ -12,6 +12,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -279,6 +280,109 @@ def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> N
     assert_processes_gone(record)
     assert (out / 'run_1' / 'bag' / 'metadata.yaml').is_file()  # the recorder closed its bag on SIGINT
     assert not (out / 'run_2').exists()
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for stat in Path('/proc').glob('[0-9]*/stat'):
+        try:
+            fields = stat.read_text().rsplit(')', 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != 'Z'
+
+
+def udp_sockets(pid: int) -> list[tuple[str, int]]:
+    """(local IPv4 address, port) of every UDP socket of a process, from /proc (needs no iproute2)."""
+    import socket
+    import struct
+
+    inodes = set()
+    for fd in Path(f'/proc/{pid}/fd').iterdir():
+        try:
+            target = os.readlink(fd)
+        except OSError:
+            continue
+        if target.startswith('socket:['):
+            inodes.add(target[8:-1])
+    out = []
+    for line in Path('/proc/net/udp').read_text().splitlines()[1:]:
+        f = line.split()
+        if f[9] in inodes:
+            addr, port = f[1].split(':')
+            out.append((socket.inet_ntoa(struct.pack('<I', int(addr, 16))), int(port, 16)))
+    udp6 = [ln.split()[9] for ln in Path('/proc/net/udp6').read_text().splitlines()[1:]]
+    out += [('udp6', 0) for inode in udp6 if inode in inodes]
+    return out
+
+
+@pytest.mark.ros
+@pytest.mark.slow
+def test_sigkilled_orchestrator_leaves_no_node_and_dds_stays_on_loopback(tmp_path: Path, atlas_file: Path,
+                                                                        ros_domain: int) -> None:
+    """Issue 12 item 1: SIGKILL the orchestrator mid-run: every node stops (parent-death signal)
+    and the recorder still closes its bag. Item 11: while running, each node's UDP sockets are
+    bound to 127.0.0.1 (or the discovery multicast group, joined on loopback only), none to 0.0.0.0
+    or the host's address; the run used a leased domain id, not the test run's."""
+    out = tmp_path / 'out'
+    config = EXPERIMENTS / 'tdr_1m_2p0mps.yaml'
+    proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--out', str(out),
+                             '-p', f'planner:atlas:={atlas_file}', '-p', 'experiment:duration_s:=60'],
+                            stderr=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    seen: list[str] = []
+    nodes: list[int] = []
+    try:
+        for line in proc.stderr:
+            seen.append(line)
+            if 'running 60 s of sim time' in line:
+                break
+        nodes = _children(proc.pid)
+        assert len(nodes) == len(NODE_NAMES), ''.join(seen)
+        for pid in nodes:
+            env = Path(f'/proc/{pid}/environ').read_bytes().split(b'\0')
+            domain = next(int(e.split(b'=')[1]) for e in env if e.startswith(b'ROS_DOMAIN_ID='))
+            assert domain >= 102 and domain != ros_domain
+            sockets = udp_sockets(pid)
+            assert sockets, pid
+            assert all(addr in ('127.0.0.1', '239.255.0.1') for addr, _ in sockets), (pid, sockets)
+        proc.kill()
+        proc.wait(timeout=30)
+        deadline = time.monotonic() + 60
+        while any(_alive(pid) for pid in nodes):
+            left = [Path(f'/proc/{p}/cmdline').read_bytes() for p in nodes if _alive(p)]
+            assert time.monotonic() < deadline, f'still running 60 s after the SIGKILL: {left}'
+            time.sleep(0.2)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        for pid in nodes:
+            if _alive(pid):
+                os.kill(pid, 9)
+    assert (out / 'run_1' / 'bag' / 'metadata.yaml').is_file()  # the recorder closed its bag on SIGTERM
+
+
+def test_domain_leases_are_exclusive(tmp_path: Path) -> None:
+    from tdrslip_ros.experiment import DomainLease
+
+    a = DomainLease(ids=range(150, 152), directory=tmp_path)
+    b = DomainLease(ids=range(150, 152), directory=tmp_path)
+    assert {a.domain_id, b.domain_id} == {150, 151}
+    with pytest.raises(ExperimentConfigError, match='no free ROS domain id'):
+        DomainLease(ids=range(150, 152), directory=tmp_path)
+    a.release()
+    assert DomainLease(ids=range(150, 152), directory=tmp_path).domain_id == a.domain_id
+    b.release()
 
 
 def test_end_of_run_is_read_from_the_simulator_log_when_the_final_status_is_missed(tmp_path: Path) -> None:

@@ -61,10 +61,12 @@ def _interrupt(signum: int, frame: Any) -> None:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from tdrslip_ros.campaign import analyse, default_configs, run_campaign, run_counts, summary_table
+    from tdrslip_ros.experiment import confine_this_process
 
     configs = args.configs or default_configs()
     out: Path = args.out
     print(f'tdrslip campaign: {len(configs)} experiments -> {out}', file=sys.stderr, flush=True)
+    confine_this_process()
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the running run as Ctrl-C does
     try:
         result = run_campaign(configs, out, runs=args.runs, all_runs=args.all, force=args.force,

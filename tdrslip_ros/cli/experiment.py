@@ -50,12 +50,13 @@ def _interrupt(signum: int, frame: Any) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from tdrslip_ros.experiment import load_experiment, run_experiment, with_params
+    from tdrslip_ros.experiment import confine_this_process, load_experiment, run_experiment, with_params
 
     config = with_params(load_experiment(args.config), args.param)
     stamp = time.strftime('%Y%m%d-%H%M%S', time.gmtime())
     out = args.out or Path('results') / 'experiments' / f'{config.name}-{stamp}'
     print(f'tdrslip experiment: {config.name} -> {out}', file=sys.stderr, flush=True)
+    confine_this_process()
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the nodes as Ctrl-C does
     try:
         results = run_experiment(config, out, runs=args.runs)
