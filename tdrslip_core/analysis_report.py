@@ -96,7 +96,7 @@ def find_runs(folders: Sequence[Path | str]) -> list[tuple[str, Path, Path]]:
             msg = f'{folder}: holds no bag (no .mcap file)'
             raise ValueError(msg)
         for mcap in files:
-            bag = mcap.parent if mcap.parent != folder or folder.is_dir() else mcap
+            bag = mcap if folder.is_file() else mcap.parent  # a bare .mcap passed is its own bag
             run_dir = bag.parent if bag.name == 'bag' else bag
             named = _run_json(run_dir).get('experiment')
             if isinstance(named, str) and named:

@@ -560,7 +560,7 @@ def bag_info(path: Path | str) -> BagInfo:
     with storage.open('rb') as bio:
         try:
             summary = make_reader(bio).get_summary()
-        except _DAMAGE:
+        except (*_DAMAGE, OSError):  # OSError: shorter than a footer, the reader seeks before byte 0
             summary = None
     if summary is not None and summary.statistics is not None:
         stats = summary.statistics

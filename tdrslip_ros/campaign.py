@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from tdrslip_ros.experiment import (
+    NODE_NAMES,
     ExperimentConfig,
     ExperimentConfigError,
     base_params_files,
@@ -163,6 +164,31 @@ def salvage_bag(run_dir: Path) -> dict[str, Any] | None:
             'stopped_by': report.stopped_by, 'raw': str(partial)}
 
 
+#: What a run (and its salvage) writes into its folder; anything else there is the user's.
+RUN_OUTPUTS = frozenset({'run.json', 'bag', 'bag.partial', 'bag.salvaged',
+                         *(f'{exe}.log' for exe in NODE_NAMES)})
+
+
+def check_run_dir(run_dir: Path) -> None:
+    """ExperimentConfigError unless run_dir is absent or a real folder holding only what runs
+    write: the campaign removes a run folder before it reruns it, and must never follow a link
+    or delete someone's files."""
+    if run_dir.is_symlink():
+        msg = f'{run_dir} is a symbolic link; a campaign writes only real folders under --out: remove it'
+        raise ExperimentConfigError(msg)
+    if not run_dir.exists():
+        return
+    if not run_dir.is_dir():
+        msg = f'{run_dir} is not a folder; a campaign needs that name for a run: move it away'
+        raise ExperimentConfigError(msg)
+    foreign = sorted(p.name for p in run_dir.iterdir() if p.name not in RUN_OUTPUTS or p.is_symlink())
+    if foreign:
+        shown = ', '.join(foreign[:5]) + (f' and {len(foreign) - 5} more' if len(foreign) > 5 else '')
+        msg = (f'{run_dir} holds files no run wrote ({shown}); a rerun would delete them: move them '
+               'away or choose another --out')
+        raise ExperimentConfigError(msg)
+
+
 def fingerprint(config: ExperimentConfig, params: Sequence[str]) -> str:
     """What a finished run must have been made with to be kept: the experiment file, robot.yaml and
     sim.yaml (contents) and the extra -p assignments (the atlas path is left out)."""
@@ -239,6 +265,8 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
     loaded = [load_experiment(p) for p in config_files]
     schedule = plan_runs(loaded, runs, all_runs=all_runs)
     out = Path(out)
+    for cfg, k, _ in schedule:  # before the atlas and any run: a refusal leaves everything as it was
+        check_run_dir(out / cfg.name / f'run_{k}')
     needs_planner = any('planner_node' in c.nodes for c in loaded)
     atlas_path = ensure_atlas(out, atlas, progress) if needs_planner else None
     extra = ([f'planner:atlas:={atlas_path.resolve()}'] if atlas_path else []) + list(params)

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from tdrslip_core import __version__
 
@@ -30,6 +32,21 @@ _COMMAND_MODULES = (
 
 class CliError(Exception):
     """A user error: printed as one line, exit status 2."""
+
+
+def writable_file(path: Path, option: str) -> None:
+    """CliError unless `path` can be written as a file: not a directory, its folder creatable."""
+    if path.is_dir():
+        msg = f'{option} {path}: is a directory (give a file name)'
+        raise CliError(msg)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        msg = f'{option} {path}: cannot create its folder: {exc.strerror or exc}'
+        raise CliError(msg) from None
+    if not os.access(path.parent, os.W_OK):
+        msg = f'{option} {path}: folder {path.parent} is not writable'
+        raise CliError(msg)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -63,6 +80,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except ValueError as exc:
         print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file or connection the user named: one line, not a traceback
+        where = f'{exc.filename}: ' if exc.filename else ''
+        print(f'tdrslip {args.command}: error: {where}{exc.strerror or exc}', file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into head and the like
         sys.stderr.close()

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from tdrslip_ros.cli import CliError
+from tdrslip_ros.cli import CliError, writable_file
 from tdrslip_ros.cli.model import _split_floats, parse_range
 
 DEFAULT_ATLAS = Path('results/atlas.json')
@@ -63,6 +63,7 @@ def cmd_atlas(args: argparse.Namespace) -> int:
         msg = f'--scheduler: {args.scheduler!r} is not an address like tcp://host:8786'
         raise CliError(msg)
     spec = spec_from_args(args)
+    writable_file(args.out, '--out')
     bar = tqdm(total=len(spec.cells()), unit='cell', desc='atlas', file=sys.stderr,
                disable=args.no_progress or None)
 
@@ -73,6 +74,11 @@ def cmd_atlas(args: argparse.Namespace) -> int:
     try:
         atlas = run_sweep(spec, args.out, workers=args.workers, scheduler=args.scheduler,
                           progress=progress)
+    except OSError as exc:
+        if args.scheduler is None:
+            raise
+        msg = f'--scheduler {args.scheduler}: cannot reach the Dask scheduler ({exc})'
+        raise CliError(msg) from None
     except KeyboardInterrupt:
         bar.close()
         print(f'tdrslip atlas: interrupted; finished cells are kept in {journal_path(args.out)} - '

@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from tdrslip_ros.cli import CliError
+from tdrslip_ros.cli import CliError, writable_file
 
 
 def _finite(name: str):  # type: ignore[no-untyped-def]
@@ -30,8 +30,16 @@ def _finite(name: str):  # type: ignore[no-untyped-def]
     return parse
 
 
-def parse_range(text: str, name: str = '--beta-deg') -> list[float]:
-    """START:STOP:STEP (inclusive of STOP within STEP/1000) or a single value."""
+#: Caps on the work a typo can order: a stride's samples (each ~180 bytes of JSON), the values of a
+#: range, and the landing angles x speeds of `fixed-points` (a search each; `tdrslip atlas` sweeps
+#: more, resumably, on several processes).
+MAX_SAMPLES = 100_000
+MAX_RANGE_VALUES = 100_000
+MAX_FIXED_POINT_SEARCHES = 1_000
+
+
+def parse_range(text: str, name: str = '--beta-deg', limit: int = MAX_RANGE_VALUES) -> list[float]:
+    """START:STOP:STEP (inclusive of STOP within STEP/1000) or a single value; at most `limit` values."""
     parts = text.split(':')
     try:
         nums = [float(p) for p in parts]
@@ -51,8 +59,8 @@ def parse_range(text: str, name: str = '--beta-deg') -> list[float]:
         msg = f'{name}: {text!r} needs STEP > 0 and STOP >= START'
         raise CliError(msg)
     n = math.floor((stop - start) / step + 1e-9) + 1
-    if n > 100000:
-        msg = f'{name}: {text!r} has {n} values (at most 100000)'
+    if n > limit:
+        msg = f'{name}: {text!r} has {n} values (at most {limit})'
         raise CliError(msg)
     return [start + i * step for i in range(n)]
 
@@ -83,7 +91,8 @@ def register(subparsers: Any) -> None:
     p.add_argument('--v', type=_finite('--v'), required=True, help='touchdown speed v~')
     p.add_argument('--alpha-deg', type=_finite('--alpha-deg'), required=True,
                    help='touchdown angle below the horizontal')
-    p.add_argument('--samples', type=int, default=101, help='stance samples (default 101)')
+    p.add_argument('--samples', type=int, default=101,
+                   help=f'stance samples (default 101, at most {MAX_SAMPLES})')
     p.add_argument('--method', choices=('compiled', 'reference'), default='compiled')
     p.add_argument('--json', action='store_true', help='print one JSON object')
     p.set_defaults(func=cmd_stride)
@@ -132,8 +141,8 @@ def _num(x: float) -> float | None:
 def cmd_stride(args: argparse.Namespace) -> int:
     from tdrslip_core.stride import simulate_stride
 
-    if args.samples < 0 or args.samples == 1:
-        msg = f'--samples: {args.samples} must be 0 or >= 2'
+    if args.samples < 0 or args.samples == 1 or args.samples > MAX_SAMPLES:
+        msg = f'--samples: {args.samples} must be 0 or 2..{MAX_SAMPLES}'
         raise CliError(msg)
     res = simulate_stride(_model(args), math.radians(args.beta_deg), args.v,
                           math.radians(args.alpha_deg), samples=args.samples, method=args.method)
@@ -182,7 +191,9 @@ def cmd_fixed_points(args: argparse.Namespace) -> int:
     from tdrslip_core.return_map import find_fixed_points
 
     model = _model(args)
-    betas = parse_range(args.beta_deg, '--beta-deg')
+    if args.out is not None:
+        writable_file(args.out, '--out')  # before the search, not after it
+    betas = parse_range(args.beta_deg, '--beta-deg', limit=MAX_FIXED_POINT_SEARCHES)
     if not all(0.0 < b < 180.0 for b in betas):
         msg = f'--beta-deg: {args.beta_deg!r} must lie in (0, 180) degrees'
         raise CliError(msg)
@@ -195,6 +206,10 @@ def cmd_fixed_points(args: argparse.Namespace) -> int:
             [float(x) for x in _split_floats(args.v, '--v')]
         if not all(v > 0 for v in v_values):
             msg = f'--v: {args.v!r} speeds must be > 0'
+            raise CliError(msg)
+        if len(betas) * len(v_values) > MAX_FIXED_POINT_SEARCHES:
+            msg = (f'--beta-deg x --v: {len(betas)} x {len(v_values)} searches (at most '
+                   f'{MAX_FIXED_POINT_SEARCHES}; tdrslip atlas sweeps more)')
             raise CliError(msg)
     bar = tqdm(total=len(betas), unit='beta', desc='fixed points', file=sys.stderr,
                disable=args.no_progress or None, leave=False)
@@ -213,8 +228,11 @@ def cmd_fixed_points(args: argparse.Namespace) -> int:
         'fixed_points': [fixed_point_json(fp) for fp in fps],
     }
     if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps(doc, indent=1) + '\n')
+        try:
+            args.out.write_text(json.dumps(doc, indent=1) + '\n')
+        except OSError as exc:
+            msg = f'--out {args.out}: cannot write: {exc.strerror or exc}'
+            raise CliError(msg) from None
     if args.json:
         print(json.dumps(doc))
         return 0
