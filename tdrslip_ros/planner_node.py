@@ -23,28 +23,35 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
   alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
   feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
-The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
-experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
-following /clock through its MultiThreadedExecutor cost ~1.4 ms of CPU a tick).
+The trajectory's header stamp is the node clock's time when the plan was made: sim time (/clock)
+with use_sim_time:=true, else wall time. The experiments do not give the planner use_sim_time
+(nothing it does depends on time, and following /clock through its MultiThreadedExecutor cost
+~1.4 ms of CPU a tick).
 
 Parameters (declared with descriptors; validated by a callback registered before declaring, so a
 bad params file stops the node at start-up with a one-line error naming the key, exit 2)
 - robot.mass (kg), robot.leg_l, robot.leg_r (m), robot.phi0_deg (deg), robot.k_t (N m/rad per
-  leg): read-only, the subset of config/robot.yaml the model needs (other keys are ignored).
-- speed (double, m/s, > 0; default 1.5). No descriptor range: a bad value is refused by the
-  callback, whose reason names the feasible range.
-- damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number;
-  default '1M').
+  leg), robot.damper: read-only, the subset of config/robot.yaml the model needs (other keys are
+  ignored).
+- speed (m/s, a number > 0, integer or double: `ros2 param set /planner speed 2` sends an integer;
+  default 1.5). Dynamically typed, no descriptor range: a bad value is refused by the callback,
+  whose reason names the feasible range.
+- damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number; default
+  robot.damper, the legs the simulator runs; a warning when a plan is made for another damper).
+  c_t is bounded by `RobotParams.max_c_t` (c_t / k_t <= sqrt(l0 / g): a slower damper lets the
+  spring not compress within a stance, see tdrslip_core.params.MAX_DAMPER_RELAXATION).
 - atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
-Latency and responsiveness: a request takes ~1-2 s with an atlas and ~30-60 s without (the
-planner searches the fixed points afresh). Planning runs inside the set-parameters callback,
-so a change is atomic: the parameter takes its new value only once its plan is published.
-Set requests are served one at a time (a lock held from the on-set to the post-set callback);
-the parameter services sit in a reentrant callback group of a MultiThreadedExecutor, so
-get/list/describe_parameters answer while a plan is being computed, and the latched plan
-topics are served by the middleware throughout. SIGINT during a search exits when it ends.
+Latency and responsiveness (figures: README): planning runs inside the set-parameters callback,
+so a change is atomic: the parameter takes its new value only once its plan is published. One
+request is planned at a time (a lock held from the on-set to the post-set callback); a request
+that arrives meanwhile is refused at once with a reason ("busy planning ...") instead of waiting,
+so no executor thread waits on the lock. The parameter services sit in a reentrant callback group
+of a MultiThreadedExecutor, so get/list/describe_parameters answer while a plan is being computed,
+and the latched plan topics are served by the middleware throughout. Any error while planning is
+a refusal with its reason; the node keeps its plan and keeps serving. SIGINT and SIGTERM end the
+node with exit 0 at any moment, also during a search (see `main`).
 """
 
 from __future__ import annotations
