@@ -431,7 +431,8 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
     """Issue 13 item 3: SIGINT and SIGTERM during the start-up search (no atlas), while idle and while
     a request is being planned (damper 0.85: ~20 s of continuation from the test atlas) each end the
     node with exit 0 and no traceback (six planners at once, each its own name). The one of SIGINT
-    while planning runs on sim time: its plans are stamped with /clock's time."""
+    while planning runs on sim time: its plans are stamped with /clock's time. The damper defaults
+    to robot.damper; the idle SIGTERM one has robot.damper 500k and plans for 1M: a warning."""
     from builtin_interfaces.msg import Time
     from rcl_interfaces.srv import SetParameters
     from rclpy.executors import SingleThreadedExecutor
@@ -446,6 +447,8 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
         lines = ['/**:', '  ros__parameters:', f'    speed: {speeds.first!r}']  # /**: renamed nodes too
         if atlas:
             lines.append(f'    atlas: {str(atlas_file)!r}')
+        if name == 'planner_idle_sigterm':
+            lines += ["    damper: '1M'", '    robot:', "      damper: '500k'"]
         params = tmp_path / f'{name}.yaml'
         params.write_text('\n'.join(lines) + '\n')
         log = tmp_path / f'{name}.log'
@@ -497,7 +500,8 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
                 for c in cases if c[1] == 'planning']
         t_slow = time.monotonic() + 2.0
         spin_until(lambda: time.monotonic() > t_slow, 'not reached')
-        assert not any(f.done() for f in slow), 'the slow request was answered before the signal came'
+        early = [f.result().results[0].reason for f in slow if f.done()]
+        assert not early, f'the slow request was answered before the signal came: {early}'
         for c in cases:
             procs[c][0].send_signal(c[0])
         for c in cases:
@@ -508,6 +512,10 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
                 raise AssertionError(f'{names[c]}: still running 30 s after {c[0].name}') from None
             text = log.read_text()
             assert code == 0 and 'Traceback' not in text, f'{names[c]}: exit {code}\n{text}'
+            differs = 'damper 1M differs from robot.damper 500k' in text
+            assert differs == (c == (signal.SIGTERM, 'idle')), text
+            if c[1] != 'startup':
+                assert 'with damper 1M' in text, text
     finally:
         for proc, _ in procs.values():
             if proc.poll() is None:
