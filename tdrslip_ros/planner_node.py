@@ -38,8 +38,8 @@ bad params file stops the node at start-up with a one-line error naming the key,
   whose reason names the feasible range.
 - damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number; default
   robot.damper, the legs the simulator runs; a warning when a plan is made for another damper).
-  c_t is bounded by `RobotParams.max_c_t` (c_t / k_t <= sqrt(l0 / g): a slower damper lets the
-  spring not compress within a stance, see tdrslip_core.params.MAX_DAMPER_RELAXATION).
+  c_t is bounded by `RobotParams.max_c_t` (c_t / k_t <= sqrt(l0 / g): a slower damper keeps the
+  spring from compressing within a stance, see tdrslip_core.params.MAX_DAMPER_RELAXATION).
 - atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
