@@ -379,9 +379,12 @@ def _fuzz_values(n: int, seed: int) -> list[tuple[str, Any]]:
     return out
 
 
+IN_FLIGHT = 6
+
+
 def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> None:
     """Issue 12 items 2-3: a few hundred set requests (single and atomic, over types, magnitudes,
-    NaN/inf, sent without waiting for each other) leave the node alive, every get_parameters sent
+    NaN/inf, up to IN_FLIGHT at a time) leave the node alive, every get_parameters sent
     meanwhile answered within 1 s, and the plan in use consistent with the parameters."""
     from rcl_interfaces.srv import SetParametersAtomically
     from rclpy.parameter import Parameter
@@ -391,6 +394,13 @@ def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> No
     pending: list[tuple[str, Any, Any]] = []
     reads = 0
     for i, (name, value) in enumerate(_fuzz_values(300, seed=12)):
+        # At most IN_FLIGHT unanswered: a service keeps the last 10 requests it has not taken yet
+        # (default service QoS), so a larger burst would lose requests in DDS, not in the node.
+        deadline = time.monotonic() + REQUEST_TIMEOUT
+        while sum(not f.done() for _, _, f in pending) >= IN_FLIGHT:
+            assert time.monotonic() < deadline, 'set requests never answered'
+            client.wait(client.get_async('speed'), timeout=1.0)
+            reads += 1
         if name == 'speed+damper':
             msgs = [Parameter('speed', value=speeds.first).to_parameter_msg(),
                     Parameter('damper', value=value).to_parameter_msg()]
@@ -471,12 +481,15 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
     node.create_subscription(JointTrajectory, f'/{names[sim_case]}/trajectory',
                              lambda m: stamps.append(m.header.stamp), PLAN_QOS)
 
+    signalled: set[tuple[signal.Signals, str]] = set()
+
     def spin_until(cond: Any, what: str, timeout: float = START_TIMEOUT) -> None:
         deadline = time.monotonic() + timeout
         while not cond():
             assert time.monotonic() < deadline, what
             for c, (proc, log) in procs.items():
-                assert proc.poll() is None, f'{names[c]} exited early ({proc.returncode}): {log.read_text()}'
+                assert c in signalled or proc.poll() is None, \
+                    f'{names[c]} exited early ({proc.returncode}): {log.read_text()}'
             clock.publish(Clock(clock=Time(sec=1234, nanosec=5)))
             executor.spin_once(timeout_sec=0.05)
 
@@ -495,15 +508,32 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
         assert done.result().results[0].successful, done.result().results[0].reason
         spin_until(lambda: len(stamps) >= 2, 'no second plan from the sim-time planner')
         assert (stamps[-1].sec, stamps[-1].nanosec) == (1234, 5)
-        heavy = Parameter('damper', value=0.85).to_parameter_msg()
-        slow = [setters[c].call_async(SetParameters.Request(parameters=[heavy]))
-                for c in cases if c[1] == 'planning']
-        t_slow = time.monotonic() + 2.0
-        spin_until(lambda: time.monotonic() > t_slow, 'not reached')
-        early = [f.result().results[0].reason for f in slow if f.done()]
-        assert not early, f'the slow request was answered before the signal came: {early}'
+        # Planning: a slow request (seconds of continuation far from the atlas's damping) in flight,
+        # confirmed by a second request refused as busy; then the signal.
+        def planning(c: tuple[signal.Signals, str]) -> None:
+            for damper in (0.85, 0.84, 0.83, 0.82, 0.81):
+                heavy = Parameter('damper', value=damper).to_parameter_msg()
+                slow = setters[c].call_async(SetParameters.Request(parameters=[heavy]))
+                t_probe = time.monotonic() + 0.3
+                spin_until(lambda t=t_probe: time.monotonic() > t, '')
+                probe = Parameter('speed', value=speeds.first).to_parameter_msg()
+                answer = setters[c].call_async(SetParameters.Request(parameters=[probe]))
+                spin_until(answer.done, f'{names[c]}: no answer to the probe')
+                if 'busy planning' in answer.result().results[0].reason:
+                    procs[c][0].send_signal(c[0])
+                    signalled.add(c)
+                    return
+                spin_until(slow.done, f'{names[c]}: no answer to damper {damper}')
+            raise AssertionError(f'{names[c]}: never caught planning')
+
         for c in cases:
-            procs[c][0].send_signal(c[0])
+            if c[1] == 'planning':
+                planning(c)
+        for c in cases:
+            if c[1] == 'startup':  # still in its first search
+                assert 'plan 1:' not in procs[c][1].read_text(), procs[c][1].read_text()
+            if c[1] != 'planning':
+                procs[c][0].send_signal(c[0])
         for c in cases:
             proc, log = procs[c]
             try:
