@@ -45,7 +45,7 @@ The initial speed and damper are planned at start-up; infeasible: exit 2 naming 
 
 Latency and responsiveness (figures: README): planning runs inside the set-parameters callback,
 so a change is atomic: the parameter takes its new value only once its plan is published. One
-request is planned at a time (a lock held from the on-set to the post-set callback); a request
+request is planned at a time (a lock held through the on-set callback); a request
 that arrives meanwhile is refused at once with a reason ("busy planning ...") instead of waiting,
 so no executor thread waits on the lock. The parameter services sit in a reentrant callback group
 of a MultiThreadedExecutor, so get/list/describe_parameters answer while a plan is being computed,
@@ -132,7 +132,7 @@ class PlannerNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, start_parameter_services=False, **kwargs)
-        self._lock = threading.Lock()  # one set request at a time, on-set to post-set
+        self._lock = threading.Lock()  # one set request planned at a time
         self._serving = False
         self._plan_id = 0
         self._planning: str | None = None  # the request being planned, for a busy refusal
@@ -201,7 +201,6 @@ class PlannerNode(Node):
             self._parameter_service = ParameterService(self)
         finally:
             self._default_callback_group = default_group
-        self.add_post_set_parameters_callback(self._on_set_done)
         self._serving = True
 
     # ------------------------------------------------------------------ start-up
@@ -265,26 +264,18 @@ class PlannerNode(Node):
             return SetParametersResult(successful=False, reason=reason)
         # Never wait for another request: a waiting set request would hold an executor thread,
         # and enough of them would leave none for get_parameters.
-        if not self._lock.acquire(blocking=False):  # released here on refusal, else by _on_set_done
+        if not self._lock.acquire(blocking=False):
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
             reason = (f'parameter {asked}: refused, the planner is busy planning {self._planning}; '
                       f'send it again once that is answered')
             self.get_logger().warning(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
+        # Released here, not in a post-set callback: rclpy skips those when it refuses the set
+        # after the callbacks, and a lock held forever would refuse every later request as busy.
         try:
             self._planning = ', '.join(f'{k} {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
-            result = self._request(values)
-        except BaseException:
-            self._planning = None
-            self._lock.release()
-            raise
-        if not result.successful:
-            self._planning = None
-            self._lock.release()
-        return result
-
-    def _on_set_done(self, params: list[Parameter]) -> None:
-        if any(p.name in REQUEST_PARAMETERS for p in params):
+            return self._request(values)
+        finally:
             self._planning = None
             self._lock.release()
 
