@@ -130,6 +130,7 @@ from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
 from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 from tdrslip_ros.tf_frames import PLATES_TOPIC, plates_json
+from tdrslip_ros import params_files
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -500,7 +501,7 @@ class HexapodSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    spinning.init(args)
+    spinning.init(args, SIM_NODE_NAME)  # a bad params file: one line, exit 2
     node = None
     code = EXIT_OK
     try:
@@ -514,6 +515,7 @@ def main(args: list[str] | None = None) -> int:
             return EXIT_BAD_PARAMS
         if spinning.stop_requested():
             return EXIT_OK  # stopped during start-up
+        params_files.check_declared_or_exit(node)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         code = node.run(executor)

@@ -20,6 +20,7 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
   eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
+<<<<<<< HEAD
   model_r, model_phi0_rad, model_k, model_c, model_tau_rise (the dimensionless model: with
   beta_rad, v_star and alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
   feasible_speeds_mps, atlas, criterion, and the robot limits block (plan_msgs.limits_values:
@@ -28,15 +29,28 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
 The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
 experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
 following /clock through its MultiThreadedExecutor cost ~1.4 ms of CPU a tick).
+=======
+  model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
+  alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
+  feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
+The trajectory's header stamp is the node clock's time when the plan was made: sim time (/clock)
+with use_sim_time:=true, else wall time. The experiments do not give the planner use_sim_time
+(nothing it does depends on time, and following /clock through its MultiThreadedExecutor cost
+~1.4 ms of CPU a tick).
+>>>>>>> h12-rel
 
 Parameters (declared with descriptors; validated by a callback registered before declaring, so a
 bad params file stops the node at start-up with a one-line error naming the key, exit 2)
 - robot.mass (kg), robot.leg_l, robot.leg_r (m), robot.phi0_deg (deg), robot.k_t (N m/rad per
-  leg): read-only, the subset of config/robot.yaml the model needs (other keys are ignored).
-- speed (double, m/s, > 0; default 1.5). No descriptor range: a bad value is refused by the
-  callback, whose reason names the feasible range.
-- damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number;
-  default '1M').
+  leg), robot.damper: read-only, the subset of config/robot.yaml the model needs (other keys are
+  ignored).
+- speed (m/s, a number > 0, integer or double: `ros2 param set /planner speed 2` sends an integer;
+  default 1.5). Dynamically typed, no descriptor range: a bad value is refused by the callback,
+  whose reason names the feasible range.
+- damper (none | 200k | 500k | 1M | a c_t in N m s/rad per leg, as a string or a number; default
+  robot.damper, the legs the simulator runs; a warning when a plan is made for another damper).
+  c_t is bounded by `RobotParams.max_c_t` (c_t / k_t <= sqrt(l0 / g): a slower damper keeps the
+  spring from compressing within a stance, see tdrslip_core.params.MAX_DAMPER_RELAXATION).
 - atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
 - tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
   (the model's torque profile); an atlas of another tau_rise is continued to it.
@@ -49,18 +63,22 @@ bad params file stops the node at start-up with a one-line error naming the key,
   state closest to the other leg settings' at the speed, the paper's choice).
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
-Latency and responsiveness: a request takes ~1-2 s with an atlas and ~30-60 s without (the
-planner searches the fixed points afresh). Planning runs inside the set-parameters callback,
-so a change is atomic: the parameter takes its new value only once its plan is published.
-Set requests are served one at a time (a lock held from the on-set to the post-set callback);
-the parameter services sit in a reentrant callback group of a MultiThreadedExecutor, so
-get/list/describe_parameters answer while a plan is being computed, and the latched plan
-topics are served by the middleware throughout. SIGINT during a search exits when it ends.
+Latency and responsiveness (figures: README): planning runs inside the set-parameters callback,
+so a change is atomic: the parameter takes its new value only once its plan is published. One
+request is planned at a time (a lock held through the on-set callback); a request
+that arrives meanwhile is refused at once with a reason ("busy planning ...") instead of waiting,
+so no executor thread waits on the lock. The parameter services sit in a reentrant callback group
+of a MultiThreadedExecutor, so get/list/describe_parameters answer while a plan is being computed,
+and the latched plan topics are served by the middleware throughout. Any error while planning is
+a refusal with its reason; the node keeps its plan and keeps serving. SIGINT and SIGTERM end the
+node with exit 0 at any moment, also during a search (see `main`).
 """
 
 from __future__ import annotations
 
 import math
+import os
+import signal
 import sys
 import threading
 import time
@@ -85,8 +103,13 @@ from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
+<<<<<<< HEAD
 from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
 from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
+=======
+from tdrslip_core.planner import Plan, plan_running, robustness
+from tdrslip_ros import params_files, spinning
+>>>>>>> h12-rel
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     PREDICTION_TOPIC,
@@ -97,7 +120,7 @@ from tdrslip_ros.plan_msgs import (
 )
 
 NODE_NAME = 'planner'
-EXIT_BAD_PARAMS = 2
+EXIT_BAD_PARAMS = params_files.EXIT_BAD_PARAMS
 DEFAULT_SPEED = 1.5
 DEFAULT_DAMPER = '1M'
 EXECUTOR_THREADS = 4
@@ -119,6 +142,7 @@ ROBOT_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
     'leg_bar_width': (0.018, 1e-4, 10.0, 'beam width [m]'),
 }
 REQUEST_PARAMETERS = ('speed', 'damper')
+ROBOT_DAMPER = 'robot.damper'  # config/robot.yaml's leg setting, which the simulator uses
 
 
 class StartupError(Exception):
@@ -143,9 +167,10 @@ class PlannerNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, start_parameter_services=False, **kwargs)
-        self._lock = threading.Lock()  # one set request at a time, on-set to post-set
+        self._lock = threading.Lock()  # one set request planned at a time
         self._serving = False
         self._plan_id = 0
+        self._planning: str | None = None  # the request being planned, for a busy refusal
         self._plan: Plan | None = None
         self._damper: Any = None  # the damper parameter value of the plan in use
         self._feasible: dict[float, tuple[tuple[float, float], ...]] = {}  # c_t -> intervals (m/s)
@@ -155,13 +180,20 @@ class PlannerNode(Node):
             self.declare_parameter(f'robot.{name}', default, ParameterDescriptor(
                 description=text, read_only=True,
                 floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        self.declare_parameter(ROBOT_DAMPER, DEFAULT_DAMPER, ParameterDescriptor(
+            dynamic_typing=True, read_only=True,
+            description='the legs\' damper setting in the simulator (config/robot.yaml); the default '
+                        'of damper'))
+        # Dynamic typing: `ros2 param set /planner speed 2` sends an integer; the callback checks it.
         self.declare_parameter('speed', DEFAULT_SPEED, ParameterDescriptor(
-            type=ParameterType.PARAMETER_DOUBLE,
-            description='requested average forward speed [m/s], > 0; a request outside the feasible '
-                        'range of the damper is refused with that range'))
-        self.declare_parameter('damper', DEFAULT_DAMPER, ParameterDescriptor(
+            dynamic_typing=True,
+            description='requested average forward speed [m/s], a number > 0; a request outside the '
+                        'feasible range of the damper is refused with that range'))
+        self._robot_damper = self.get_parameter(ROBOT_DAMPER).value
+        self.declare_parameter('damper', self._robot_damper, ParameterDescriptor(
             dynamic_typing=True,
             description=f'leg damper: one of {", ".join(DAMPER_PRESETS)} or a c_t >= 0 [N m s/rad per '
+<<<<<<< HEAD
                         'leg] (string or number)'))
         self.declare_parameter('ground_friction', DEFAULT_GROUND_FRICTION, ParameterDescriptor(
             description="the ground's friction factor (config/sim.yaml), times robot.friction",
@@ -169,6 +201,9 @@ class PlannerNode(Node):
         self.declare_parameter('criterion', 'robust', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description=f'which feasible stable fixed point: {" | ".join(CRITERIA)}'))
+=======
+                        f'leg] (string or number); default {ROBOT_DAMPER}'))
+>>>>>>> h12-rel
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
@@ -191,8 +226,20 @@ class PlannerNode(Node):
 
         speed = float(self.get_parameter('speed').value)
         damper = self.get_parameter('damper').value
+        bound = self._bound(damper)
+        if bound:
+            raise StartupError(f"parameter 'damper': {bound}")
+        self._warn_damper(damper)
         t0 = time.perf_counter()
+<<<<<<< HEAD
         plan = self._plan_for(speed, damper)
+=======
+        try:
+            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        except (ValueError, ArithmeticError) as exc:
+            msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
+            raise StartupError(msg) from None
+>>>>>>> h12-rel
         self._remember(plan, damper)
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
@@ -214,7 +261,6 @@ class PlannerNode(Node):
             self._parameter_service = ParameterService(self)
         finally:
             self._default_callback_group = default_group
-        self.add_post_set_parameters_callback(self._on_set_done)
         self._serving = True
 
     # ------------------------------------------------------------------ start-up
@@ -265,59 +311,114 @@ class PlannerNode(Node):
     # ------------------------------------------------------------------ requests
 
     def _on_set(self, params: list[Parameter]) -> SetParametersResult:
-        """Validate every parameter; once serving, plan a speed/damper request (atomically)."""
+        """Validate every parameter; once serving, plan a speed/damper request (atomically). Any
+        error becomes a refusal with its reason: an exception here would leave the client unanswered."""
+        try:
+            return self._on_set_checked(params)
+        except Exception as exc:
+            if not self._serving:
+                raise
+            reason = f'request refused: {type(exc).__name__}: {exc}'
+            self.get_logger().error(reason)
+            return SetParametersResult(successful=False, reason=reason)
+
+    def _on_set_checked(self, params: list[Parameter]) -> SetParametersResult:
         values = {p.name: p.value for p in params}  # robot.*: type and range checked by rclpy
-        if 'damper' in values:
-            damper = values['damper']
+        for name in ('damper', ROBOT_DAMPER):
+            damper = values.get(name, '')
             if isinstance(damper, bool) or not isinstance(damper, (str, int, float)):
                 return SetParametersResult(successful=False, reason=(
-                    f"parameter 'damper' = {damper!r} must be one of {', '.join(DAMPER_PRESETS)} or a "
+                    f"parameter '{name}' = {damper!r} must be one of {', '.join(DAMPER_PRESETS)} or a "
                     'c_t >= 0 N m s/rad'))
         if not self._serving:
             return self._check_request(values)
         if not any(name in values for name in REQUEST_PARAMETERS):
             return SetParametersResult(successful=True)
-        self._lock.acquire()  # released here on refusal, else by _on_set_done once stored
+        check = self._check_request(values)  # cheap checks first, whether busy or not
+        if not check.successful:
+            reason = f'{check.reason}{self._known_ranges(values.get("damper", self._damper))}; {self._keep()}'
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        # Never wait for another request: a waiting set request would hold an executor thread,
+        # and enough of them would leave none for get_parameters.
+        if not self._lock.acquire(blocking=False):
+            asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
+            reason = (f'parameter {asked}: refused, the planner is busy planning {self._planning}; '
+                      f'send it again once that is answered')
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        # Released here, not in a post-set callback: rclpy skips those when it refuses the set
+        # after the callbacks, and a lock held forever would refuse every later request as busy.
         try:
-            result = self._request(values)
-        except BaseException:
+            self._planning = ', '.join(f'{k} {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
+            return self._request(values)
+        finally:
+            self._planning = None
             self._lock.release()
-            raise
-        if not result.successful:
-            self._lock.release()
-        return result
 
-    def _on_set_done(self, params: list[Parameter]) -> None:
-        if any(p.name in REQUEST_PARAMETERS for p in params):
-            self._lock.release()
+    @property
+    def busy(self) -> bool:
+        """A request is being planned."""
+        return self._planning is not None
 
     def _check_request(self, values: dict[str, Any]) -> SetParametersResult:
         """Syntax of speed and damper (start-up: the plan itself comes after declaring)."""
         if 'speed' in values:
             speed = values['speed']
-            if not math.isfinite(speed) or speed <= 0.0:
+            if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not math.isfinite(speed) \
+                    or speed <= 0.0:
                 return SetParametersResult(successful=False, reason=(
                     f"parameter 'speed' = {speed!r} m/s must be a finite number > 0"))
-        if 'damper' in values:
-            try:
-                resolve_damper(values['damper'])
-            except DamperError as exc:
-                return SetParametersResult(successful=False, reason=f"parameter 'damper': {exc}")
+        for name in ('damper', ROBOT_DAMPER):
+            if name in values:
+                try:
+                    resolve_damper(values[name])
+                except DamperError as exc:
+                    return SetParametersResult(successful=False, reason=f"parameter '{name}': {exc}")
+        if self._serving and 'damper' in values:
+            bound = self._bound(values['damper'])
+            if bound:
+                return SetParametersResult(successful=False, reason=f"parameter 'damper': {bound}")
         return SetParametersResult(successful=True)
+
+    def _bound(self, damper: Any) -> str:
+        """Why a (valid) damper lies beyond the model's meaningful range, or ''."""
+        c_t = resolve_damper(damper)
+        if c_t <= self._robot.max_c_t:
+            return ''
+        return (f'c_t = {c_t:g} N m s/rad per leg exceeds {self._robot.max_c_t:.4g}, the largest for '
+                f'which the spring can compress within a stance (c_t / k_t up to sqrt(l0 / g); '
+                f'tdrslip_core.params.MAX_DAMPER_RELAXATION)')
+
+    def _warn_damper(self, damper: Any) -> None:
+        """The planner plans for `damper`, the simulator runs robot.damper: say so when they differ."""
+        try:
+            same = resolve_damper(damper) == resolve_damper(self._robot_damper)
+        except DamperError:
+            same = False
+        if not same:
+            self.get_logger().warning(
+                f'damper {_damper_label(damper)} differs from {ROBOT_DAMPER} '
+                f'{_damper_label(self._robot_damper)} that the simulator uses: plans are made for legs '
+                'the robot does not have')
 
     def _request(self, values: dict[str, Any]) -> SetParametersResult:
         assert self._plan is not None
-        speed = float(values.get('speed', self._plan.speed_mps))
         damper = values.get('damper', self._damper)
-        keep = f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
-        check = self._check_request(values)
-        if not check.successful:
-            known = self._known_ranges(damper)
-            reason = f'{check.reason}{known}; {keep}'
-            self.get_logger().warning(f'refused: {reason}')
-            return SetParametersResult(successful=False, reason=reason)
+        keep = self._keep()
+        speed = float(values.get('speed', self._plan.speed_mps))
         t0 = time.perf_counter()
+<<<<<<< HEAD
         plan = self._plan_for(speed, damper)
+=======
+        try:
+            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+        except Exception as exc:  # any failure of the search is a refusal, never the node's end
+            reason = (f'speed {speed!r} m/s with damper {_damper_label(damper)}: planning failed '
+                      f'({type(exc).__name__}: {exc}); {keep}')
+            self.get_logger().error(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+>>>>>>> h12-rel
         self._remember(plan, damper)
         if not plan.ok:
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
@@ -326,11 +427,17 @@ class PlannerNode(Node):
             return SetParametersResult(successful=False, reason=reason)
         try:
             self._publish(plan, damper, time.perf_counter() - t0)
-        except GaitError as exc:
+        except (GaitError, ValueError, ArithmeticError) as exc:
             reason = f'speed {speed!r} m/s with damper {_damper_label(damper)}: {exc}; {keep}'
             self.get_logger().error(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
+        if 'damper' in values:
+            self._warn_damper(damper)
         return SetParametersResult(successful=True)
+
+    def _keep(self) -> str:
+        assert self._plan is not None
+        return f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
 
     def _remember(self, plan: Plan, damper: Any) -> None:
         self._feasible[resolve_damper(damper)] = plan.feasible_intervals_mps
@@ -405,24 +512,49 @@ class PlannerNode(Node):
             f'(planned in {seconds:.2f} s)')
 
 
+def _raise_interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
+    """Exit 0 on SIGINT or SIGTERM at any moment: during start-up (the first plan, in this thread)
+    the signal raises at once; once serving it is noted and the spin loop ends within
+    spinning.SPIN_PERIOD_S. A search in an executor thread cannot be interrupted (numba code) and
+    would hold the interpreter's exit until it ends, so the process then leaves with os._exit(0):
+    the planner has no file or message that needs a flush."""
+    # Python handlers, not rclpy's: rclpy's wake the executor from a C handler and one SIGINT in
+    # ~16 was lost, with the main thread blocked in rcl_wait.
+    signal.signal(signal.SIGINT, _raise_interrupt)
+    signal.signal(signal.SIGTERM, _raise_interrupt)
     node: PlannerNode | None = None
+    busy = False
     try:
+        params_files.init(NODE_NAME, args, signals=False)
         try:
             node = PlannerNode()
         except (rclpy.exceptions.ParameterException, StartupError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS)
-        executor.add_node(node)
-        executor.spin()
+        spinning.note_stop_signals()
+        executor = MultiThreadedExecutor(num_threads=EXECUTOR_THREADS, context=node.context)
+        try:
+            spinning.spin(node, executor=executor)
+        finally:
+            busy = node.busy
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
-        if node is not None:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not interrupt the clean-up
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if node is not None and not busy:
             node.destroy_node()
         rclpy.try_shutdown()
+    if busy:
+        if node is not None:
+            node.get_logger().info('stopped during a search; leaving without waiting for it')
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
     return 0
 
 

@@ -2,8 +2,7 @@
 
 rclpy installs C-level handlers for SIGINT and SIGTERM that wake the executor from another thread.
 On a loaded 2-core machine the gait node, blocked in rcl_wait, sometimes never woke after a
-SIGTERM (once in CI and in 1 of 12 runs of its DDS test with both cores loaded: still waiting
-30 s later, py-spy showed it in rcl_wait). rclpy's handler also shuts the context down at once, so
+SIGTERM (py-spy showed it in rcl_wait). rclpy's handler also shuts the context down at once, so
 a node busy in its own loop (the simulator) then fails in its next publish ("publisher's context is
 invalid"). Here rclpy installs no handlers: a Python handler notes SIGINT and SIGTERM, the executor
 waits at most `period_s` at a time, and `spin` raises KeyboardInterrupt between callbacks once a
@@ -11,8 +10,13 @@ signal came (never in the middle of one, e.g. of a bag write); a node with its o
 `stop_requested()`.
 
     note_stop_signals()     # first thing in a node module, before its slow imports (start-up)
-    init(args)              # instead of rclpy.init(args=args)
+    init(args, node_name)   # instead of rclpy.init(args=args)
     spin(node)              # instead of rclpy.spin(node); KeyboardInterrupt after a signal
+
+`init` also checks the params files first (tdrslip_ros.params_files: a missing, malformed or
+wrongly typed layered file is one line and exit 2) and `spin` compares them with the node's
+declared parameters before its first callback. A node that does long work in executor threads
+(the planner) passes its own executor to `spin`.
 
 This module imports rclpy only inside its functions, so noting signals costs nothing at import.
 Importing a node module therefore turns Ctrl-C into a noted signal for the whole process: node
@@ -26,6 +30,7 @@ from types import FrameType
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
+    from rclpy.executors import Executor
     from rclpy.node import Node
 
 SPIN_PERIOD_S = 0.1  # longest wait in rcl_wait before a pending stop signal is seen
@@ -49,22 +54,34 @@ def stop_requested() -> str:
     return _stop[0] if _stop else ''
 
 
-def init(args: list[str] | None = None) -> None:
-    """rclpy.init without rclpy's signal handlers; SIGINT and SIGTERM stop `spin`."""
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
+def _program() -> str:
+    import os
+    import sys
+
+    return os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else 'node'
+
+
+def init(args: list[str] | None = None, node_name: str | None = None) -> None:
+    """rclpy.init without rclpy's signal handlers, after checking the params files (SystemExit(2)
+    with one line on a bad one); SIGINT and SIGTERM stop `spin`."""
+    from tdrslip_ros import params_files
 
     note_stop_signals()
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    params_files.init(node_name or _program(), args, signals=False)
     note_stop_signals()  # again, whatever rclpy.init did to the handlers
 
 
-def spin(node: Node, period_s: float = SPIN_PERIOD_S) -> None:
+def spin(node: Node, period_s: float = SPIN_PERIOD_S, executor: Executor | None = None) -> None:
     """Spin `node` until a stop signal (then KeyboardInterrupt, between callbacks) or the
-    context shuts down."""
+    context shuts down. The params files are checked against the node's declarations first
+    (a wrongly typed value: one line and SystemExit(2); an unknown key: a logged warning)."""
     from rclpy.executors import SingleThreadedExecutor
 
-    executor = SingleThreadedExecutor(context=node.context)
+    from tdrslip_ros import params_files
+
+    params_files.check_declared_or_exit(node)
+    if executor is None:
+        executor = SingleThreadedExecutor(context=node.context)
     executor.add_node(node)
     try:
         while node.context.ok() and not _stop:

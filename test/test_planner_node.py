@@ -290,7 +290,7 @@ def test_infeasible_request_refused_old_plan_stays(client: Client, speeds: Speed
     ('speed', float('nan'), 'speed'),
     ('speed', -1.0, 'speed'),
     ('damper', 'oil9', 'oil9'),
-    ('speed', 2, 'DOUBLE'),  # an integer for a double
+    ('speed', 'fast', 'speed'),  # dynamically typed: the node's own reason, not rclpy's type error
     ('robot.mass', 3.5, 'robot.mass'),  # read-only
 ])
 def test_bad_requests_refused(client: Client, speeds: Speeds, name: str, value: Any, named: str) -> None:
@@ -394,3 +394,215 @@ def test_tau_rise_plans_the_ramped_model(rclpy_context: Any, atlas_file: Path, t
             proc.wait()
         log.close()
     assert proc.returncode == 0, (tmp_path / 'planner.log').read_text()
+
+
+def test_integer_speeds_accepted(client: Client, speeds: Speeds) -> None:
+    """`ros2 param set /planner speed 2` sends an INTEGER: planned like 2.0, or refused with the
+    planner's own reason (not rclpy's 'Wrong parameter type')."""
+    _, before, _ = client.latched()
+    pid = int(_values(before)['plan_id'])
+    whole = math.ceil(speeds.lo + 1e-6)
+    assert whole < speeds.hi, 'the test atlas has no integer speed in its feasible range'
+    result = client.set('speed', whole)
+    assert result.successful, result.reason
+    _, summary, _ = client.latched(newer_than=pid)
+    assert float(_values(summary)['speed_mps']) == whole
+    result = client.set('speed', 100)
+    assert not result.successful
+    assert 'Wrong parameter type' not in result.reason
+    assert f'{speeds.lo:.3f}-{speeds.hi:.3f} m/s' in result.reason, result.reason
+
+
+def _fuzz_values(n: int, seed: int) -> list[tuple[str, Any]]:
+    """(parameter, value) over types, magnitudes, NaN and inf; the damper cases of issue 12 first."""
+    import random
+
+    rng = random.Random(seed)
+    special = [1e308, '1e308', 2e307, '2e307', 1e200, '1e200', 5.0, '5', 5]
+    pool: list[Any] = [
+        0.0, -0.0, 1e-300, -1e-300, 1e-10, 0.05, 0.1674, 0.3, 1.0, -1.0, 3.0, 40.0, 1e3, 1e200, -1e200,
+        1e308, -1e308, 2e307, float('nan'), float('inf'), float('-inf'),
+        0, 1, 2, -1, 10**18, -(2**63), 2**63 - 1,
+        '', ' ', 'nan', 'inf', '-inf', '1e308', '2e307', '1e200', '5', '-1', 'oil9', '1M', '1m', ' none ',
+        '200k', '500,000', 'x' * 500, '0x10', '1_000', '\u00e9',
+        True, False, [1.0, 2.0], [1, 2], ['1M'], [True],
+    ]
+    out = [('damper', v) for v in special]
+    out += [(rng.choice(('speed', 'damper', 'speed+damper')), rng.choice(pool)) for _ in range(n - len(out))]
+    return out
+
+
+IN_FLIGHT = 6
+
+
+def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> None:
+    """Issue 12 items 2-3: a few hundred set requests (single and atomic, over types, magnitudes,
+    NaN/inf, up to IN_FLIGHT at a time) leave the node alive, every get_parameters sent
+    meanwhile answered within 1 s, and the plan in use consistent with the parameters."""
+    from rcl_interfaces.srv import SetParametersAtomically
+    from rclpy.parameter import Parameter
+
+    atomic = client.node.create_client(SetParametersAtomically, '/planner/set_parameters_atomically')
+    assert atomic.wait_for_service(timeout_sec=START_TIMEOUT)
+    pending: list[tuple[str, Any, Any]] = []
+    reads = 0
+    for i, (name, value) in enumerate(_fuzz_values(300, seed=12)):
+        # At most IN_FLIGHT unanswered: a service keeps the last 10 requests it has not taken yet
+        # (default service QoS), so a larger burst would lose requests in DDS, not in the node.
+        deadline = time.monotonic() + REQUEST_TIMEOUT
+        while sum(not f.done() for _, _, f in pending) >= IN_FLIGHT:
+            assert time.monotonic() < deadline, 'set requests never answered'
+            client.wait(client.get_async('speed'), timeout=1.0)
+            reads += 1
+        if name == 'speed+damper':
+            msgs = [Parameter('speed', value=speeds.first).to_parameter_msg(),
+                    Parameter('damper', value=value).to_parameter_msg()]
+            future = atomic.call_async(SetParametersAtomically.Request(parameters=msgs))
+        else:
+            future = client.set_async(name, value)
+        pending.append((name, value, future))
+        if i % 5 == 0:  # a read every few requests, whatever the queue holds
+            got = client.wait(client.get_async('speed', 'damper'), timeout=1.0)
+            assert len(got.values) == 2
+            reads += 1
+    deadline = time.monotonic() + REQUEST_TIMEOUT
+    refused = []
+    while any(not f.done() for _, _, f in pending):
+        assert time.monotonic() < deadline, 'set requests never answered'
+        client.wait(client.get_async('speed'), timeout=1.0)
+        reads += 1
+    for name, value, f in pending:
+        res = f.result()
+        results = [res.result] if name == 'speed+damper' else list(res.results)
+        for r in results:
+            if not r.successful:
+                assert r.reason, (name, value)
+                refused.append(r.reason)
+    # The damper values of the report are refused at once by the c_t bound, whatever their form.
+    assert sum('exceeds' in r and 'stance' in r for r in refused) >= 9, refused
+    assert reads > 60 and client.proc.poll() is None
+    got = client.wait(client.get_async('speed', 'damper'), timeout=1.0).values
+    _, summary, _ = client.latched()
+    v = _values(summary)
+    speed = got[0].double_value if got[0].type == 3 else got[0].integer_value
+    assert float(v['speed_mps']) == speed
+    client.node.destroy_client(atomic)
+
+
+def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: Path, speeds: Speeds,
+                                                tmp_path: Path) -> None:
+    """Issue 13 item 3: SIGINT and SIGTERM during the start-up search (no atlas), while idle and while
+    a request is being planned (damper 0.85: ~20 s of continuation from the test atlas) each end the
+    node with exit 0 and no traceback (six planners at once, each its own name). The one of SIGINT
+    while planning runs on sim time: its plans are stamped with /clock's time. The damper defaults
+    to robot.damper; the idle SIGTERM one has robot.damper 500k and plans for 1M: a warning."""
+    from builtin_interfaces.msg import Time
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+    from trajectory_msgs.msg import JointTrajectory
+
+    from tdrslip_ros.plan_msgs import PLAN_QOS
+
+    def start(name: str, *extra: str, atlas: bool) -> tuple[subprocess.Popen[bytes], Path]:
+        lines = ['/**:', '  ros__parameters:', f'    speed: {speeds.first!r}']  # /**: renamed nodes too
+        if atlas:
+            lines.append(f'    atlas: {str(atlas_file)!r}')
+        if name == 'planner_idle_sigterm':
+            lines += ["    damper: '1M'", '    robot:', "      damper: '500k'"]
+        params = tmp_path / f'{name}.yaml'
+        params.write_text('\n'.join(lines) + '\n')
+        log = tmp_path / f'{name}.log'
+        cmd = [str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file', str(params),
+               '-r', f'__node:={name}', '-r', f'/plan/trajectory:=/{name}/trajectory', *extra]
+        with log.open('wb') as f:
+            return subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=tmp_path), log
+
+    cases = [(sig, moment) for sig in (signal.SIGINT, signal.SIGTERM)
+             for moment in ('startup', 'idle', 'planning')]
+    names = {c: f'planner_{c[1]}_{c[0].name.lower()}' for c in cases}
+    sim_case = (signal.SIGINT, 'planning')
+    procs = {c: start(names[c], *(['-p', 'use_sim_time:=true'] if c == sim_case else []),
+                      atlas=c[1] != 'startup') for c in cases}
+    node = Node('planner_signal_test', context=rclpy_context)
+    executor = SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+    clock = node.create_publisher(Clock, '/clock', 10)
+    stamps: list[Any] = []
+    node.create_subscription(JointTrajectory, f'/{names[sim_case]}/trajectory',
+                             lambda m: stamps.append(m.header.stamp), PLAN_QOS)
+
+    signalled: set[tuple[signal.Signals, str]] = set()
+
+    def spin_until(cond: Any, what: str, timeout: float = START_TIMEOUT) -> None:
+        deadline = time.monotonic() + timeout
+        while not cond():
+            assert time.monotonic() < deadline, what
+            for c, (proc, log) in procs.items():
+                assert c in signalled or proc.poll() is None, \
+                    f'{names[c]} exited early ({proc.returncode}): {log.read_text()}'
+            clock.publish(Clock(clock=Time(sec=1234, nanosec=5)))
+            executor.spin_once(timeout_sec=0.05)
+
+    try:
+        for c in cases:  # start-up: on the graph means searching (no atlas: tens of seconds)
+            spin_until(lambda n=names[c]: n in node.get_node_names(), f'{names[c]} never on the graph')
+        setters = {c: node.create_client(SetParameters, f'/{names[c]}/set_parameters')
+                   for c in cases if c[1] != 'startup'}
+        for c, cli in setters.items():
+            spin_until(cli.service_is_ready, f'{names[c]} never served')
+        # Sim time: once /clock is heard, a new plan carries its stamp.
+        spin_until(lambda: len(stamps) >= 1, 'no plan from the sim-time planner')
+        faster = Parameter('speed', value=speeds.second).to_parameter_msg()
+        done = setters[sim_case].call_async(SetParameters.Request(parameters=[faster]))
+        spin_until(done.done, 'the sim-time planner never answered')
+        assert done.result().results[0].successful, done.result().results[0].reason
+        spin_until(lambda: len(stamps) >= 2, 'no second plan from the sim-time planner')
+        assert (stamps[-1].sec, stamps[-1].nanosec) == (1234, 5)
+        # Planning: a slow request (seconds of continuation far from the atlas's damping) in flight,
+        # confirmed by a second request refused as busy; then the signal.
+        def planning(c: tuple[signal.Signals, str]) -> None:
+            for damper in (0.85, 0.84, 0.83, 0.82, 0.81):
+                heavy = Parameter('damper', value=damper).to_parameter_msg()
+                slow = setters[c].call_async(SetParameters.Request(parameters=[heavy]))
+                t_probe = time.monotonic() + 0.3
+                spin_until(lambda t=t_probe: time.monotonic() > t, '')
+                probe = Parameter('speed', value=speeds.first).to_parameter_msg()
+                answer = setters[c].call_async(SetParameters.Request(parameters=[probe]))
+                spin_until(answer.done, f'{names[c]}: no answer to the probe')
+                if 'busy planning' in answer.result().results[0].reason:
+                    procs[c][0].send_signal(c[0])
+                    signalled.add(c)
+                    return
+                spin_until(slow.done, f'{names[c]}: no answer to damper {damper}')
+            raise AssertionError(f'{names[c]}: never caught planning')
+
+        for c in cases:
+            if c[1] == 'planning':
+                planning(c)
+        for c in cases:
+            if c[1] == 'startup':  # still in its first search
+                assert 'plan 1:' not in procs[c][1].read_text(), procs[c][1].read_text()
+            if c[1] != 'planning':
+                procs[c][0].send_signal(c[0])
+        for c in cases:
+            proc, log = procs[c]
+            try:
+                code = proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                raise AssertionError(f'{names[c]}: still running 30 s after {c[0].name}') from None
+            text = log.read_text()
+            assert code == 0 and 'Traceback' not in text, f'{names[c]}: exit {code}\n{text}'
+            differs = 'damper 1M differs from robot.damper 500k' in text
+            assert differs == (c == (signal.SIGTERM, 'idle')), text
+            if c[1] != 'startup':
+                assert 'with damper 1M' in text, text
+    finally:
+        for proc, _ in procs.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+        executor.shutdown()
+        node.destroy_node()
