@@ -128,9 +128,9 @@ from hexapod_sim_node.robot_model import (
 )
 from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
 from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
+from tdrslip_ros import params_files
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 from tdrslip_ros.tf_frames import PLATES_TOPIC, plates_json
-from tdrslip_ros import params_files
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks

@@ -20,24 +20,15 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.plan_msgs`
   of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
   eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
-<<<<<<< HEAD
   model_r, model_phi0_rad, model_k, model_c, model_tau_rise (the dimensionless model: with
   beta_rad, v_star and alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
   feasible_speeds_mps, atlas, criterion, and the robot limits block (plan_msgs.limits_values:
   per limit demand, available, margin; the binding one; the recirculation shape's peak hip
   speed). Floats are repr() strings (exact round trip).
-The trajectory's header stamp is the node clock's time when the plan was made: wall time in the
-experiments, which do not give the planner use_sim_time (nothing it does depends on time, and
-following /clock through its MultiThreadedExecutor cost ~1.4 ms of CPU a tick).
-=======
-  model_r, model_phi0_rad, model_k, model_c (the dimensionless model: with beta_rad, v_star and
-  alpha_star_rad they reproduce the stride exactly), residual, damper, c_t_per_leg_nms,
-  feasible_speeds_mps, atlas. Floats are repr() strings (exact round trip).
 The trajectory's header stamp is the node clock's time when the plan was made: sim time (/clock)
 with use_sim_time:=true, else wall time. The experiments do not give the planner use_sim_time
 (nothing it does depends on time, and following /clock through its MultiThreadedExecutor cost
 ~1.4 ms of CPU a tick).
->>>>>>> h12-rel
 
 Parameters (declared with descriptors; validated by a callback registered before declaring, so a
 bad params file stops the node at start-up with a one-line error naming the key, exit 2)
@@ -103,13 +94,9 @@ from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
-<<<<<<< HEAD
 from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
-from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
-=======
-from tdrslip_core.planner import Plan, plan_running, robustness
 from tdrslip_ros import params_files, spinning
->>>>>>> h12-rel
+from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     PREDICTION_TOPIC,
@@ -193,17 +180,13 @@ class PlannerNode(Node):
         self.declare_parameter('damper', self._robot_damper, ParameterDescriptor(
             dynamic_typing=True,
             description=f'leg damper: one of {", ".join(DAMPER_PRESETS)} or a c_t >= 0 [N m s/rad per '
-<<<<<<< HEAD
-                        'leg] (string or number)'))
+                        f'leg] (string or number); default {ROBOT_DAMPER}'))
         self.declare_parameter('ground_friction', DEFAULT_GROUND_FRICTION, ParameterDescriptor(
             description="the ground's friction factor (config/sim.yaml), times robot.friction",
             read_only=True, floating_point_range=[FloatingPointRange(from_value=1e-3, to_value=100.0)]))
         self.declare_parameter('criterion', 'robust', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description=f'which feasible stable fixed point: {" | ".join(CRITERIA)}'))
-=======
-                        f'leg] (string or number); default {ROBOT_DAMPER}'))
->>>>>>> h12-rel
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
@@ -231,15 +214,11 @@ class PlannerNode(Node):
             raise StartupError(f"parameter 'damper': {bound}")
         self._warn_damper(damper)
         t0 = time.perf_counter()
-<<<<<<< HEAD
-        plan = self._plan_for(speed, damper)
-=======
         try:
-            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+            plan = self._plan_for(speed, damper)
         except (ValueError, ArithmeticError) as exc:
             msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
             raise StartupError(msg) from None
->>>>>>> h12-rel
         self._remember(plan, damper)
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
@@ -408,17 +387,13 @@ class PlannerNode(Node):
         keep = self._keep()
         speed = float(values.get('speed', self._plan.speed_mps))
         t0 = time.perf_counter()
-<<<<<<< HEAD
-        plan = self._plan_for(speed, damper)
-=======
         try:
-            plan = plan_running(self._robot, speed, damper, atlas=self._atlas)
+            plan = self._plan_for(speed, damper)
         except Exception as exc:  # any failure of the search is a refusal, never the node's end
             reason = (f'speed {speed!r} m/s with damper {_damper_label(damper)}: planning failed '
                       f'({type(exc).__name__}: {exc}); {keep}')
             self.get_logger().error(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
->>>>>>> h12-rel
         self._remember(plan, damper)
         if not plan.ok:
             asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
