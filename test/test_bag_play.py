@@ -149,6 +149,11 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     salvaged = bags.salvage(experiment_bag, tmp_path / 'salvaged')
     storage = bags.find_storage(salvaged.output)
     topics = sorted(original)
+    # /tf and /tf_static are not played (no tf2_msgs type support): the re-recording recorder derives
+    # them again from the played sources, from its first /robot_description on, which may arrive a
+    # few /joint_states or /odom messages after the first of those.
+    derived = {'/tf', '/tf_static'}
+    played = [t for t in topics if t not in derived]
     rebag = tmp_path / 'rebag'
     # The recorder's default batching (2 ms): one wake-up per message would cost it most of a core.
     rec = start_recorder(rebag, f'topics:={topics!r}'.replace("'", '"'), 'discovery_period_s:=0.2',
@@ -205,11 +210,14 @@ def test_replay_rerecorded_with_every_message_clock_and_latched_late_joiner(
     assert late == [urdf]
 
     again = read_bag(rebag)
-    assert {t: len(m) for t, m in again.items()} == {t: len(m) for t, m in original.items()}
-    for topic in topics:
+    assert {t: len(m) for t, m in again.items() if t not in derived} == {
+        t: len(m) for t, m in original.items() if t not in derived}
+    assert len(again['/tf_static']) == len(original['/tf_static'])
+    assert 0.97 * len(original['/tf']) <= len(again['/tf']) <= len(original['/tf'])
+    for topic in played:
         assert [d for _, d in again[topic]] == [d for _, d in original[topic]], topic  # CDR bit for bit
-    t0 = np.array([t for topic in topics for t, _ in original[topic]], dtype=np.float64) * 1e-9
-    t1 = np.array([t for topic in topics for t, _ in again[topic]], dtype=np.float64) * 1e-9
+    t0 = np.array([t for topic in played for t, _ in original[topic]], dtype=np.float64) * 1e-9
+    t1 = np.array([t for topic in played for t, _ in again[topic]], dtype=np.float64) * 1e-9
     err_s = np.abs(t1 - t0 - np.median(t1 - t0))
     order = np.argsort(t0, kind='stable')
     early, late_half = order[: len(order) // 2], order[len(order) // 2 :]

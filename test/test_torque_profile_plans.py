@@ -107,7 +107,7 @@ def test_planner_with_tau_rise_from_either_atlas_and_cold(atlases: dict[str, Pat
     assert flat_plan.ok and flat_plan.fixed_point is not None
     assert abs(flat_plan.fixed_point.v - a.v) > 1e-4
     r = run('plan', '--speed', repr(speed), '--damper', '1M', '--atlas', str(atlases['flat']),
-            '--tau-rise-s', repr(TAU_RISE_S), '--json')
+            '--tau-rise-s', repr(TAU_RISE_S), '--no-limits', '--json')  # as the calls above
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert d['tau_rise_s'] == pytest.approx(TAU_RISE_S, rel=1e-12)
