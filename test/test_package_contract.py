@@ -218,9 +218,9 @@ def _list_parameters(node: Any, executor: Any, name: str) -> set[str]:
 def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_context: Any) -> None:
     """README's workspace lines as a user types them, after `colcon build`: the shell set-up lines,
     then the four `ros2 run` lines in the README's order (ros2 run emulated by a shell function
-    that looks the package up in the ament index, as ros2cli does). The one change: the planner's
-    speed, for the small atlas built here in place of `tdrslip atlas --out atlas.json` (the full one
-    takes ~20-60 s); every -p key is checked against the running node's own parameters."""
+    that looks the package up in the ament index, as ros2cli does), unchanged; a small atlas around
+    the experiment's plan stands in for `tdrslip atlas --out atlas.json` (the full one takes ~20-60 s).
+    Every -p key is checked against the running node's own parameters."""
     import math
 
     import rclpy
@@ -230,16 +230,18 @@ def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_co
     from tdrslip_core.atlas import Atlas, AtlasSpec
     from tdrslip_core.planner import plan_running
     from tdrslip_core.sweep import run_sweep
-    from tdrslip_ros.cli.plan import load_robot
+    from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, load_limits, load_robot
     from tdrslip_ros.experiment import NODE_NAMES
 
     ws = colcon_install.parent.parent
     spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
                      beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
     run_sweep(spec, ws / 'atlas.json', workers=1)
-    probe = plan_running(load_robot(REPO / 'config' / 'robot.yaml'), 100.0, '1M',
-                         atlas=Atlas.load(ws / 'atlas.json'))
-    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    # The planner's request of the README's experiment file is plannable from the small atlas.
+    robot_yaml = REPO / 'config' / 'robot.yaml'
+    probe = plan_running(load_robot(robot_yaml), 2.0, '1M', atlas=Atlas.load(ws / 'atlas.json'),
+                         limits=load_limits(robot_yaml, DEFAULT_GROUND_FRICTION), criterion='similar_ics')
+    assert probe.ok, probe.message
 
     found = commands()
     setup = [c for c in found if c.startswith('export ') or re.match(r'^\w+=', c)]
@@ -267,8 +269,6 @@ def test_readme_walkthrough_runs_in_the_workspace(colcon_install: Path, rclpy_co
     try:
         for line in runs:
             exe = line.split()[3]
-            if exe == 'planner_node':
-                line += f' -p planner:speed:={lo + 0.5 * (hi - lo)!r}'
             log = (ws / f'{exe}.log').open('wb')
             procs[exe] = subprocess.Popen(['bash', '-c', f'{prelude}\n{line}'], cwd=ws, env=env, stdout=log,
                                           stderr=subprocess.STDOUT)
