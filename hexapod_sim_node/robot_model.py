@@ -38,7 +38,7 @@ import os
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 import yaml
@@ -64,8 +64,34 @@ class ConfigError(ValueError):
     """A parameter file or parameter value is unusable; the message names it."""
 
 
+class LegLike:
+    """The robot.* values a leg's mass properties depend on and what follows from them; the base
+    of RobotConfig and LegGeometry (the dataclasses declare the fields)."""
+
+    leg_l: float
+    leg_r: float
+    leg_width: float
+    leg_bar_width: float
+    phi0_deg: float
+    leg_mass: float
+    rim_mass: float
+
+    @property
+    def phi0(self) -> float:
+        return math.radians(self.phi0_deg)
+
+    @property
+    def beam_mass(self) -> float:
+        return self.leg_mass - self.rim_mass
+
+    @property
+    def rim_center(self) -> tuple[float, float, float]:
+        """Rim centre in the rim frame (origin at the passive joint)."""
+        return (self.leg_r * math.sin(self.phi0), 0.0, self.leg_r * math.cos(self.phi0))
+
+
 @dataclass(frozen=True)
-class RobotConfig:
+class RobotConfig(LegLike):
     """The robot's parameters, as in config/robot.yaml (SI units, angles in degrees)."""
 
     mass: float
@@ -125,14 +151,6 @@ class RobotConfig:
         return self.mass - 6.0 * self.leg_mass
 
     @property
-    def beam_mass(self) -> float:
-        return self.leg_mass - self.rim_mass
-
-    @property
-    def phi0(self) -> float:
-        return math.radians(self.phi0_deg)
-
-    @property
     def l0(self) -> float:
         """Hip height standing with the beam vertical and the spring at rest."""
         return self.leg_l + self.leg_r * (1.0 - math.cos(self.phi0))
@@ -141,11 +159,6 @@ class RobotConfig:
     def c_t(self) -> float:
         """Damping of the selected `damper` setting, N m s/rad per leg."""
         return self.damper_c_t[self.damper_settings.index(self.damper)]
-
-    @property
-    def rim_center(self) -> tuple[float, float, float]:
-        """Rim centre in the rim frame (origin at the passive joint)."""
-        return (self.leg_r * math.sin(self.phi0), 0.0, self.leg_r * math.cos(self.phi0))
 
     @property
     def hip_positions(self) -> dict[str, tuple[float, float, float]]:
@@ -162,29 +175,8 @@ class RobotConfig:
         return RobotConfig(**values)
 
 
-class LegLike(Protocol):
-    """What the leg's mass properties depend on (a RobotConfig or a LegGeometry)."""
-
-    @property
-    def leg_l(self) -> float: ...
-    @property
-    def leg_r(self) -> float: ...
-    @property
-    def leg_width(self) -> float: ...
-    @property
-    def leg_bar_width(self) -> float: ...
-    @property
-    def rim_mass(self) -> float: ...
-    @property
-    def beam_mass(self) -> float: ...
-    @property
-    def phi0(self) -> float: ...
-    @property
-    def rim_center(self) -> tuple[float, float, float]: ...
-
-
 @dataclass(frozen=True)
-class LegGeometry:
+class LegGeometry(LegLike):
     """The robot.* values a leg's mass properties need, for consumers without a whole RobotConfig
     (the planner node declares only these)."""
 
@@ -195,18 +187,6 @@ class LegGeometry:
     phi0_deg: float
     leg_mass: float
     rim_mass: float
-
-    @property
-    def beam_mass(self) -> float:
-        return self.leg_mass - self.rim_mass
-
-    @property
-    def phi0(self) -> float:
-        return math.radians(self.phi0_deg)
-
-    @property
-    def rim_center(self) -> tuple[float, float, float]:
-        return (self.leg_r * math.sin(self.phi0), 0.0, self.leg_r * math.cos(self.phi0))
 
 
 def rim_arc_points(cfg: LegLike, n: int = RIM_SEGMENTS) -> np.ndarray:
