@@ -50,21 +50,26 @@ def register(subparsers: Any) -> None:
 def load_robot(path: Path | None) -> Any:
     """RobotParams (mass, geometry, k_t) from config/robot.yaml or another params file with the
     same robot.* keys, read by the simulator's own reader so both see the same robot."""
-    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
     from tdrslip_core.params import RobotParams
 
-    if path is None:
-        if not DEFAULT_ROBOT.exists():
-            return RobotParams()
+    if path is None and not DEFAULT_ROBOT.exists():
+        return RobotParams()
+    cfg = _robot_config(path)
+    return RobotParams(mass=cfg.mass, l0=cfg.l0, r=cfg.leg_r, phi0=cfg.phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
+
+
+def _robot_config(path: Path | None) -> Any:
+    """The RobotConfig of ``path`` (default config/robot.yaml if present, else the shipped one);
+    a bad file is a CliError naming --robot."""
+    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
+
+    if path is None and DEFAULT_ROBOT.exists():
         path = DEFAULT_ROBOT
     try:
-        cfg = load_robot_config(path)
+        return load_robot_config(path)
     except (ConfigError, OSError) as exc:
         msg = f'--robot: {exc}'
         raise CliError(msg) from None
-    phi0 = math.radians(cfg.phi0_deg)
-    return RobotParams(mass=cfg.mass, l0=cfg.leg_l + cfg.leg_r * (1 - math.cos(phi0)), r=cfg.leg_r,
-                       phi0=phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
 
 
 def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, friction: float,
@@ -76,23 +81,15 @@ def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, f
 
     return RobotLimits(hip_speed=hip_speed_limit, hip_torque=hip_torque_limit,
                        leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction,
-                       leg_mass=leg.beam_mass + leg.rim_mass, leg_com=leg_com_about_hip(leg))
+                       leg_mass=leg.leg_mass, leg_com=leg_com_about_hip(leg))
 
 
 def load_limits(path: Path | None, ground_friction: float) -> Any:
     """RobotLimits of the robot params file (default config/robot.yaml, else the shipped one)."""
-    from hexapod_sim_node.robot_model import ConfigError, load_robot_config
-
     if not math.isfinite(ground_friction) or ground_friction <= 0.0:
         msg = f'--ground-friction = {ground_friction!r} must be a finite number > 0'
         raise CliError(msg)
-    if path is None and DEFAULT_ROBOT.exists():
-        path = DEFAULT_ROBOT
-    try:
-        cfg = load_robot_config(path)
-    except (ConfigError, OSError) as exc:
-        msg = f'--robot: {exc}'
-        raise CliError(msg) from None
+    cfg = _robot_config(path)
     return robot_limits(leg=cfg, hip_speed_limit=cfg.hip_speed_limit, hip_torque_limit=cfg.hip_torque_limit,
                         friction=cfg.friction, ground_friction=ground_friction)
 
