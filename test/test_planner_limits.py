@@ -7,7 +7,6 @@ import itertools
 import json
 import math
 import re
-import signal
 import subprocess
 import sys
 import time
@@ -18,6 +17,7 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
+from planner_process import planner_process
 
 from tdrslip_core.atlas import Atlas, AtlasSpec
 from tdrslip_core.gait import TripodGait, _hermite, plan_from_fixed_point, recirculation
@@ -208,21 +208,8 @@ def slow_planner(tmp_path: Path, atlas_file: Path, ros_domain: int) -> Iterator[
     params = tmp_path / 'planner.yaml'
     params.write_text(yaml.safe_dump({'planner': {'ros__parameters': {
         'speed': 1.4, 'damper': '1M', 'atlas': str(atlas_file), 'robot': {'hip_speed_limit': 32.0}}}}))
-    log = (tmp_path / 'planner.log').open('wb')
-    proc = subprocess.Popen([str(BIN / 'planner_node'), '--ros-args', '--params-file', str(ROBOT_YAML),
-                             '--params-file', str(params)], stdout=log, stderr=subprocess.STDOUT)
-    try:
+    with planner_process(params, tmp_path / 'planner.log') as proc:
         yield proc
-    finally:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-        log.close()
-    assert proc.returncode == 0, (tmp_path / 'planner.log').read_text()
 
 
 @pytest.mark.ros

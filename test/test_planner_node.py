@@ -6,7 +6,6 @@ import math
 import os
 import signal
 import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -15,6 +14,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from planner_process import EXE, ROBOT_YAML, planner_process
 
 from tdrslip_core.atlas import Atlas, AtlasSpec
 from tdrslip_core.params import ModelParams
@@ -25,9 +25,6 @@ from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
-REPO = Path(__file__).resolve().parent.parent
-EXE = Path(sys.executable).parent / 'planner_node'
-ROBOT_YAML = REPO / 'config' / 'robot.yaml'
 TAUS = (0.6, 0.8)
 BETAS = tuple(math.radians(b) for b in range(85, 90))
 START_TIMEOUT = 120.0
@@ -82,21 +79,8 @@ def planner(atlas_file: Path, speeds: Speeds, tmp_path_factory: pytest.TempPathF
             ) -> Iterator[subprocess.Popen[bytes]]:
     tmp = tmp_path_factory.mktemp('planner_run')
     params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file))
-    log = (tmp / 'planner.log').open('wb')
-    proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
-                             str(params)], stdout=log, stderr=subprocess.STDOUT, cwd=tmp)
-    try:
+    with planner_process(params, tmp / 'planner.log', cwd=tmp) as proc:
         yield proc
-    finally:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-        log.close()
-    assert proc.returncode == 0, (tmp / 'planner.log').read_text()
 
 
 class Client:

@@ -3,14 +3,13 @@ planner running for its whole module, and two planners would both publish the la
 
 from __future__ import annotations
 
-import signal
-import subprocess
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-from test_planner_node import EXE, ROBOT_YAML, Client, _values, _write_params, atlas_file  # noqa: F401
+from planner_process import ROBOT_YAML, planner_process
+from test_planner_node import Client, _values, _write_params, atlas_file  # noqa: F401
 
 from tdrslip_core.atlas import Atlas
 from tdrslip_core.params import ModelParams
@@ -35,10 +34,7 @@ def test_tau_rise_plans_the_ramped_model(rclpy_context: Any, atlas_file: Path,  
     speed = lo + 0.5 * (hi - lo)
     params = _write_params(tmp_path / 'planner.yaml', speed=speed, damper='1M', atlas=str(atlas_file),
                            tau_rise=rise)
-    log = (tmp_path / 'planner.log').open('wb')
-    proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
-                             str(params)], stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path)
-    try:
+    with planner_process(params, tmp_path / 'planner.log', cwd=tmp_path) as proc:
         c = Client(rclpy_context, proc)
         try:
             traj, summary, _ = c.latched()
@@ -62,12 +58,3 @@ def test_tau_rise_plans_the_ramped_model(rclpy_context: Any, atlas_file: Path,  
             assert not result.successful and 'tau_rise' in result.reason
         finally:
             c.close()
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        log.close()
-    assert proc.returncode == 0, (tmp_path / 'planner.log').read_text()
