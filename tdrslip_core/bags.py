@@ -28,7 +28,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import TracebackType
-from typing import Any, Final
+from typing import Any, Final, Self
 
 import yaml
 from mcap.exceptions import McapError
@@ -198,6 +198,24 @@ class _UnbufferedFile:
         self._raw.close()
 
 
+class _Closing:
+    """A context manager that calls ``close()`` on exit (the writer and the play source)."""
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+
 @dataclass
 class _TopicState:
     spec: TopicSpec
@@ -205,7 +223,7 @@ class _TopicState:
     count: int = 0
 
 
-class BagWriter:
+class BagWriter(_Closing):
     """Writes one rosbag2 bag (MCAP storage) from already-serialized CDR messages.
 
     Use as a context manager or call :meth:`close`; leaving the ``with`` block on an exception
@@ -309,17 +327,6 @@ class BagWriter:
             start=self._start,
             end=self._end,
         )
-
-    def __enter__(self) -> BagWriter:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
 
 def write_metadata(
@@ -675,7 +682,7 @@ def select_topics(
     return [t for t in available if t in wanted and t not in set(exclude)]
 
 
-class PlaySource:
+class PlaySource(_Closing):
     """A closed bag (directory, bare ``.mcap``, or the output of :func:`salvage`) read for
     playback: its topics with their stored QoS, and messages in log-time order.
 
@@ -753,14 +760,3 @@ class PlaySource:
 
     def close(self) -> None:
         self._file.close()
-
-    def __enter__(self) -> PlaySource:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
