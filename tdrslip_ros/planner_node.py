@@ -497,8 +497,8 @@ def main(args: list[str] | None = None) -> int:
     spinning.SPIN_PERIOD_S. A search in an executor thread cannot be interrupted (numba code) and
     would hold the interpreter's exit until it ends, so the process then leaves with os._exit(0):
     the planner has no file or message that needs a flush."""
-    # Python handlers, not rclpy's: rclpy's wake the executor from a C handler and one SIGINT in
-    # ~16 was lost, with the main thread blocked in rcl_wait.
+    # Python handlers, not rclpy's: rclpy's wake the executor from a C handler and lose SIGINTs
+    # while the main thread is blocked in rcl_wait (docs/decisions.md, "Planner signals").
     signal.signal(signal.SIGINT, _raise_interrupt)
     signal.signal(signal.SIGTERM, _raise_interrupt)
     node: PlannerNode | None = None
