@@ -67,7 +67,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
-import yaml
+from tdrslip_ros.params_files import load_yaml
 
 PACKAGE = 'tdrslip_hexapod'
 SECTION = 'experiment'
@@ -180,14 +180,7 @@ def _number(path: Path, params: dict[str, Any], key: str, default: float | None,
 def load_experiment(path: str | Path) -> ExperimentConfig:
     """Read and check an experiment file; raises ExperimentConfigError naming the key."""
     path = Path(path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        msg = f'{path}: cannot read: {exc.strerror}'
-        raise ExperimentConfigError(msg) from None
-    except yaml.YAMLError as exc:
-        msg = f'{path}: not valid YAML ({str(exc).splitlines()[0]})'
-        raise ExperimentConfigError(msg) from None
+    doc = load_yaml(path, ExperimentConfigError)
     if not isinstance(doc, dict) or SECTION not in doc:
         raise _fail(path, SECTION, f"missing: expected a '{SECTION}:' section with ros__parameters")
     params = _section(doc, SECTION)

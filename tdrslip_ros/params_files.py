@@ -98,18 +98,23 @@ def _matches(section: str, node: str) -> bool:
     return section in ALL_NODES or section.lstrip('/') == node.lstrip('/')
 
 
+def load_yaml(path: Path, error: type[Exception], label: str = '') -> Any:
+    """The YAML document of ``path``; ``error`` with one line ``<label><path>: <reason>`` if the
+    file cannot be read or is not YAML (shared by the params files and the experiment files)."""
+    try:
+        return yaml.safe_load(path.read_text())
+    except OSError as exc:
+        msg = f'{label}{path}: cannot read: {exc.strerror or exc}'
+        raise error(msg) from None
+    except yaml.YAMLError as exc:
+        msg = f'{label}{path}: not valid YAML ({" ".join(str(exc).split())})'
+        raise error(msg) from None
+
+
 def read_file(path: Path, node: str) -> list[Entry]:
     """The entries of one params file that apply to `node`; ParamsFileError for what rcl would
     reject (unreadable, not YAML, no ros__parameters, a value rcl cannot type)."""
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        msg = f'params file {path}: cannot read: {exc.strerror or exc}'
-        raise ParamsFileError(msg) from None
-    except yaml.YAMLError as exc:
-        first = str(exc).replace('\n', ' ')
-        msg = f'params file {path}: not valid YAML ({" ".join(first.split())})'
-        raise ParamsFileError(msg) from None
+    doc = load_yaml(path, ParamsFileError, 'params file ')
     if not isinstance(doc, dict):
         msg = f'params file {path}: expected a mapping of node names to ros__parameters'
         raise ParamsFileError(msg)
