@@ -23,7 +23,6 @@ from pathlib import Path
 
 import numpy as np
 
-G = 9.81
 MODEL_PEAK_MG = 9.0  # the model's touchdown-to-midstance peak vertical force (issue 11), in m g
 
 
@@ -57,7 +56,7 @@ def drop(robot, sim, height: float) -> dict[str, float]:
             world.step()
             fz.append(world.plate_wrenches(noise=False)[:, 2].sum())
             z.append(world.base_position[2])
-    f = np.array(fz) / (robot.mass * G)
+    f = np.array(fz) / (robot.mass * sim.gravity)
     first = int(np.argmax(f > 0.0))
     after = f[first:]
     end = int(np.argmax(after <= 0.0)) if np.any(after <= 0.0) else after.size
@@ -84,7 +83,7 @@ def touchdown_peaks(robot, sim, atlas: Path | None, speed: float, damper: str) -
                                       plate_width=(0.6, 0.6))
     run = run_gait(gait, 5.0, robot=robot.with_damper(damper), sim=long_plates)
     fz = run.plate_fz.sum(axis=1)
-    w = robot.mass * G
+    w = robot.mass * sim.gravity
     c = segment_contacts(run.t, fz, on=0.2 * w, off=0.05 * w, min_gap_s=0.01, min_contact_s=0.01)
     after_ramp = c.touchdown > gait.ramp_end_s
     peaks = [fz[(run.t >= a) & (run.t <= b)].max() / w
@@ -106,7 +105,7 @@ def main() -> None:
     ap.add_argument('--damper', default='1M')
     a = ap.parse_args()
     robot, sim = load_robot_config(), load_sim_config()
-    load = MODEL_PEAK_MG * robot.mass * G / 3.0
+    load = MODEL_PEAK_MG * robot.mass * sim.gravity / 3.0
     k, c = tread_contact(a.shore, a.thickness_mm * 1e-3, robot.leg_width, robot.leg_r, load, robot.leg_mass,
                          a.eta)
     print(f'tread: Shore {a.shore:g}A (E = {gent_modulus(a.shore) / 1e6:.2f} MPa), {a.thickness_mm:g} mm, '
