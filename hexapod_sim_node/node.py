@@ -116,6 +116,7 @@ from hexapod_sim_node.cdr import (
     wrench_stamped_template,
 )
 from hexapod_sim_node.robot_model import (
+    BASE_LINK,
     HIP_JOINTS,
     KNEE_JOINTS,
     ROBOT_NON_NEGATIVE,
@@ -130,7 +131,7 @@ from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
 from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
 from tdrslip_ros import params_files
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
-from tdrslip_ros.tf_frames import PLATES_TOPIC, plates_json
+from tdrslip_ros.tf_frames import ODOM_FRAME, PLATES_TOPIC, plates_json
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
@@ -274,7 +275,7 @@ class HexapodSimNode(Node):
         self._cdr_clock = clock_template()
         joints = joint_state_template([*HIP_JOINTS, *KNEE_JOINTS])
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
-        self._cdr_odom, self._v_pose, self._v_twist = odometry_template('odom', 'base_link')
+        self._cdr_odom, self._v_pose, self._v_twist = odometry_template(ODOM_FRAME, BASE_LINK)
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
         self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
                                                      COMMAND_QOS)
