@@ -19,8 +19,9 @@ N_HIPS = 6
 
 
 #: Windows whose hip speeds exceed this multiple of the motor's no-load speed are refused. The
-#: plans' recirculation asks for up to ~1.7x (config/robot.yaml hip_speed_limit: the legs lag
-#: there), so the factor only refuses commands no motor of this kind could follow.
+#: plans' recirculation asks for more than the no-load speed (the legs lag there; figure in
+#: docs/decisions.md, "Simulator windows"), so the factor only refuses commands no motor of this
+#: kind could follow.
 ENVELOPE_SPEED_FACTOR = 4.0
 #: Slack on where a window's first point may lie (rad), beyond what the hips can reach at the
 #: envelope's speed from the current set point: a new plan may restart the gait's phase.
