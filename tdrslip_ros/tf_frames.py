@@ -124,8 +124,8 @@ def plate_transforms(text: str) -> list[Transform]:
 
 def odometry_pose(data: bytes) -> tuple[int, str, str, tuple[float, ...]] | None:
     """Stamp (ns), frame_id, child_frame_id and the pose's 7 numbers (x, y, z, qx, qy, qz, qw) of a
-    nav_msgs/Odometry in little-endian CDR, read in place: rclpy's deserializer spends ~0.25 ms on
-    the covariance arrays. None for another encoding."""
+    nav_msgs/Odometry in little-endian CDR, read in place: rclpy's deserializer is much slower,
+    on the covariance arrays (docs/decisions.md, "/tf and /tf_static"). None for another encoding."""
     if data[:2] != b'\x00\x01':
         return None
     sec, nsec = struct.unpack_from('<iI', data, 4)
@@ -141,7 +141,7 @@ def odometry_pose(data: bytes) -> tuple[int, str, str, tuple[float, ...]] | None
 
 class _Template:
     """A TFMessage of fixed frames as CDR bytes, with the byte offsets of its stamps and numbers:
-    filling it costs a few microseconds where rosbags' serializer costs ~0.5 ms for 12 transforms.
+    filling it costs far less than rosbags' serializer (docs/decisions.md, "/tf and /tf_static").
     The offsets are found by serializing once with a distinct marker value in every field."""
 
     def __init__(self, writer: TfWriter, frames: Sequence[tuple[str, str]]) -> None:
@@ -180,7 +180,7 @@ class TfWriter:
 
         self._store = get_typestore(Stores.ROS2_JAZZY)
         t = self._store.types
-        self._msg = (t['tf2_msgs/msg/TFMessage'], t['geometry_msgs/msg/TransformStamped'],
+        self._msg = (t[TF_TYPE], t['geometry_msgs/msg/TransformStamped'],
                      t['std_msgs/msg/Header'], t['builtin_interfaces/msg/Time'],
                      t['geometry_msgs/msg/Transform'], t['geometry_msgs/msg/Vector3'],
                      t['geometry_msgs/msg/Quaternion'])
