@@ -25,9 +25,9 @@ def main() -> None:
     from tdrslip_core.anchor import AnchorError, template_speed_for
     from tdrslip_core.atlas import Atlas
     from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.params import RobotParams
     from tdrslip_core.planner import plan_running
     from tdrslip_ros.cli.anchor import default_path, load_model, measure
+    from tdrslip_ros.cli.plan import robot_params
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--atlas', type=Path, required=True)
@@ -41,7 +41,7 @@ def main() -> None:
     sim = dataclasses.replace(load_sim_config(), runway_length=40.0, runway_width=40.0)
     atlas = Atlas.load(a.atlas)
     models = load_model(a.anchor or default_path())
-    rp = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t)
+    rp = robot_params(robot)
 
     cache: dict[tuple[float, str], Any] = {}
 

@@ -27,15 +27,14 @@ def plans() -> list[tuple[str, str, Any, float]]:
     from hexapod_sim_node.robot_model import load_robot_config
     from tdrslip_core.damper import resolve_damper
     from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.params import RobotParams
     from tdrslip_core.return_map import find_fixed_points
+    from tdrslip_ros.cli.plan import robot_params
 
     robot = load_robot_config()
     out = []
     for damper, tau, beta, periods in (('none', 0.0, 88, (0.194, 0.273)), ('1M', 0.5, 86, (0.127,)),
                                        ('1M', 0.9, 88, (0.118,)), ('500k', 0.5, 88, (0.156,))):
-        base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t,
-                           c_t=resolve_damper(damper))
+        base = robot_params(robot, c_t=resolve_damper(damper))
         rp = dataclasses.replace(base, tau=tau * base.weight * base.l0 / base.legs_in_stance)
         found = [(plan_from_fixed_point(fp, rp, plan_id=1)[0], fp.average_speed * rp.speed_scale)
                  for fp in find_fixed_points(rp.to_model(), [math.radians(beta)])

@@ -69,10 +69,10 @@ def touchdown_peaks(robot, sim, atlas: Path | None, speed: float, damper: str) -
     from tdrslip_core.analysis import segment_contacts
     from tdrslip_core.atlas import Atlas
     from tdrslip_core.gait import WALK_START_DUTY, TripodGait, plan_from_fixed_point
-    from tdrslip_core.params import RobotParams
     from tdrslip_core.planner import plan_running
+    from tdrslip_ros.cli.plan import robot_params
 
-    rp = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t)
+    rp = robot_params(robot)
     plan = plan_running(rp, speed, damper, atlas=Atlas.load(atlas) if atlas else None)
     if not plan.ok or plan.fixed_point is None:
         raise SystemExit(f'no plan at {speed} m/s with damper {damper}: {plan.message}')

@@ -20,16 +20,16 @@ def main() -> None:
     from hexapod_sim_node.world import load_sim_config
     from tdrslip_core.atlas import Atlas
     from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.params import RobotParams
     from tdrslip_core.planner import plan_running
     from tdrslip_ros.cli.anchor import measure
+    from tdrslip_ros.cli.plan import robot_params
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--atlas', type=Path, required=True)
     a = ap.parse_args()
     robot = load_robot_config()
     atlas = Atlas.load(a.atlas)
-    rp = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t)
+    rp = robot_params(robot)
     plans = {}
     for damper in ('1M', '500k', 'none'):
         for speed in (1.5, 2.0):

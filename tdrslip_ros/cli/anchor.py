@@ -105,9 +105,9 @@ def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, f
     """(label, damper, plan, average speed in m/s) of every executable stable fixed point."""
     from tdrslip_core.damper import resolve_damper
     from tdrslip_core.gait import plan_from_fixed_point, recirculation_speed_range
-    from tdrslip_core.params import RobotParams
     from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, find_fixed_points
     from tdrslip_ros.cli import CliError
+    from tdrslip_ros.cli.plan import robot_params
 
     out = []
     betas = [math.radians(b) for b in args.betas_deg]
@@ -116,8 +116,7 @@ def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, f
             known = list(robot.damper_settings)
             raise CliError(f'--dampers: {damper!r} is not one of robot.damper_settings {known}')
         c_t = resolve_damper(damper)
-        base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.leg_r, phi0=robot.phi0, k_t=robot.k_t,
-                           c_t=c_t)
+        base = robot_params(robot, c_t=c_t)
         for tau in (0.0,) if c_t == 0.0 else args.taus:
             rp = dataclasses.replace(base, tau=tau * base.weight * base.l0 / base.legs_in_stance)
             for fp in find_fixed_points(rp.to_model(), betas):

@@ -54,8 +54,15 @@ def load_robot(path: Path | None) -> Any:
 
     if path is None and not DEFAULT_ROBOT.exists():
         return RobotParams()
-    cfg = _robot_config(path)
-    return RobotParams(mass=cfg.mass, l0=cfg.l0, r=cfg.leg_r, phi0=cfg.phi0, k_t=cfg.k_t, c_t=0.0, tau=0.0)
+    return robot_params(_robot_config(path), c_t=0.0, tau=0.0)
+
+
+def robot_params(cfg: Any, **changes: float) -> Any:
+    """The RobotParams of a RobotConfig (its mass, hip height l0, rim, rest angle and spring), with
+    ``changes`` (e.g. c_t, tau) on top."""
+    from tdrslip_core.params import RobotParams
+
+    return RobotParams(mass=cfg.mass, l0=cfg.l0, r=cfg.leg_r, phi0=cfg.phi0, k_t=cfg.k_t, **changes)
 
 
 def _robot_config(path: Path | None) -> Any:
