@@ -8,6 +8,8 @@ import subprocess
 import sys
 import time
 from collections import defaultdict
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -110,6 +112,20 @@ class Listener:
         self.executor.shutdown()
 
 
+@contextmanager
+def _simulator(context: object, params: Path) -> Iterator[tuple[Listener, subprocess.Popen[str]]]:
+    """A Listener and the simulator on ``params``; on exit the simulator is killed if still running
+    and the listener closed."""
+    listener = Listener(context)
+    proc = _start(params)
+    try:
+        yield listener, proc
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        listener.close()
+
+
 def _trajectory(names: list[str], t: np.ndarray, q: np.ndarray):
     from builtin_interfaces.msg import Duration
     from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -132,9 +148,7 @@ def test_node_publishes_at_its_rates_and_the_gait_moves_it_forward(rclpy_context
     params = _params_file(tmp_path, duration_s=2.5, real_time_factor=1.0,
                           initial_hip_positions=[float(v) for v in q0], wait_for_first_command_s=30.0,
                           command_timeout_s=0.2)
-    listener = Listener(rclpy_context)
-    proc = _start(params)
-    try:
+    with _simulator(rclpy_context, params) as (listener, proc):
         listener.wait_for_subscriber()
         listener.pub.publish(_trajectory(['L1_hip', 'X_hip', 'L3_hip', 'R1_hip', 'R2_hip', 'R3_hip'], t, q))
         # Columns in another order than HIP_JOINTS: the simulator maps them by name.
@@ -142,10 +156,6 @@ def test_node_publishes_at_its_rates_and_the_gait_moves_it_forward(rclpy_context
         listener.pub.publish(_trajectory([HIP_JOINTS[i] for i in order], t, q[:, order]))
         listener.spin_while(proc, timeout=120.0)
         _, err = proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        listener.close()
     assert proc.returncode == 0, err
     status = listener.final_status()
     assert status['end_reason'] == 'duration reached'
@@ -175,16 +185,10 @@ def test_node_publishes_at_its_rates_and_the_gait_moves_it_forward(rclpy_context
 def test_without_commands_the_run_ends_with_a_command_timeout(rclpy_context, tmp_path):
     # The simulator waits 3 s (wall) for a first command - time for discovery - then runs without.
     params = _params_file(tmp_path, duration_s=5.0, wait_for_first_command_s=3.0, command_timeout_s=0.3)
-    listener = Listener(rclpy_context)
-    proc = _start(params)
-    try:
+    with _simulator(rclpy_context, params) as (listener, proc):
         listener.wait_for_subscriber()
         listener.spin_while(proc, timeout=60.0)
         proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        listener.close()
     assert proc.returncode == 3
     status = listener.final_status()
     assert status['end_reason'].startswith('command timeout')
@@ -207,18 +211,12 @@ def _standing_run(rclpy_context, tmp_path: Path, seed: int) -> dict[str, list[by
                           initial_position_noise=0.005, initial_angle_noise_deg=0.5,
                           ground_friction_noise=0.1, plate_force_noise=0.2, plate_moment_noise=0.01,
                           wait_for_first_command_s=30.0)
-    listener = Listener(rclpy_context)
-    proc = _start(params)
-    try:
+    with _simulator(rclpy_context, params) as (listener, proc):
         listener.wait_for_subscriber()
         t = np.array([0.0, 1.0])
         listener.pub.publish(_trajectory(list(HIP_JOINTS), t, np.zeros((2, 6))))
         listener.spin_while(proc, timeout=60.0)
         proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        listener.close()
     assert proc.returncode == 0
     return {k: v for k, v in listener.raw.items() if k != '/clock'}
 
@@ -289,21 +287,19 @@ def test_windows_refused_by_reason_parameters_described_and_sigint_while_running
     q, q0 = tripod_trajectory(t)
     params = _params_file(tmp_path, duration_s=0.0, real_time_factor=1.0, wait_for_first_command_s=60.0,
                           initial_hip_positions=[float(v) for v in q0], command_timeout_s=0.3)
-    listener = Listener(rclpy_context)
-    proc = _start(params)
-    names = list(HIP_JOINTS)
+    with _simulator(rclpy_context, params) as (listener, proc):
+        names = list(HIP_JOINTS)
 
-    def sim_time() -> float:
-        stamps = listener.stamps['/clock']
-        return stamps[-1] * 1e-9 if stamps else 0.0
+        def sim_time() -> float:
+            stamps = listener.stamps['/clock']
+            return stamps[-1] * 1e-9 if stamps else 0.0
 
-    def spin_until(t_sim: float) -> None:
-        deadline = time.monotonic() + 60.0
-        while sim_time() < t_sim and proc.poll() is None and time.monotonic() < deadline:
-            listener.executor.spin_once(timeout_sec=0.02)
-        assert sim_time() >= t_sim, f'sim time {sim_time()} never reached {t_sim}'
+        def spin_until(t_sim: float) -> None:
+            deadline = time.monotonic() + 60.0
+            while sim_time() < t_sim and proc.poll() is None and time.monotonic() < deadline:
+                listener.executor.spin_once(timeout_sec=0.02)
+            assert sim_time() >= t_sim, f'sim time {sim_time()} never reached {t_sim}'
 
-    try:
         listener.wait_for_subscriber()
         _check_descriptors(listener)
         listener.pub.publish(_trajectory(names, np.array([30.0, 31.0]), np.zeros((2, 6))))  # beyond horizon
@@ -316,10 +312,6 @@ def test_windows_refused_by_reason_parameters_described_and_sigint_while_running
         os.kill(proc.pid, signal.SIGINT)
         listener.spin_while(proc, timeout=60.0)
         _, err = proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-        listener.close()
     assert proc.returncode == 0, err
     assert 'Traceback' not in err, err
     status = listener.final_status()
