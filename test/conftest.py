@@ -54,3 +54,11 @@ def rclpy_context(ros_domain: int) -> Iterator[object]:
         yield context
     finally:
         rclpy.try_shutdown(context=context)
+
+
+@pytest.fixture(scope='session')
+def small_1m_atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """model_plans.small_1m_atlas, built once per run for every module that plans on it (read only)."""
+    from model_plans import small_1m_atlas
+
+    return small_1m_atlas(tmp_path_factory.mktemp('small_1m_atlas') / 'atlas.json')

@@ -8,7 +8,6 @@ with its reason, not a test failure.
 from __future__ import annotations
 
 import json
-import math
 import os
 import subprocess
 import sys
@@ -42,16 +41,9 @@ RATES = {'/joint_states': 500, '/odom': 250, '/force_plate_1/wrench': 1000, '/fo
 
 
 @pytest.fixture(scope='module')
-def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def atlas_file(small_1m_atlas_file: Path) -> Path:
     """A small atlas (1M-like damping, two torques, landing angles 85-89 deg): 2 m/s is feasible."""
-    from tdrslip_core.atlas import AtlasSpec
-    from tdrslip_core.sweep import run_sweep
-
-    spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
-                     beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
-    out = tmp_path_factory.mktemp('experiment_atlas') / 'atlas.json'
-    run_sweep(spec, out, workers=1)
-    return out
+    return small_1m_atlas_file
 
 
 def derive(tmp: Path, stem: str, name: str, changes: dict[str, dict[str, Any]]) -> Path:

@@ -10,11 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.atlas import Atlas
 from tdrslip_core.params import RobotParams
 from tdrslip_core.planner import SPEED_RTOL, plan_running
 from tdrslip_core.stride import simulate_stride
-from tdrslip_core.sweep import run_sweep
 
 TAUS = (0.6, 0.8)
 BETAS = tuple(math.radians(b) for b in range(85, 90))
@@ -22,11 +21,8 @@ BIN = Path(sys.prefix) / 'bin'
 
 
 @pytest.fixture(scope='module')
-def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    spec = AtlasSpec(c_values=(1.0,), tau_values=TAUS, beta_values=BETAS, rslip_v_values=(1.6,))
-    out = tmp_path_factory.mktemp('planner') / 'atlas.json'
-    run_sweep(spec, out, workers=1)
-    return out
+def atlas_file(small_1m_atlas_file: Path) -> Path:
+    return small_1m_atlas_file
 
 
 @pytest.fixture(scope='module')

@@ -16,17 +16,14 @@ import numpy as np
 import pytest
 from planner_process import EXE, ROBOT_YAML, planner_process
 
-from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.atlas import Atlas
 from tdrslip_core.params import ModelParams
 from tdrslip_core.planner import plan_running
 from tdrslip_core.stride import simulate_stride
-from tdrslip_core.sweep import run_sweep
 from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
-TAUS = (0.6, 0.8)
-BETAS = tuple(math.radians(b) for b in range(85, 90))
 START_TIMEOUT = 120.0
 REQUEST_TIMEOUT = 120.0
 
@@ -40,11 +37,8 @@ class Speeds:
 
 
 @pytest.fixture(scope='module')
-def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    spec = AtlasSpec(c_values=(1.0,), tau_values=TAUS, beta_values=BETAS, rslip_v_values=(1.6,))
-    out = tmp_path_factory.mktemp('planner_node') / 'atlas.json'
-    run_sweep(spec, out, workers=1)
-    return out
+def atlas_file(small_1m_atlas_file: Path) -> Path:
+    return small_1m_atlas_file
 
 
 @pytest.fixture(scope='module')
