@@ -20,15 +20,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-
-def _positive(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'must be a positive number, got {text!r}') from None
-    if not (math.isfinite(v) and v > 0.0):
-        raise argparse.ArgumentTypeError(f'must be a positive number, got {text!r}')
-    return v
+from tdrslip_ros.cli.damper import _positive_float as _positive
 
 
 def _floats(text: str) -> tuple[float, ...]:
