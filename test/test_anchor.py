@@ -166,19 +166,17 @@ def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path):
+def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path, small_1m_atlas_file):
     import json
     import subprocess
     import sys
     from pathlib import Path
 
-    from model_plans import small_1m_atlas
-
     from tdrslip_core.atlas import Atlas
     from tdrslip_core.params import RobotParams
     from tdrslip_core.planner import plan_running
 
-    atlas_file = small_1m_atlas(tmp_path / 'atlas.json')
+    atlas_file = small_1m_atlas_file
     probe = plan_running(RobotParams(), 100.0, '1M', atlas=Atlas.load(atlas_file))
     lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
     template = 0.5 * (lo + hi)

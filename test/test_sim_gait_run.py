@@ -14,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from model_plans import small_1m_atlas
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -23,10 +22,10 @@ CONFIG = REPO / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml'
 RATES = {'/joint_states': 500, '/odom': 250, '/force_plate_1/wrench': 1000, '/force_plate_2/wrench': 1000}
 
 
-def test_robot_runs_forward_through_the_node_graph(tmp_path: Path) -> None:
+def test_robot_runs_forward_through_the_node_graph(tmp_path: Path, small_1m_atlas_file: Path) -> None:
     from rosbags.highlevel import AnyReader
 
-    atlas = small_1m_atlas(tmp_path / 'atlas.json')
+    atlas = small_1m_atlas_file
     out = tmp_path / 'out'
     r = subprocess.run([str(Path(sys.prefix) / 'bin' / 'tdrslip'), 'experiment', 'run', str(CONFIG),
                         '--runs', '1', '--out', str(out), '-p', f'planner:atlas:={atlas}'],
