@@ -6,7 +6,6 @@ import math
 import os
 import signal
 import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -15,21 +14,16 @@ from typing import Any
 
 import numpy as np
 import pytest
+from planner_process import EXE, ROBOT_YAML, planner_process
 
-from tdrslip_core.atlas import Atlas, AtlasSpec
+from tdrslip_core.atlas import Atlas
 from tdrslip_core.params import ModelParams
 from tdrslip_core.planner import plan_running
 from tdrslip_core.stride import simulate_stride
-from tdrslip_core.sweep import run_sweep
 from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
-REPO = Path(__file__).resolve().parent.parent
-EXE = Path(sys.executable).parent / 'planner_node'
-ROBOT_YAML = REPO / 'config' / 'robot.yaml'
-TAUS = (0.6, 0.8)
-BETAS = tuple(math.radians(b) for b in range(85, 90))
 START_TIMEOUT = 120.0
 REQUEST_TIMEOUT = 120.0
 
@@ -43,11 +37,8 @@ class Speeds:
 
 
 @pytest.fixture(scope='module')
-def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    spec = AtlasSpec(c_values=(1.0,), tau_values=TAUS, beta_values=BETAS, rslip_v_values=(1.6,))
-    out = tmp_path_factory.mktemp('planner_node') / 'atlas.json'
-    run_sweep(spec, out, workers=1)
-    return out
+def atlas_file(small_1m_atlas_file: Path) -> Path:
+    return small_1m_atlas_file
 
 
 @pytest.fixture(scope='module')
@@ -82,21 +73,8 @@ def planner(atlas_file: Path, speeds: Speeds, tmp_path_factory: pytest.TempPathF
             ) -> Iterator[subprocess.Popen[bytes]]:
     tmp = tmp_path_factory.mktemp('planner_run')
     params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file))
-    log = (tmp / 'planner.log').open('wb')
-    proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
-                             str(params)], stdout=log, stderr=subprocess.STDOUT, cwd=tmp)
-    try:
+    with planner_process(params, tmp / 'planner.log', cwd=tmp) as proc:
         yield proc
-    finally:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-        log.close()
-    assert proc.returncode == 0, (tmp / 'planner.log').read_text()
 
 
 class Client:
