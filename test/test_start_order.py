@@ -163,9 +163,15 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     assert final.get('end_reason') == 'duration reached', (final, texts[SIM][-2000:])
     assert float(final['sim_time_s']) >= DURATION_S
     assert int(final['commands_received']) >= 8 and final['commands_rejected'] == '0', final
-    assert observer.x and observer.x[-1] - observer.x[0] > 0.1, 'the robot did not move forward'
     with AnyReader([bag]) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
+        odom = [c for c in reader.connections if c.topic == '/odom']
+        bag_x = [reader.deserialize(raw, c.msgtype).pose.pose.position.x
+                 for c, _, raw in reader.messages(connections=odom)]
+    # The robot ran forward, seen by the observer or in the bag: a simulator started last runs at
+    # once, and on a loaded machine DDS discovery can take longer than its 2 s run for one of them.
+    moved = [xs[-1] - xs[0] for xs in (observer.x, bag_x) if xs]
+    assert moved and max(moved) > 0.1, ('the robot did not move forward', moved)
     for topic in ('/plan/summary', '/plan/trajectory', '/gait/status', '/hip_trajectory'):  # latched
         assert counts.get(topic, 0) > 0, (topic, counts)
     # A recorder started after the simulator may find the (2 s) run over; started before it, it
