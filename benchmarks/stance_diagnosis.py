@@ -39,18 +39,32 @@ EXPERIMENTS = {'rslip_1p5': ('none', 1.5), 'tdr_500k_1p5': ('500k', 1.5), 'tdr_5
                'tdr_1m_1p5': ('1M', 1.5), 'tdr_1m_2p0': ('1M', 2.0)}
 
 
-def record(gait: Any, robot: Any, sim: Any, duration: float,
-           rim_inertia_scale: float = 1.0) -> dict[str, np.ndarray]:
+def record(gait: Any, robot: Any, sim: Any, duration: float, rim_inertia_scale: float = 1.0,
+           cancel_recirc_inertia: bool = False) -> dict[str, np.ndarray]:
     """Per physics step: hip / knee world positions per leg, knee angle, rim contact, per-leg
     vertical force, contact point angle along the arc, pitch, pitch rate, CoM z / vz."""
     import pybullet as pb
 
-    from hexapod_sim_node.robot_model import HIP_JOINTS, KNEE_JOINTS
+    from hexapod_sim_node.robot_model import HIP_JOINTS, KNEE_JOINTS, leg_com_about_hip
     from hexapod_sim_node.world import World
+    from tdrslip_core.gait import TRIPOD_COLUMNS
 
     n = round(duration / sim.physics_step_s)
     t = (np.arange(n) + 1) * sim.physics_step_s
     cmd = gait.command(t)
+    # The test --cancel-recirc-inertia: a force on the body at each recirculating leg's hip cancels
+    # the vertical inertial load of that leg's motion relative to the hip, m z_rel'' from the
+    # commanded q(t) (gravity and the body's own acceleration stay): a leg massless in recirculation
+    # as far as the body's vertical motion goes, the model's assumption.
+    xc, zc = leg_com_about_hip(robot)
+    m_leg = robot.beam_mass + robot.rim_mass
+    q, qd = cmd.q, cmd.qdot
+    qdd = np.gradient(qd, sim.physics_step_s, axis=0)
+    z_rel = -xc * np.sin(q) + zc * np.cos(q)
+    zdd_rel = (-xc * np.cos(q) - zc * np.sin(q)) * qdd - z_rel * qd**2
+    recirc = np.zeros_like(q, dtype=bool)
+    for x, cols in enumerate(TRIPOD_COLUMNS):
+        recirc[:, list(cols)] = (~gait.in_stance(t, 0 if x == 0 else 1) & (t > gait.ramp_end_s))[:, None]
     keys = ('t', 'hip', 'knee', 'psi', 'rim', 'fz', 'arc', 'pitch', 'wy', 'comz', 'comvz', 'q', 'pz', 'roll',
             'tau')
     rec: dict[str, list[Any]] = {k: [] for k in keys}
@@ -77,6 +91,10 @@ def record(gait: Any, robot: Any, sim: Any, duration: float,
                 record.__dict__['said'] = True
         for i in range(n):
             w.set_hip_targets(cmd.q[i], cmd.qdot[i], cmd.effort[i])
+            if cancel_recirc_inertia and rec['hip']:
+                for leg in np.flatnonzero(recirc[i]):
+                    pb.applyExternalForce(w.robot, -1, [0.0, 0.0, float(m_leg * zdd_rel[i, leg])],
+                                          list(rec['hip'][-1][leg]), pb.WORLD_FRAME, physicsClientId=c)
             w.step()
             st = pb.getLinkStates(w.robot, beams + rims, computeForwardKinematics=1, computeLinkVelocity=1,
                                   physicsClientId=c)
@@ -245,6 +263,8 @@ def main() -> int:
     ap.add_argument('--t0', type=float, default=3.5)
     ap.add_argument('--rim-inertia-scale', type=float, default=1.0,
                     help="scale the rims' inertia about their own CoM (mass and CoM unchanged)")
+    ap.add_argument('--cancel-recirc-inertia', action='store_true',
+                    help="cancel the recirculating legs' vertical inertial load on the body (a test)")
     ap.add_argument('--set', nargs='*', default=[], metavar='NAME=VALUE', help='robot.* overrides')
     args = ap.parse_args()
     atlas = Atlas.load(args.atlas)
@@ -267,7 +287,7 @@ def main() -> int:
         cfg = dataclasses.replace(load_robot_config().with_damper(damper), **changes)
         gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
         try:
-            a = record(gait, cfg, sim, args.duration, args.rim_inertia_scale)
+            a = record(gait, cfg, sim, args.duration, args.rim_inertia_scale, args.cancel_recirc_inertia)
         except RuntimeError as e:
             print(f'### {name}: {e}')
             continue
