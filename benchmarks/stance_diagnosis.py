@@ -20,7 +20,7 @@ Tests: `--set NAME=VALUE` (robot.* fields, e.g. rim_mass=0.018) and `--rim-inert
 rims' inertia about their own CoM x S, mass and CoM unchanged). Results: docs/decisions.md, "Issue
 11: why the robot's stance is shorter".
 
-Usage: .venv/bin/python benchmarks/stance_diagnosis.py [--atlas /tmp/baseline/atlas.json]
+Usage: .venv/bin/python benchmarks/stance_diagnosis.py [--atlas results/atlas.json]
        [--experiments tdr_1m_1p5 rslip_1p5 ...] [--duration 5] [--t0 3.5] [--set NAME=VALUE ...]
        [--rim-inertia-scale S]
 """
@@ -256,7 +256,7 @@ def main() -> int:
     from tdrslip_ros.cli.plan import load_limits, load_robot
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--atlas', type=Path, default=Path('/tmp/baseline/atlas.json'))
+    ap.add_argument('--atlas', type=Path, default=Path('results/atlas.json'))
     ap.add_argument('--experiments', nargs='*', default=['tdr_1m_1p5', 'rslip_1p5'],
                     choices=list(EXPERIMENTS))
     ap.add_argument('--duration', type=float, default=5.0)
