@@ -17,16 +17,23 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 
 
-def _pick_domain_id() -> int:
-    # 1..101 are safe domain ids for Fast DDS on Linux; mix pid and time so two runs
-    # started together differ.
-    import time
+# Held for the whole pytest run: no other pytest run on this machine gets the same id.
+_LEASE = None
 
-    return 1 + (os.getpid() * 7919 + int(time.time() * 1000)) % 101
+
+def _lease_domain_id() -> int:
+    # 1..101 are safe domain ids for Fast DDS on Linux and disjoint from the runs' ids
+    # (tdrslip_ros.experiment.DOMAIN_IDS); an flock per id, as the runs lease theirs.
+    global _LEASE
+    from tdrslip_ros.experiment import DomainLease
+
+    _LEASE = DomainLease(ids=range(1, 102))
+    return _LEASE.domain_id
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    os.environ.setdefault('ROS_DOMAIN_ID', str(_pick_domain_id()))
+    if 'ROS_DOMAIN_ID' not in os.environ:
+        os.environ['ROS_DOMAIN_ID'] = str(_lease_domain_id())
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
     prefix = sys.prefix

@@ -203,14 +203,10 @@ def test_launch_files_compile_and_start_only_existing_executables() -> None:
 def _list_parameters(node: Any, executor: Any, name: str) -> set[str]:
     from rcl_interfaces.srv import ListParameters
 
-    client = node.create_client(ListParameters, f'/{name}/list_parameters')
-    assert client.wait_for_service(timeout_sec=60.0), f'{name}: no list_parameters service'
-    future = client.call_async(ListParameters.Request())
-    deadline = time.monotonic() + 60.0
-    while not future.done() and time.monotonic() < deadline:
-        executor.spin_once(timeout_sec=0.05)
-    assert future.done(), f'{name}: list_parameters did not answer'
-    return set(future.result().result.names)
+    from service_calls import call_idempotent, ready_client
+
+    client = ready_client(node, executor, ListParameters, f'/{name}/list_parameters')
+    return set(call_idempotent(executor, client, ListParameters.Request()).result.names)
 
 
 @pytest.mark.slow

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 import yaml
 from planner_process import planner_process
+from service_calls import settle
 
 from tdrslip_core.atlas import Atlas, AtlasSpec
 from tdrslip_core.gait import TripodGait, _hermite, plan_from_fixed_point, recirculation
@@ -236,6 +237,7 @@ def test_refusal_over_dds_names_the_binding_limit(rclpy_context: Any,
             assert slow_planner.poll() is None, f'planner_node exited with {slow_planner.returncode}'
             assert time.monotonic() < deadline, 'no plan summary / parameter service from planner_node'
             executor.spin_once(timeout_sec=0.1)
+        settle(executor)
         values = summary_values(got[-1])
         lim = parse_limits(values)
         assert set(lim) == {'hip_speed', 'hip_torque', 'hip_torque_loaded', 'friction'}

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pytest
 from planner_process import EXE, ROBOT_YAML, planner_process
+from service_calls import settle
 
 from tdrslip_core.atlas import Atlas
 from tdrslip_core.params import ModelParams
@@ -96,6 +97,7 @@ class Client:
             assert proc.poll() is None, f'planner_node exited with {proc.returncode} at start-up'
             assert time.monotonic() < deadline, 'planner_node never offered its parameter services'
             self.executor.spin_once(timeout_sec=0.1)
+        settle(self.executor)
 
     def close(self) -> None:
         self.executor.shutdown()
@@ -128,6 +130,7 @@ class Client:
         client = self.node.create_client(SetParametersAtomically, '/planner/set_parameters_atomically')
         try:
             assert client.wait_for_service(timeout_sec=START_TIMEOUT)
+            settle(self.executor)
             request = SetParametersAtomically.Request(
                 parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
             return self.wait(client.call_async(request)).result
@@ -371,6 +374,7 @@ def test_fuzzed_requests_never_stall_reads(client: Client, speeds: Speeds) -> No
 
     atomic = client.node.create_client(SetParametersAtomically, '/planner/set_parameters_atomically')
     assert atomic.wait_for_service(timeout_sec=START_TIMEOUT)
+    settle(client.executor)
     pending: list[tuple[str, Any, Any]] = []
     reads = 0
     for i, (name, value) in enumerate(_fuzz_values(300, seed=12)):
@@ -480,6 +484,7 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
                    for c in cases if c[1] != 'startup'}
         for c, cli in setters.items():
             spin_until(cli.service_is_ready, f'{names[c]} never served')
+        settle(executor)
         # Sim time: once /clock is heard, a new plan carries its stamp.
         spin_until(lambda: len(stamps) >= 1, 'no plan from the sim-time planner')
         faster = Parameter('speed', value=speeds.second).to_parameter_msg()

@@ -242,19 +242,14 @@ def _check_descriptors(listener: Listener) -> None:
     import dataclasses
 
     from rcl_interfaces.srv import DescribeParameters, ListParameters
+    from service_calls import call_idempotent, ready_client
 
     from hexapod_sim_node.robot_model import RobotConfig
     from hexapod_sim_node.world import SimConfig
 
     def call(srv_type, name, request):
-        client = listener.node.create_client(srv_type, f'/hexapod_sim/{name}')
-        assert client.wait_for_service(timeout_sec=30.0), name
-        future = client.call_async(request)
-        deadline = time.monotonic() + 30.0
-        while not future.done() and time.monotonic() < deadline:
-            listener.executor.spin_once(timeout_sec=0.05)
-        assert future.done(), name
-        return future.result()
+        client = ready_client(listener.node, listener.executor, srv_type, f'/hexapod_sim/{name}')
+        return call_idempotent(listener.executor, client, request)
 
     expected = {**{f'robot.{f.name}': str(f.type) for f in dataclasses.fields(RobotConfig)},
                 **{f.name: str(f.type) for f in dataclasses.fields(SimConfig)}}
