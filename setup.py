@@ -31,10 +31,10 @@ setup(
     entry_points={
         'console_scripts': [
             'tdrslip = tdrslip_ros.cli:main',
-            'recorder_node = tdrslip_ros.recorder_node:main',
+            'recorder_node = tdrslip_ros.nodes.recorder:main',
             'hexapod_sim_node = hexapod_sim_node.node:main',
-            'tripod_gait_node = tdrslip_ros.tripod_gait_node:main',
-            'planner_node = tdrslip_ros.planner_node:main',
+            'tripod_gait_node = tdrslip_ros.nodes.tripod_gait:main',
+            'planner_node = tdrslip_ros.nodes.planner:main',
         ],
     },
 )

@@ -2,7 +2,7 @@
 
 Both over the same bags, in this process, best of ``--repeat``:
 - baseline: rosbags AnyReader over every bag, ``deserialize`` of every message (all topics);
-- analysis: tdrslip_core.analysis_report.load_experiments + summarise (no figures).
+- analysis: tdrslip_ros.reporting.experiment_report.load_experiments + summarise (no figures).
 Throughput counts every message in the bags (the analysis skips /clock without decoding it, so
 it is credited with those too: both process the same bags). Printed: msg/s of each, the RATIO,
 and the time the default campaign (6 experiments x 5 runs x ~5 s of sim time) would take at the
@@ -33,7 +33,7 @@ def baseline(bags: list[Path]) -> int:
 
 
 def analysis(dirs: list[Path]) -> tuple[int, int]:
-    from tdrslip_core.analysis_report import load_experiments, summarise
+    from tdrslip_ros.reporting.experiment_report import load_experiments, summarise
 
     experiments, _ = load_experiments(dirs)
     for e in experiments:
@@ -42,7 +42,7 @@ def analysis(dirs: list[Path]) -> tuple[int, int]:
 
 
 def _duration(bag: Path) -> float:
-    from tdrslip_core.bags import bag_info
+    from tdrslip_ros.io.bags import bag_info
 
     info = bag_info(bag)
     return (info.end_ns - info.start_ns) * 1e-9
@@ -54,8 +54,8 @@ def main() -> None:
     parser.add_argument('dirs', nargs='+', type=Path)
     parser.add_argument('--repeat', type=int, default=3)
     args = parser.parse_args()
-    from tdrslip_core.analysis_report import find_runs
-    from tdrslip_core.bags import bag_info
+    from tdrslip_ros.io.bags import bag_info
+    from tdrslip_ros.reporting.experiment_report import find_runs
 
     bags = [bag for _, _, bag in find_runs(args.dirs)]
     total = sum(bag_info(b).message_count for b in bags)

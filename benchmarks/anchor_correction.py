@@ -2,7 +2,7 @@
 
 For each of the paper's six requests (1.5 and 2.0 m/s x none / 500k / 1M): the planner's plan at
 the requested speed, and the plan at the anchor-corrected template speed
-(tdrslip_core.anchor.template_speed_for with the identified model); the robot alone runs each
+(tdrslip_core.planning.anchor.template_speed_for with the identified model); the robot alone runs each
 (tdrslip anchor identify's measurement: 2 s ramp, whole-robot CoM speed and flight fraction over
 the last `--window` s of `--duration`, long runway). Printed per request: plan period, plan flight
 fraction, anchor speed and its error against the request, anchor flight fraction.
@@ -22,10 +22,10 @@ from typing import Any
 def main() -> None:
     from hexapod_sim_node.robot_model import load_robot_config
     from hexapod_sim_node.world import load_sim_config
-    from tdrslip_core.anchor import AnchorError, template_speed_for
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.planner import plan_running
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.anchor import AnchorError, template_speed_for
+    from tdrslip_core.planning.gait import plan_from_fixed_point
+    from tdrslip_core.planning.planner import plan_running
     from tdrslip_ros.cli.anchor import default_path, load_model, measure
     from tdrslip_ros.cli.plan import robot_params
 

@@ -26,8 +26,8 @@ import numpy as np
 def plans() -> list[tuple[str, str, Any, float]]:
     from hexapod_sim_node.robot_model import load_robot_config
     from tdrslip_core.damper import resolve_damper
-    from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.return_map import find_fixed_points
+    from tdrslip_core.maps.return_map import find_fixed_points
+    from tdrslip_core.planning.gait import plan_from_fixed_point
     from tdrslip_ros.cli.plan import robot_params
 
     robot = load_robot_config()
@@ -49,7 +49,7 @@ def run(plan: Any, robot: Any, sim: Any, duration: float) -> dict[str, Any]:
     import pybullet as pb
 
     from hexapod_sim_node.world import World
-    from tdrslip_core.gait import TRIPOD_COLUMNS, WALK_START_DUTY, TripodGait
+    from tdrslip_core.planning.gait import TRIPOD_COLUMNS, WALK_START_DUTY, TripodGait
 
     gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
     n = round(duration / sim.physics_step_s)

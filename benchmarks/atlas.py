@@ -20,15 +20,15 @@ from typing import Any
 
 import numpy as np
 
-import tdrslip_core.return_map as rm
-from tdrslip_core.atlas import AtlasSpec, Cell, compute_cell
-from tdrslip_core.stride import simulate_stride
-from tdrslip_core.sweep import run_sweep
+import tdrslip_core.maps.return_map as rm
+from tdrslip_core.maps.atlas import AtlasSpec, Cell, compute_cell
+from tdrslip_core.model.stride import simulate_stride
+from tdrslip_ros.orchestration.sweep import run_sweep
 
 
 def scipy_evaluate_map(params: Any, beta: Any, v: Any, alpha: Any, **_: Any) -> rm.MapValues:
     """evaluate_map with a plain per-state scipy loop (same outputs the search uses)."""
-    from tdrslip_core import _kernel as K
+    from tdrslip_core.model import kernel as K
 
     b, vv, aa = np.broadcast_arrays(np.asarray(beta, float), np.asarray(v, float), np.asarray(alpha, float))
     shape = b.shape

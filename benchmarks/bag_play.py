@@ -1,7 +1,7 @@
 """tdrslip bag play: the highest rate that keeps the recorded timing, against the bag's native rate.
 
 A 4.5 s experiment bag (recorded here with `tdrslip experiment run`, or --bag) is played in this
-process by tdrslip_ros.bag_play.BagPlayer, with a real consumer: recorder_node in a subprocess
+process by tdrslip_ros.nodes.bag_play.BagPlayer, with a real consumer: recorder_node in a subprocess
 records every topic (the re-recording case). Printed:
 1. baseline, rate 1: wall time and how late messages went out against their due time (lag);
 2. unthrottled (rate 1e6: no waits): messages/s, and its ratio to the bag's native rate;
@@ -59,7 +59,7 @@ def lags(result) -> str:  # type: ignore[no-untyped-def]
 
 
 def play_once(source, rate: float):  # type: ignore[no-untyped-def]
-    from tdrslip_ros.bag_play import BagPlayer, PlayOptions
+    from tdrslip_ros.nodes.bag_play import BagPlayer, PlayOptions
 
     player = BagPlayer(source, PlayOptions(rate=rate, wait_for_subscribers_s=30.0))
     try:
@@ -84,7 +84,7 @@ def main() -> int:
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
-    from tdrslip_core.bags import PlaySource
+    from tdrslip_ros.io.bags import PlaySource
 
     tmp = Path(tempfile.mkdtemp(prefix='bag_play_bench_'))
     try:

@@ -14,9 +14,9 @@ import time
 
 import numpy as np
 
-from tdrslip_core import _kernel as NEW
-from tdrslip_core.params import ModelParams
-from tdrslip_core.stride import params_row
+from tdrslip_core.model import kernel as NEW
+from tdrslip_core.model.params import ModelParams
+from tdrslip_core.model.stride import params_row
 
 
 def main() -> None:

@@ -7,7 +7,7 @@ plans, of the new ones and what the cubic Hermite would need on the new ones, an
 new plans stay feasible with the cubic Hermite alone (the shape's share of the fix).
 
 With --simulate, the robot alone runs each old and new (similar-ICs) plan in pybullet
-(hexapod_sim_node.run_offline: 2 s ramp with start_duty 0.6 as tripod_gait_node, 5 s, seed of
+(hexapod_sim_node.tools.run_offline: 2 s ramp with start_duty 0.6 as tripod_gait_node, 5 s, seed of
 config/sim.yaml): speed and flight fraction over the last 1.5 s, and the hips' worst lag behind
 the commanded angle there, in stance and in recirculation (all six hips; open loop, no
 template-to-anchor correction).
@@ -44,8 +44,8 @@ def _row(name: str, label: str, plan: Any, report: Any) -> str:
 def simulate(plan: Any, damper: str, robot_yaml: Path) -> str:
     """Speed, flight fraction and hip lag of the robot alone on ``plan`` (module docstring)."""
     from hexapod_sim_node.robot_model import load_robot_config
-    from hexapod_sim_node.run_offline import run_gait
-    from tdrslip_core.gait import TRIPOD_COLUMNS, WALK_START_DUTY, TripodGait, plan_from_fixed_point
+    from hexapod_sim_node.tools.run_offline import run_gait
+    from tdrslip_core.planning.gait import TRIPOD_COLUMNS, WALK_START_DUTY, TripodGait, plan_from_fixed_point
 
     model_plan, _ = plan_from_fixed_point(plan.fixed_point, plan.robot, plan_id=1,
                                           recirculation_shape=plan.recirculation_shape)
@@ -66,8 +66,8 @@ def simulate(plan: Any, damper: str, robot_yaml: Path) -> str:
 
 
 def main() -> int:
-    from tdrslip_core import planner
-    from tdrslip_core.atlas import Atlas
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning import planner
     from tdrslip_ros.cli.plan import load_limits, load_robot
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

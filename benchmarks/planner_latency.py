@@ -37,8 +37,8 @@ REQUEST_TIMEOUT = 600.0
 
 
 def _small_atlas(path: Path) -> float:
-    from tdrslip_core.atlas import AtlasSpec
-    from tdrslip_core.sweep import run_sweep
+    from tdrslip_core.maps.atlas import AtlasSpec
+    from tdrslip_ros.orchestration.sweep import run_sweep
 
     spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
                      beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
@@ -49,8 +49,8 @@ def _small_atlas(path: Path) -> float:
 
 def _speeds(atlas: Path, n: int) -> list[float]:
     """n speeds spread over the widest feasible interval of the 1M damper, consecutive ones far apart."""
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.planner import plan_running
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.planner import plan_running
     from tdrslip_ros.cli.plan import load_robot
 
     probe = plan_running(load_robot(ROBOT_YAML), 100.0, '1M', atlas=Atlas.load(atlas))
@@ -67,7 +67,8 @@ class Bench:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.node import Node
 
-        from tdrslip_ros.plan_msgs import PLAN_QOS, SUMMARY_TOPIC, summary_values
+        from tdrslip_ros.graph import LATCHED_QOS, SUMMARY_TOPIC
+        from tdrslip_ros.nodes.plan_msgs import summary_values
 
         self.proc = proc
         self.node = Node('planner_latency_bench', context=context)
@@ -81,7 +82,7 @@ class Bench:
             if pid > self.plan_id:
                 self.plan_id, self.arrived = pid, time.perf_counter()
 
-        self.node.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, on_summary, PLAN_QOS)
+        self.node.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, on_summary, LATCHED_QOS)
         self.client = self.node.create_client(SetParameters, '/planner/set_parameters')
         self._until(lambda: self.client.service_is_ready() and self.plan_id > 0, START_TIMEOUT, 'start-up')
 

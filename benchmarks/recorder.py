@@ -2,7 +2,7 @@
 
 Two parts, both printed with a RATIO:
 1. Writers, in this process: already-serialized JointState CDR (12 joints) into
-   tdrslip_core.bags.BagWriter (mcap's Writer) and into rosbags' Writer (the baseline).
+   tdrslip_ros.io.bags.BagWriter (mcap's Writer) and into rosbags' Writer (the baseline).
 2. End to end, in separate processes: one recorder_node subprocess records everything; for each
    step of a rate ramp a publisher subprocess publishes JointState (12 joints) and WrenchStamped
    (half each, reliable, depth 10, the usual `create_publisher(T, topic, 10)`) at R msg/s for a few
@@ -62,7 +62,7 @@ def bench_writers(n: int = 30_000) -> tuple[float, float]:
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import Stores, get_typestore
 
-    from tdrslip_core.bags import BagWriter, TopicSpec, message_definition
+    from tdrslip_ros.io.bags import BagWriter, TopicSpec, message_definition
 
     pool = [_joint_state_cdr(i) for i in range(100)]
     msgdef, rihs01 = message_definition('sensor_msgs/msg/JointState')
@@ -122,7 +122,7 @@ def publisher(prefix: str, rate: float, duration: float) -> None:
 
 
 def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
-    from tdrslip_core.bags import bag_info
+    from tdrslip_ros.io.bags import bag_info
 
     env = dict(os.environ)
     env.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
@@ -172,7 +172,7 @@ def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
 
 def _drops_so_far(rec: subprocess.Popen[bytes], bag: Path, sent: list[dict[str, float]]) -> bool:
     """Whether the last step dropped messages, from the bag's closed chunks (the bag stays open)."""
-    from tdrslip_core.bags import bag_info
+    from tdrslip_ros.io.bags import bag_info
 
     time.sleep(1.2)  # the recorder closes its open chunk every second (flush_period_s)
     counts = {t.name: t.count for t in bag_info(bag).topics}

@@ -2,8 +2,8 @@
 
 Evaluates the same random touchdown states with
   (a) a per-state loop of scipy solve_ivp(DOP853, rtol 1e-10, atol 1e-12) with a terminal
-      liftoff event (tdrslip_core.stride, method='reference'), and
-  (b) tdrslip_core.return_map.evaluate_map (numba DOP853, all states in one call),
+      liftoff event (tdrslip_core.model.stride, method='reference'), and
+  (b) tdrslip_core.maps.return_map.evaluate_map (numba DOP853, all states in one call),
 in one process, and prints evaluations/s of both, their ratio and the largest difference
 in (v', alpha') over states both integrators complete. Goal: ratio >= 100, diff <= 1e-7.
 
@@ -19,9 +19,9 @@ import time
 
 import numpy as np
 
-from tdrslip_core.params import ModelParams
-from tdrslip_core.return_map import evaluate_map
-from tdrslip_core.stride import DEFAULT_ATOL, DEFAULT_RTOL, simulate_stride
+from tdrslip_core.maps.return_map import evaluate_map
+from tdrslip_core.model.params import ModelParams
+from tdrslip_core.model.stride import DEFAULT_ATOL, DEFAULT_RTOL, simulate_stride
 
 
 def main() -> None:

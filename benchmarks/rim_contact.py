@@ -65,11 +65,11 @@ def drop(robot, sim, height: float) -> dict[str, float]:
 
 
 def touchdown_peaks(robot, sim, atlas: Path | None, speed: float, damper: str) -> tuple[float, int]:
-    from hexapod_sim_node.run_offline import run_gait
-    from tdrslip_core.analysis import segment_contacts
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.gait import WALK_START_DUTY, TripodGait, plan_from_fixed_point
-    from tdrslip_core.planner import plan_running
+    from hexapod_sim_node.tools.run_offline import run_gait
+    from tdrslip_core.experiments.strides import segment_contacts
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.gait import WALK_START_DUTY, TripodGait, plan_from_fixed_point
+    from tdrslip_core.planning.planner import plan_running
     from tdrslip_ros.cli.plan import robot_params
 
     rp = robot_params(robot)

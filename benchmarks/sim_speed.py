@@ -36,10 +36,11 @@ import yaml
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from hexapod_sim_node.open_loop import tripod_trajectory  # noqa: E402
-from hexapod_sim_node.robot_model import HIP_JOINTS, load_robot_config  # noqa: E402
+from hexapod_sim_node.robot_model import load_robot_config  # noqa: E402
+from hexapod_sim_node.tools.open_loop import tripod_trajectory  # noqa: E402
 from hexapod_sim_node.trajectory import HipCommander  # noqa: E402
 from hexapod_sim_node.world import World, load_sim_config  # noqa: E402
+from tdrslip_ros.graph import HIP_JOINTS  # noqa: E402
 
 
 def physics_alone(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray
@@ -169,8 +170,8 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
 
 def small_atlas(path: Path) -> Path:
     """An atlas just big enough for the 1M plans at 1.5 and 2 m/s (a few seconds to compute)."""
-    from tdrslip_core.atlas import AtlasSpec
-    from tdrslip_core.sweep import run_sweep
+    from tdrslip_core.maps.atlas import AtlasSpec
+    from tdrslip_ros.orchestration.sweep import run_sweep
 
     run_sweep(AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8, 0.9),
                         beta_values=tuple(math.radians(b) for b in range(85, 90)),

@@ -1,6 +1,6 @@
 """Issue 11: why the robot's ground contact per stance is shorter than the model's stance.
 
-The robot alone (pybullet World + TripodGait, as hexapod_sim_node.run_offline: 2 s ramp, start
+The robot alone (pybullet World + TripodGait, as hexapod_sim_node.tools.run_offline: 2 s ramp, start
 duty 0.6, config/sim.yaml's seed) on the similar-ICs plans of the experiments, recorded every
 physics step over the window [--t0, --duration] s. For every model stance of a tripod in the window
 and every leg of that tripod, compared with the model's stance (plan theta(t), phi(t), Fz(t), y(t)):
@@ -45,9 +45,10 @@ def record(gait: Any, robot: Any, sim: Any, duration: float, rim_inertia_scale: 
     vertical force, contact point angle along the arc, pitch, pitch rate, CoM z / vz."""
     import pybullet as pb
 
-    from hexapod_sim_node.robot_model import HIP_JOINTS, KNEE_JOINTS, leg_com_about_hip
+    from hexapod_sim_node.robot_model import leg_com_about_hip
     from hexapod_sim_node.world import World
-    from tdrslip_core.gait import TRIPOD_COLUMNS
+    from tdrslip_core.planning.gait import TRIPOD_COLUMNS
+    from tdrslip_ros.graph import HIP_JOINTS, KNEE_JOINTS
 
     n = round(duration / sim.physics_step_s)
     t = (np.arange(n) + 1) * sim.physics_step_s
@@ -137,9 +138,9 @@ def record(gait: Any, robot: Any, sim: Any, duration: float, rim_inertia_scale: 
 def analyse(name: str, plan: Any, pred: Any, stance: Any, robot: Any, gait: Any, a: dict[str, np.ndarray],
             t0: float, g: float) -> list[str]:
     """The comparison table (module docstring); g: the simulator's gravity (forces in m g)."""
-    from hexapod_sim_node.robot_model import LEG_NAMES
-    from tdrslip_core.gait import TRIPOD_COLUMNS
-    from tdrslip_core.params import G_EARTH  # the model's g (RobotParams.g)
+    from tdrslip_core.model.params import G_EARTH  # the model's g (RobotParams.g)
+    from tdrslip_core.planning.gait import TRIPOD_COLUMNS
+    from tdrslip_ros.graph import LEG_NAMES
 
     t = a['t']
     h = t[1] - t[0]
@@ -249,10 +250,10 @@ def main() -> int:
 
     from hexapod_sim_node.robot_model import load_robot_config
     from hexapod_sim_node.world import load_sim_config
-    from tdrslip_core import planner
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.gait import WALK_START_DUTY, TripodGait, plan_from_fixed_point
-    from tdrslip_core.stride import simulate_stride
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.model.stride import simulate_stride
+    from tdrslip_core.planning import planner
+    from tdrslip_core.planning.gait import WALK_START_DUTY, TripodGait, plan_from_fixed_point
     from tdrslip_ros.cli.plan import load_limits, load_robot
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

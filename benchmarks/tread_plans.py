@@ -18,9 +18,9 @@ SETTINGS = {'rigid': (0.0, 0.0), '3mm60A': (453000.0, 51.5), '6mm50A': (221000.0
 def main() -> None:
     from hexapod_sim_node.robot_model import load_robot_config
     from hexapod_sim_node.world import load_sim_config
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.gait import plan_from_fixed_point
-    from tdrslip_core.planner import plan_running
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.gait import plan_from_fixed_point
+    from tdrslip_core.planning.planner import plan_running
     from tdrslip_ros.cli.anchor import measure
     from tdrslip_ros.cli.plan import robot_params
 

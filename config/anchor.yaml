@@ -1,4 +1,4 @@
-# Template-to-anchor correction (tdrslip_core.anchor), identified by
+# Template-to-anchor correction (tdrslip_core.planning.anchor), identified by
 # `tdrslip anchor identify` (59 plans, 5 s runs, measured
 # over the last 1.5 s); regenerate after changing config/robot.yaml or
 # config/sim.yaml. Not hand-edited.

@@ -23,7 +23,7 @@
                                       # 0.125 the load centre sits 42 mm to the side of the CoM, a roll
                                       # moment of 0.042 F_z alternating every stance (~5 rad/s of roll rate
                                       # per 1M stance: +-40 deg roll, one-legged bouncing, measured with
-                                      # hexapod_sim_node.run_offline) and, with equal fore-aft forces, a
+                                      # hexapod_sim_node.tools.run_offline) and, with equal fore-aft forces, a
                                       # yaw moment too. The paper gives no hip positions.
       leg_l: 0.111                    # m, hip to passive joint (upper beam)
       leg_r: 0.070                    # m, rim radius (Table I)
@@ -39,14 +39,14 @@
       damper_c_t: [0.0, 0.069, 0.1036, 0.1674]   # N m s/rad per leg (Table II measured c_t)
       hip_kp: 60.0                    # N m/rad, hip PD (was 30: the tracking error at which the 6 N m
                                       # motor saturates is 0.1 rad, not 0.2; the running plans sweep only
-                                      # 0.6-0.9 rad in stance; see hexapod_sim_node/run_offline.py)
+                                      # 0.6-0.9 rad in stance; see hexapod_sim_node/tools/run_offline.py)
       hip_kd: 0.8                     # N m s/rad (was 0.5; damping ratio ~0.8 with the leg's 4.5e-3 kg m^2
                                       # about the hip)
       hip_torque_limit: 6.0           # N m, stall torque of a hip motor
                                       # (12 N m / 80 rad/s tried: runs no better, less repeatable)
       hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there). The
                                       # planner keeps every plan's hip speed and torque over the whole leg
-                                      # cycle inside this torque-speed line (tdrslip_core.planner
+                                      # cycle inside this torque-speed line (tdrslip_core.planning.planner
                                       # .RobotLimits): beyond it the legs lag the schedule.
       friction: 0.9                   # rim lateral friction (pybullet multiplies it by the ground's)
       rolling_friction: 0.0           # rim rolling friction (m)

@@ -59,7 +59,7 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   rim mesh is package://tdrslip_hexapod/meshes/rim.obj (installed under share/) when the legs are
   config/robot.yaml's, else a file:// URI into $XDG_CACHE_HOME (~/.cache)/tdrslip_hexapod/rim-<hash>/.
 - ``/force_plates`` std_msgs/String (latched, as /robot_description): JSON of the plates (frame
-  name, centre of the top surface in odom, length, width; `tdrslip_ros.tf_frames.plates_json`), so
+  name, centre of the top surface in odom, length, width; `tdrslip_ros.io.tf_frames.plates_json`), so
   a bag carries its plate geometry.
 - ``/diagnostics`` diagnostic_msgs/DiagnosticArray (RELIABLE + TRANSIENT_LOCAL, depth 10), status
   'hexapod_sim': OK at ``diagnostics_rate`` while running; at the end one final status whose
@@ -71,7 +71,7 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   the simulator), seed, damper.
 Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf over DDS (no tf2_msgs type support is installable); the recorder writes /tf and /tf_static
-into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.tf_frames).
+into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.io.tf_frames).
 Faults are checked every 10 physics steps. Exit code: 0 when the duration is reached, 3 after a
 fault, 2 for bad parameters.
 Deterministic: the same parameters (seed included) and commands give the same messages.
@@ -79,7 +79,7 @@ Deterministic: the same parameters (seed included) and commands give the same me
 
 from __future__ import annotations
 
-from tdrslip_ros import spinning
+from tdrslip_ros.nodes import spinning
 
 spinning.note_stop_signals()  # before the slow imports, so a stop signal during start-up exits cleanly
 
@@ -103,43 +103,53 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from trajectory_msgs.msg import JointTrajectory
 
-from hexapod_sim_node.cdr import (
+from hexapod_sim_node.robot_model import (
+    ROBOT_NON_NEGATIVE,
+    ROBOT_POSITIVE,
+    ConfigError,
+    RobotConfig,
+    rim_mesh_obj,
+    robot_config_from_params,
+)
+from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
+from hexapod_sim_node.world import SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
+from tdrslip_ros.graph import (
+    BASE_FRAME,
+    CLOCK_TOPIC,
+    COMMAND_QOS,
+    COMMAND_TOPIC,
+    DESCRIPTION_TOPIC,
+    DIAGNOSTICS_QOS,
+    DIAGNOSTICS_TOPIC,
+    HIP_JOINTS,
+    JOINT_STATES_TOPIC,
+    KNEE_JOINTS,
+    LATCHED_QOS,
+    ODOM_FRAME,
+    ODOM_TOPIC,
+    PLATES_TOPIC,
+    SIM_NODE,
+    wrench_topic,
+)
+from tdrslip_ros.io import params_files
+from tdrslip_ros.io.cdr import (
     clock_template,
     joint_state_template,
     odometry_template,
     wrench_stamped_template,
 )
-from hexapod_sim_node.robot_model import (
-    BASE_LINK,
-    HIP_JOINTS,
-    KNEE_JOINTS,
-    ROBOT_NON_NEGATIVE,
-    ROBOT_POSITIVE,
-    ConfigError,
-    RobotConfig,
-    default_config_dir,
-    rim_mesh_obj,
-    robot_config_from_params,
-)
-from hexapod_sim_node.trajectory import HipCommander, TrajectoryError
-from hexapod_sim_node.world import SIM_NODE_NAME, SIM_NON_NEGATIVE, SimConfig, World, sim_config_from_params
-from tdrslip_ros import params_files
-from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
-from tdrslip_ros.tf_frames import ODOM_FRAME, PLATES_TOPIC, plates_json
+from tdrslip_ros.io.share import config_dir, share_dir
+from tdrslip_ros.io.tf_frames import plates_json
 
 EXIT_OK, EXIT_BAD_PARAMS, EXIT_FAULT = 0, 2, 3
 FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
 SENSOR_HISTORY_DEPTH = 10000  # KEEP_LAST depth of the sensor topics: 10 s at 1 kHz (see __init__)
-_LATCHED_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
-_DIAG_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
 PACKAGE_MESH_URI = 'package://tdrslip_hexapod/meshes/rim.obj'
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
 _BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
@@ -193,10 +203,10 @@ def _descriptor(name: str, ftype: str, description: str, sign: str) -> Parameter
 
 def _default_params() -> tuple[dict[str, Any], dict[str, Any]]:
     """Defaults: the `robot:` section of config/robot.yaml and the parameters of config/sim.yaml."""
-    directory = default_config_dir()
+    directory = config_dir()
     robot_doc = yaml.safe_load((directory / 'robot.yaml').read_text())
     sim_doc = yaml.safe_load((directory / 'sim.yaml').read_text())
-    return robot_doc['/**']['ros__parameters']['robot'], sim_doc[SIM_NODE_NAME]['ros__parameters']
+    return robot_doc['/**']['ros__parameters']['robot'], sim_doc[SIM_NODE]['ros__parameters']
 
 
 def _stamp(ns: int) -> Time:
@@ -207,11 +217,11 @@ class HexapodSimNode(Node):
     """The simulator node; `run()` steps the world until the duration or a fault ends the run."""
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__(SIM_NODE_NAME, **kwargs)
+        super().__init__(SIM_NODE, **kwargs)
         self._started = False
         self.add_on_set_parameters_callback(self._on_set_parameters)
         robot_defaults, sim_defaults = _default_params()
-        directory = default_config_dir()
+        directory = config_dir()
         robot_text = _yaml_comments(directory / 'robot.yaml')
         sim_text = _yaml_comments(directory / 'sim.yaml')
         robot_types = {f.name: str(f.type) for f in dataclasses.fields(RobotConfig)}
@@ -259,14 +269,14 @@ class HexapodSimNode(Node):
         # messages (10 ms of sim time at 1 kHz) loses the overwritten ones.
         clock_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
                                reliability=ReliabilityPolicy.RELIABLE)
-        self.pub_clock = self.create_publisher(Clock, '/clock', clock_qos)
-        self.pub_joints = self.create_publisher(JointState, '/joint_states', sensor_qos)
-        self.pub_odom = self.create_publisher(Odometry, '/odom', sensor_qos)
-        self.pub_plates = [self.create_publisher(WrenchStamped, f'/{p.name}/wrench', sensor_qos)
+        self.pub_clock = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos)
+        self.pub_joints = self.create_publisher(JointState, JOINT_STATES_TOPIC, sensor_qos)
+        self.pub_odom = self.create_publisher(Odometry, ODOM_TOPIC, sensor_qos)
+        self.pub_plates = [self.create_publisher(WrenchStamped, wrench_topic(p.name), sensor_qos)
                            for p in self.world.plates]
-        self.pub_description = self.create_publisher(String, '/robot_description', _LATCHED_QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', _DIAG_QOS)
-        self.pub_plates_info = self.create_publisher(String, PLATES_TOPIC, _LATCHED_QOS)
+        self.pub_description = self.create_publisher(String, DESCRIPTION_TOPIC, LATCHED_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, DIAGNOSTICS_QOS)
+        self.pub_plates_info = self.create_publisher(String, PLATES_TOPIC, LATCHED_QOS)
         self.pub_description.publish(String(data=self._portable_urdf()))
         self.pub_plates_info.publish(String(data=plates_json(s.plate_names, s.plate_x, s.plate_y,
                                                               s.plate_length, s.plate_width)))
@@ -275,7 +285,7 @@ class HexapodSimNode(Node):
         self._cdr_clock = clock_template()
         joints = joint_state_template([*HIP_JOINTS, *KNEE_JOINTS])
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
-        self._cdr_odom, self._v_pose, self._v_twist = odometry_template(ODOM_FRAME, BASE_LINK)
+        self._cdr_odom, self._v_pose, self._v_twist = odometry_template(ODOM_FRAME, BASE_FRAME)
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
         self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
                                                      COMMAND_QOS)
@@ -285,7 +295,7 @@ class HexapodSimNode(Node):
         """The URDF with the rim mesh as a package:// URI when the installed mesh is this robot's
         (config/robot.yaml's legs), so viewers on other machines find it; else the local file."""
         mesh = self.world.urdf_path.parent / 'rim.obj'
-        installed = default_config_dir().parent / 'meshes' / 'rim.obj'
+        installed = share_dir() / 'meshes' / 'rim.obj'
         if installed.is_file() and installed.read_text() == rim_mesh_obj(self.robot_cfg):
             return self.world.urdf.replace('file://' + str(mesh.resolve()), PACKAGE_MESH_URI)
         self.get_logger().warning(f'the rim mesh differs from the installed {installed}: /robot_description '
@@ -502,7 +512,7 @@ class HexapodSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    spinning.init(args, SIM_NODE_NAME)  # a bad params file: one line, exit 2
+    spinning.init(args, SIM_NODE)  # a bad params file: one line, exit 2
     node = None
     code = EXIT_OK
     try:

@@ -38,20 +38,17 @@ import numpy as np
 import pybullet as pb
 
 from hexapod_sim_node.robot_model import (
-    HIP_JOINTS,
-    KNEE_JOINTS,
-    LEG_NAMES,
     ConfigError,
     RobotConfig,
     config_from_params,
-    default_config_dir,
     read_params_section,
     rim_arc_points,
     rim_inertia_about_joint,
     write_robot_files,
 )
+from tdrslip_ros.graph import HIP_JOINTS, KNEE_JOINTS, LEG_NAMES, SIM_NODE
+from tdrslip_ros.io.share import config_dir
 
-SIM_NODE_NAME = 'hexapod_sim'
 #: SimConfig fields that must be finite and >= 0 (also the simulator's parameter ranges).
 SIM_NON_NEGATIVE = ('ground_friction_noise', 'ground_height_noise', 'plate_force_noise', 'plate_moment_noise',
                     'initial_position_noise', 'initial_angle_noise_deg', 'duration_s', 'real_time_factor',
@@ -150,8 +147,8 @@ def sim_config_from_params(params: dict[str, Any], source: str = 'parameters') -
 
 def load_sim_config(path: Path | str | None = None) -> SimConfig:
     """Read the `hexapod_sim:` parameters of a ROS 2 params file (default: config/sim.yaml)."""
-    path = Path(path) if path is not None else default_config_dir() / 'sim.yaml'
-    params = read_params_section(path, '', (SIM_NODE_NAME, '/**'))
+    path = Path(path) if path is not None else config_dir() / 'sim.yaml'
+    params = read_params_section(path, '', (SIM_NODE, '/**'))
     return sim_config_from_params(params, str(path))
 
 

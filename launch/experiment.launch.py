@@ -34,19 +34,16 @@ from launch.launch_description import LaunchDescription
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
-PACKAGE = 'tdrslip_hexapod'
-
-# Executables (console_scripts in setup.py) started by this launch file, in start order, with
-# their node names; planner_node is started planner_delay_s later (see the docstring).
-NODE_EXECUTABLES = ('hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node')
-NODE_NAMES = {'hexapod_sim_node': 'hexapod_sim', 'tripod_gait_node': 'tripod_gait',
-              'recorder_node': 'recorder', 'planner_node': 'planner'}
-START_LAST = ('planner_node',)
-
-# The node that publishes /clock; it must not itself wait for /clock, and the run ends with it.
-CLOCK_SOURCE = 'hexapod_sim_node'
-# Nodes that follow /clock (as tdrslip_ros.experiment.SIM_TIME_NODES; the planner has no timing).
-SIM_TIME_NODES = ('tripod_gait_node', 'recorder_node')
+# The executables, their node names, which follow /clock and which start last: the graph contract
+# (planner_node starts planner_delay_s after the others, see the docstring).
+from tdrslip_ros.graph import (
+    CLOCK_SOURCE,
+    NODE_EXECUTABLES,
+    NODE_NAMES,
+    PACKAGE,
+    SIM_TIME_NODES,
+    START_LAST,
+)
 
 
 def _experiment_file(share: Path, value: str) -> Path:

@@ -1,14 +1,95 @@
-"""Names and QoS shared by the nodes that talk over one topic (import them, do not copy them)."""
+"""The graph contract: every node, topic, joint and frame name and the shared QoS profiles.
+
+Everything that publishes, subscribes, records, reads a bag or starts a node imports its names
+from here (the launch file too); nothing spells them itself.
+"""
 
 from __future__ import annotations
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-COMMAND_TOPIC = '/hip_trajectory'
+from tdrslip_core.planning.gait import StridePrediction
 
+# The legs and tripods are the gait's (tdrslip_core); the ROS side re-exports them from here.
+from tdrslip_core.planning.tripods import LEG_NAMES as LEG_NAMES
+from tdrslip_core.planning.tripods import TRIPOD_A as TRIPOD_A
+from tdrslip_core.planning.tripods import TRIPOD_B as TRIPOD_B
+
+PACKAGE = 'tdrslip_hexapod'
+
+# --------------------------------------------------------------------------- nodes
+SIM_NODE = 'hexapod_sim'
+GAIT_NODE = 'tripod_gait'
+RECORDER_NODE = 'recorder'
+PLANNER_NODE = 'planner'
+
+#: executable (setup.py console_scripts) -> node name, in the order an experiment starts them.
+NODE_NAMES: dict[str, str] = {
+    'hexapod_sim_node': SIM_NODE,
+    'tripod_gait_node': GAIT_NODE,
+    'recorder_node': RECORDER_NODE,
+    'planner_node': PLANNER_NODE,
+}
+NODE_EXECUTABLES: tuple[str, ...] = tuple(NODE_NAMES)
+CLOCK_SOURCE = 'hexapod_sim_node'  # publishes /clock; a run ends when it exits
+#: Nodes that follow /clock (use_sim_time:=true). Not the planner: nothing it does depends on
+#: time, and following /clock through its MultiThreadedExecutor costs it CPU every tick.
+SIM_TIME_NODES: tuple[str, ...] = ('tripod_gait_node', 'recorder_node')
+#: Started once the rest of the graph is up, so the recorder has subscribed before the plan.
+START_LAST: tuple[str, ...] = ('planner_node',)
+
+# --------------------------------------------------------------------------- topics
+CLOCK_TOPIC = '/clock'
+COMMAND_TOPIC = '/hip_trajectory'
+JOINT_STATES_TOPIC = '/joint_states'
+ODOM_TOPIC = '/odom'
+DESCRIPTION_TOPIC = '/robot_description'
+PLATES_TOPIC = '/force_plates'  # std_msgs/String, latched: JSON of the plates' geometry
+DIAGNOSTICS_TOPIC = '/diagnostics'
+TRAJECTORY_TOPIC = '/plan/trajectory'
+SUMMARY_TOPIC = '/plan/summary'
+PREDICTION_TOPIC = '/plan/prediction'
+GAIT_STATUS_TOPIC = '/gait/status'
+TF_TOPIC = '/tf'
+TF_STATIC_TOPIC = '/tf_static'
+
+
+def wrench_topic(plate: str) -> str:
+    """The WrenchStamped topic of force plate `plate` (e.g. force_plate_1)."""
+    return f'/{plate}/wrench'
+
+
+def plate_of_topic(topic: str) -> str:
+    """The plate name of a wrench topic (inverse of wrench_topic)."""
+    return topic.strip('/').removesuffix('/wrench')
+
+
+# --------------------------------------------------------------------------- joints and frames
+HIP_JOINTS: tuple[str, ...] = tuple(f'{leg}_hip' for leg in LEG_NAMES)
+KNEE_JOINTS: tuple[str, ...] = tuple(f'{leg}_knee' for leg in LEG_NAMES)
+BASE_FRAME = 'base_link'
+ODOM_FRAME = 'odom'
+PLAN_FRAME = 'tdrslip_model'  # /plan/trajectory: the template's coordinates, not the robot's
+PLAN_JOINTS: tuple[str, ...] = ('theta', 'phi')  # /plan/trajectory's joint_names: the model's angles
+
+# --------------------------------------------------------------------------- message conventions
+SUMMARY_NAME = 'tdrslip_plan'  # /plan/summary's status name
+SIM_STATUS = SIM_NODE  # the simulator's status name in /diagnostics (its final one has end_reason)
+#: /plan/prediction's layout.dim[0].label: the rows of the 5 x N array.
+PREDICTION_LABEL = 'channel:' + ','.join(StridePrediction.CHANNELS)
+
+# --------------------------------------------------------------------------- QoS
 #: /hip_trajectory: reliable and transient local, so a simulator that joins after the gait node
 #: published its first windows (any start order) still gets them. The depth covers the windows in
 #: flight: at a plan's arrival the gait node sends every window through the gait start (3 with the
 #: defaults), then one a window_s; older ones are stale and the simulator drops them.
 COMMAND_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: Latched data (the plan topics, /gait/status, /robot_description, /force_plates): the last
+#: message reaches every subscriber, whenever it joins.
+LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: /diagnostics: latched with room for the periodic statuses before the final one.
+DIAGNOSTICS_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
+                             reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -23,9 +23,9 @@ _LEASE = None
 
 def _lease_domain_id() -> int:
     # 1..101 are safe domain ids for Fast DDS on Linux and disjoint from the runs' ids
-    # (tdrslip_ros.experiment.DOMAIN_IDS); an flock per id, as the runs lease theirs.
+    # (tdrslip_ros.orchestration.experiment.DOMAIN_IDS); an flock per id, as the runs lease theirs.
     global _LEASE
-    from tdrslip_ros.experiment import DomainLease
+    from tdrslip_ros.orchestration.experiment import DomainLease
 
     _LEASE = DomainLease(ids=range(1, 102))
     return _LEASE.domain_id

@@ -74,7 +74,7 @@ recorder:
              '/force_plate_1/wrench', '/force_plate_2/wrench', '/hip_trajectory', '/gait/status',
              '/diagnostics', '/robot_description']
 
-# The orchestration (tdrslip_ros.experiment); no node has this name, so the nodes ignore it.
+# The orchestration (tdrslip_ros.orchestration.experiment); no node has this name, so the nodes ignore it.
 experiment:
   ros__parameters:
     duration_s: 4.5                        # s of sim time per run (passed to the simulator as duration_s):

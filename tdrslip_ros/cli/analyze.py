@@ -24,8 +24,8 @@ def register(subparsers: Any) -> None:
 
 
 def cmd_analyze(args: argparse.Namespace) -> int:
-    from tdrslip_core.analysis_report import AnalysisOptions, PlateLayout, write_report
-    from tdrslip_core.bag_reader import BagReadError
+    from tdrslip_ros.io.bag_reader import BagReadError
+    from tdrslip_ros.reporting.experiment_report import AnalysisOptions, PlateLayout, write_report
 
     opts = AnalysisOptions() if args.plates is None else AnalysisOptions(plates=PlateLayout(*args.plates))
     out = args.out or args.dirs[0] / 'analysis'

@@ -6,9 +6,9 @@
 
 identify: fixed points of the robot's model (config/robot.yaml) for every damper x torque x
 landing angle, kept when stable (marginally for R-SLIP) and executable (the gait's recirculation
-within robot.hip_speed_limit); the robot alone runs each (hexapod_sim_node.run_offline, 2 s ramp,
+within robot.hip_speed_limit); the robot alone runs each (hexapod_sim_node.tools.run_offline, 2 s ramp,
 on a runway long and wide enough that no run leaves it); the whole-robot CoM speed and the flight
-fraction over the last `--window` s are fitted by tdrslip_core.anchor.fit_anchor_model and
+fraction over the last `--window` s are fitted by tdrslip_core.planning.anchor.fit_anchor_model and
 written, with every run, as YAML.
 """
 
@@ -47,7 +47,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser = subparsers.add_parser(
         'anchor', help='template-to-anchor correction identified from simulated runs',
         description='How the simulated robot runs a TDR-SLIP plan: speed ratio and flight fraction, '
-                    'identified from runs of the robot alone (tdrslip_core.anchor).')
+                    'identified from runs of the robot alone (tdrslip_core.planning.anchor).')
     sub = parser.add_subparsers(dest='anchor_command', metavar='SUBCOMMAND', required=True)
     ident = sub.add_parser('identify', help='run the robot on a family of plans and fit the correction',
                            description=__doc__.split('\n\n')[2] if __doc__ else None)
@@ -74,16 +74,16 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def default_path() -> Path:
-    from hexapod_sim_node.robot_model import default_config_dir
+    from tdrslip_ros.io.share import config_dir
 
-    return default_config_dir() / 'anchor.yaml'
+    return config_dir() / 'anchor.yaml'
 
 
 def load_model(path: Path) -> Any:
     """The AnchorSet in a YAML file (one-line errors naming the file)."""
     import yaml
 
-    from tdrslip_core.anchor import AnchorSet
+    from tdrslip_core.planning.anchor import AnchorSet
     from tdrslip_ros.cli import CliError
 
     try:
@@ -96,8 +96,8 @@ def load_model(path: Path) -> Any:
 def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float]]:
     """(label, damper, plan, average speed in m/s) of every executable stable fixed point."""
     from tdrslip_core.damper import resolve_damper
-    from tdrslip_core.gait import plan_from_fixed_point, recirculation_speed_range
-    from tdrslip_core.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, find_fixed_points
+    from tdrslip_core.maps.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, find_fixed_points
+    from tdrslip_core.planning.gait import plan_from_fixed_point, recirculation_speed_range
     from tdrslip_ros.cli import CliError
     from tdrslip_ros.cli.plan import robot_params
 
@@ -135,9 +135,9 @@ def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: fl
             label: str) -> Any:
     """One identification run of the robot alone on ``plan`` (average speed ``template_speed``):
     an AnchorSample."""
-    from hexapod_sim_node.run_offline import run_gait
-    from tdrslip_core.anchor import AnchorSample
-    from tdrslip_core.gait import WALK_START_DUTY, TripodGait
+    from hexapod_sim_node.tools.run_offline import run_gait
+    from tdrslip_core.planning.anchor import AnchorSample
+    from tdrslip_core.planning.gait import WALK_START_DUTY, TripodGait
 
     gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
     run = run_gait(gait, duration, robot=robot, sim=sim, record_every=2, whole_robot_com=True)
@@ -156,12 +156,12 @@ def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: fl
 
 def flight_fraction(t: Any, fz: Any, t0: float, t1: float, weight: float) -> float:
     """Mean flight fraction of the strides within [t0, t1], strides found as the analysis finds
-    them on the plates (tdrslip_core.analysis_report.AnalysisOptions: hysteresis 0.2 / 0.05 m g,
+    them on the plates (tdrslip_ros.reporting.experiment_report.AnalysisOptions: hysteresis 0.2 / 0.05 m g,
     bounces and grazes under 10 ms ignored), here on the robot's whole vertical ground force."""
     import numpy as np
 
-    from tdrslip_core.analysis import segment_contacts, strides_from_contacts
-    from tdrslip_core.analysis_report import AnalysisOptions
+    from tdrslip_core.experiments.strides import segment_contacts, strides_from_contacts
+    from tdrslip_ros.reporting.experiment_report import AnalysisOptions
 
     o = AnalysisOptions()
     c = segment_contacts(t, fz, on=o.on_fraction * weight, off=o.off_fraction * weight, min_gap_s=o.min_gap_s,
@@ -177,7 +177,7 @@ def _identify(args: argparse.Namespace) -> int:
 
     from hexapod_sim_node.robot_model import load_robot_config
     from hexapod_sim_node.world import load_sim_config
-    from tdrslip_core.anchor import fit_anchor_set
+    from tdrslip_core.planning.anchor import fit_anchor_set
     from tdrslip_ros.cli import CliError
 
     if args.window >= args.duration - 2.5:
@@ -195,7 +195,7 @@ def _identify(args: argparse.Namespace) -> int:
                                label))
     models = fit_anchor_set(samples)
     out = args.out or default_path()
-    header = ('# Template-to-anchor correction (tdrslip_core.anchor), identified by\n'
+    header = ('# Template-to-anchor correction (tdrslip_core.planning.anchor), identified by\n'
               f'# `tdrslip anchor identify` ({len(family)} plans, {args.duration:g} s runs, measured\n'
               f'# over the last {args.window:g} s); regenerate after changing config/robot.yaml or\n'
               '# config/sim.yaml. Not hand-edited.\n')

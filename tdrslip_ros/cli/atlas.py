@@ -36,7 +36,7 @@ def register(subparsers: Any) -> None:
 
 
 def spec_from_args(args: argparse.Namespace) -> Any:
-    from tdrslip_core.atlas import AtlasSpec
+    from tdrslip_core.maps.atlas import AtlasSpec
 
     d = AtlasSpec()
     kw: dict[str, Any] = {}
@@ -59,7 +59,7 @@ def spec_from_args(args: argparse.Namespace) -> Any:
 def cmd_atlas(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from tdrslip_core.sweep import journal_path, run_sweep
+    from tdrslip_ros.orchestration.sweep import journal_path, run_sweep
 
     if args.workers is not None and args.workers < 1:
         msg = f'--workers: {args.workers} must be >= 1'

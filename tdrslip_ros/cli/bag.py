@@ -1,4 +1,4 @@
-"""``tdrslip bag``: inspect bags and salvage the bag of a killed recorder (logic in tdrslip_core.bags)."""
+"""``tdrslip bag``: inspect bags and salvage the bag of a killed recorder (logic in tdrslip_ros.io.bags)."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
 
 
 def _info(args: argparse.Namespace) -> int:
-    from tdrslip_core.bags import BagError, bag_info
+    from tdrslip_ros.io.bags import BagError, bag_info
 
     try:
         info = bag_info(args.bag)
@@ -68,7 +68,7 @@ def _info(args: argparse.Namespace) -> int:
 
 
 def _salvage(args: argparse.Namespace) -> int:
-    from tdrslip_core.bags import BagError, salvage
+    from tdrslip_ros.io.bags import BagError, salvage
 
     try:
         report = salvage(args.bag, args.out)
@@ -89,8 +89,8 @@ def _salvage(args: argparse.Namespace) -> int:
 def _play(args: argparse.Namespace) -> int:
     import sys
 
-    from tdrslip_core.bags import BagError, PlaySource
-    from tdrslip_ros.bag_play import DEFAULT_CLOCK_HZ, PlayError, PlayOptions
+    from tdrslip_ros.io.bags import BagError, PlaySource
+    from tdrslip_ros.nodes.bag_play import DEFAULT_CLOCK_HZ, PlayError, PlayOptions
 
     clock = DEFAULT_CLOCK_HZ if args.clock is _DEFAULT else args.clock
     options = PlayOptions(rate=args.rate, clock_hz=clock, topics=args.topics, exclude=args.exclude,
@@ -115,8 +115,8 @@ def _play_source(source: Any, options: Any) -> int:
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
-    from tdrslip_core.bags import BagError
-    from tdrslip_ros.bag_play import BagPlayer, PlayError
+    from tdrslip_ros.io.bags import BagError
+    from tdrslip_ros.nodes.bag_play import BagPlayer, PlayError
 
     # No rclpy signal handlers: the player stops itself on SIGINT / SIGTERM between two messages.
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)

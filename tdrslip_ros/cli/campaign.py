@@ -20,7 +20,7 @@ DEFAULT_OUT = Path('results/campaign')
 
 
 def register(subparsers: Any) -> None:
-    from tdrslip_ros.campaign import DEFAULT_RUNS
+    from tdrslip_ros.orchestration.campaign import DEFAULT_RUNS
 
     p = subparsers.add_parser(
         'campaign', help="the paper's running experiments: every run, resumable, then the analysis",
@@ -60,8 +60,14 @@ def _interrupt(signum: int, frame: Any) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from tdrslip_ros.campaign import analyse, default_configs, run_campaign, run_counts, summary_table
-    from tdrslip_ros.experiment import confine_this_process
+    from tdrslip_ros.orchestration.campaign import (
+        analyse,
+        default_configs,
+        run_campaign,
+        run_counts,
+        summary_table,
+    )
+    from tdrslip_ros.orchestration.experiment import confine_this_process
 
     configs = args.configs or default_configs()
     out: Path = args.out

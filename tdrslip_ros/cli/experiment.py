@@ -1,4 +1,5 @@
-"""``tdrslip experiment run CONFIG``: the node graph of one experiment, run by run (tdrslip_ros.experiment).
+"""``tdrslip experiment run CONFIG``: the node graph of one experiment, run by run
+(tdrslip_ros.orchestration.experiment).
 
 Exit status: 0 every run ok; 3 every run completed but some ended in a simulator fault (e.g.
 the robot fell over: recorded as failed with its reason); 1 a run failed otherwise (a node
@@ -50,7 +51,12 @@ def _interrupt(signum: int, frame: Any) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from tdrslip_ros.experiment import confine_this_process, load_experiment, run_experiment, with_params
+    from tdrslip_ros.orchestration.experiment import (
+        confine_this_process,
+        load_experiment,
+        run_experiment,
+        with_params,
+    )
 
     config = with_params(load_experiment(args.config), args.param)
     stamp = time.strftime('%Y%m%d-%H%M%S', time.gmtime())

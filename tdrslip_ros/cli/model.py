@@ -91,7 +91,7 @@ def _add_model_args(p: argparse.ArgumentParser) -> None:
 
 
 def _model(args: argparse.Namespace) -> Any:
-    from tdrslip_core.params import ModelParams
+    from tdrslip_core.model.params import ModelParams
 
     d = ModelParams()
     return ModelParams(l=d.l if args.l is None else args.l, r=d.r if args.r is None else args.r,
@@ -155,7 +155,7 @@ def _num(x: float) -> float | None:
 
 
 def cmd_stride(args: argparse.Namespace) -> int:
-    from tdrslip_core.stride import simulate_stride
+    from tdrslip_core.model.stride import simulate_stride
 
     if args.samples < 0 or args.samples == 1 or args.samples > MAX_SAMPLES:
         msg = f'--samples: {args.samples} must be 0 or 2..{MAX_SAMPLES}'
@@ -204,7 +204,7 @@ def fixed_point_json(fp: Any) -> dict[str, Any]:
 def cmd_fixed_points(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from tdrslip_core.return_map import find_fixed_points
+    from tdrslip_core.maps.return_map import find_fixed_points
 
     model = _model(args)
     if args.out is not None:

@@ -50,7 +50,7 @@ def register(subparsers: Any) -> None:
 def load_robot(path: Path | None) -> Any:
     """RobotParams (mass, geometry, k_t) from config/robot.yaml or another params file with the
     same robot.* keys, read by the simulator's own reader so both see the same robot."""
-    from tdrslip_core.params import RobotParams
+    from tdrslip_core.model.params import RobotParams
 
     if path is None and not DEFAULT_ROBOT.exists():
         return RobotParams()
@@ -60,7 +60,7 @@ def load_robot(path: Path | None) -> Any:
 def robot_params(cfg: Any, **changes: float) -> Any:
     """The RobotParams of a RobotConfig (its mass, hip height l0, rim, rest angle and spring), with
     ``changes`` (e.g. c_t, tau) on top."""
-    from tdrslip_core.params import RobotParams
+    from tdrslip_core.model.params import RobotParams
 
     return RobotParams(mass=cfg.mass, l0=cfg.l0, r=cfg.leg_r, phi0=cfg.phi0, k_t=cfg.k_t, **changes)
 
@@ -84,7 +84,7 @@ def robot_limits(*, leg: Any, hip_speed_limit: float, hip_torque_limit: float, f
     """RobotLimits from robot.* values (``leg``: a RobotConfig or LegGeometry): the leg's mass,
     centre of mass and inertia about the hip as the simulator's URDF has them."""
     from hexapod_sim_node.robot_model import leg_com_about_hip, leg_inertia_about_hip
-    from tdrslip_core.planner import RobotLimits
+    from tdrslip_core.planning.planner import RobotLimits
 
     return RobotLimits(hip_speed=hip_speed_limit, hip_torque=hip_torque_limit,
                        leg_inertia=leg_inertia_about_hip(leg), friction=friction * ground_friction,
@@ -155,8 +155,8 @@ def plan_json(plan: Any) -> dict[str, Any]:
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
-    from tdrslip_core.atlas import Atlas, AtlasError
-    from tdrslip_core.planner import Plan, assess_limits, plan_running
+    from tdrslip_core.maps.atlas import Atlas, AtlasError
+    from tdrslip_core.planning.planner import Plan, assess_limits, plan_running
 
     robot = load_robot(args.robot)
     atlas = None
@@ -174,7 +174,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
 
     template_speed = None
     if args.anchor is not None:
-        from tdrslip_core.anchor import plan_for_anchor
+        from tdrslip_core.planning.anchor import plan_for_anchor
         from tdrslip_ros.cli.anchor import load_model
 
         model = load_model(args.anchor).for_setting(str(args.damper))

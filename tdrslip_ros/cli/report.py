@@ -35,9 +35,9 @@ def register(subparsers: Any) -> None:
 def cmd_report(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from tdrslip_core.atlas import Atlas
-    from tdrslip_core.findings import DEFAULT_TAU_RISES
-    from tdrslip_core.report import write_report
+    from tdrslip_core.experiments.findings import DEFAULT_TAU_RISES
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_ros.reporting.atlas_report import write_report
 
     if (args.fig3_c is None) != (args.fig3_tau is None):
         msg = '--fig3-c and --fig3-tau go together'

@@ -1,0 +1,1 @@
+"""Offline runs of the simulator without ROS (open loop, one gait, tau_rise comparisons)."""

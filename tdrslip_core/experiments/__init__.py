@@ -1,0 +1,1 @@
+"""Numbers from experiments: strides from force-plate data, and the findings the atlas supports."""

@@ -1,0 +1,1 @@
+"""Running many things: atlas sweeps on Dask, experiments as process graphs, campaigns of them."""

@@ -1,0 +1,401 @@
+"""The paper's running campaign: every experiment's runs, resumable, then the analysis of the bags.
+
+`run_campaign` runs the requested runs of each experiment file (tdrslip_ros.orchestration.experiment.run_once,
+one run at a time, run 1 of every experiment first, then run 2, ...) into ``OUT/<experiment>/run_k/``
+with one atlas for the planner (`ensure_atlas`: OUT/atlas.json, else a copy of results/atlas.json
+if that is the default sweep, else the default sweep computed into OUT/atlas.json).
+
+Resumable: a run whose run.json holds a final status ('ok', or 'failed' for any reason but an
+interruption) and was made with the same settings (`fingerprint`: the experiment, robot and sim
+files and the -p assignments) is kept and skipped; a run folder without run.json, with an
+interrupted run or with other settings is removed and the run started again; ``force`` reruns
+every requested run, ``retry_failed`` the failed ones. A failed run (the robot fell, a node
+died, a timeout) stays recorded with its reason; if its bag was not closed (no metadata.yaml or
+no MCAP footer) it is salvaged (tdrslip_ros.io.bags.salvage: the bag becomes the salvaged copy,
+the raw file is kept as ``bag.partial/*.mcap.partial`` so the analysis does not read it twice).
+The campaign goes on.
+
+Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
+interrupted; it is re-raised here so the caller stops with every finished run kept.
+
+Detailed progress of every run goes to OUT/campaign.log; one line per run to ``progress``.
+`analyse` runs the analysis (tdrslip_ros.reporting.experiment_report.write_report, else the ``tdrslip
+analyze`` command) over every experiment folder of OUT that holds a bag.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tdrslip_ros.graph import NODE_NAMES
+from tdrslip_ros.orchestration.experiment import (
+    ExperimentConfig,
+    ExperimentConfigError,
+    base_params_files,
+    load_experiment,
+    run_once,
+    with_params,
+)
+
+#: runs per experiment of the default campaign: 6 experiments x 3 runs took 207 s of wall time on 2
+#: shared cores (9-19 s a run, 4.5 s of sim time each), the analysis ~4 s: under ~5 min with margin
+#: for a loaded machine (4 runs would be ~4.6 min); --all runs each file's experiment.runs (5).
+DEFAULT_RUNS = 3
+SHARED_ATLAS = Path('results/atlas.json')  # where `make run` / `tdrslip atlas` put the default atlas
+ANALYSIS = 'analysis'
+NOT_FINAL = ('interrupted',)  # failure kinds that do not count as a finished run
+
+Progress = Callable[[str], None]
+
+
+def _stderr(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+def default_configs() -> list[Path]:
+    """The paper's six experiment files, config/experiments/*.yaml (source tree or share dir)."""
+    from tdrslip_ros.io.share import config_dir
+
+    files = sorted((config_dir() / 'experiments').glob('*.yaml'))
+    if not files:
+        msg = f'no experiment files in {config_dir() / "experiments"}'
+        raise ExperimentConfigError(msg)
+    return files
+
+
+# ---------------------------------------------------------------------- atlas
+
+
+def _loadable(path: Path, *, default_only: bool) -> bool:
+    from tdrslip_core.maps.atlas import Atlas, AtlasError, AtlasSpec
+    from tdrslip_ros.orchestration.sweep import journal_path
+
+    if not path.is_file() or journal_path(path).exists():  # a journal: the sweep is unfinished
+        return False
+    try:
+        atlas = Atlas.load(path)
+    except (AtlasError, OSError, ValueError, KeyError, TypeError):
+        return False
+    return not default_only or atlas.spec == AtlasSpec()
+
+
+def ensure_atlas(out: Path, atlas: Path | None = None, progress: Progress = _stderr) -> Path:
+    """The atlas the planner gets: ``atlas`` if given (must load), else OUT/atlas.json if it loads,
+    else a copy of results/atlas.json if that holds the default sweep, else the default sweep
+    computed into OUT/atlas.json (resumable through its journal)."""
+    from tdrslip_core.maps.atlas import Atlas, AtlasError, AtlasSpec
+    from tdrslip_ros.orchestration.sweep import run_sweep
+
+    if atlas is not None:
+        try:
+            Atlas.load(atlas)
+        except (AtlasError, OSError, ValueError) as exc:
+            msg = f'--atlas {atlas}: not a usable atlas ({str(exc).splitlines()[0] if str(exc) else exc})'
+            raise ExperimentConfigError(msg) from None
+        return atlas
+    target = out / 'atlas.json'
+    if _loadable(target, default_only=False):
+        return target
+    out.mkdir(parents=True, exist_ok=True)
+    if target.resolve() != SHARED_ATLAS.resolve() and _loadable(SHARED_ATLAS, default_only=True):
+        shutil.copyfile(SHARED_ATLAS, target)
+        progress(f'campaign: atlas: using a copy of {SHARED_ATLAS} -> {target}')
+        return target
+    progress(f'campaign: atlas: computing the default atlas into {target} (~20-60 s)')
+    t0 = time.monotonic()
+    run_sweep(AtlasSpec(), target)
+    progress(f'campaign: atlas: done in {time.monotonic() - t0:.0f} s')
+    return target
+
+
+# ---------------------------------------------------------------------- runs
+
+
+def read_run_json(run_dir: Path) -> dict[str, Any] | None:
+    try:
+        data = json.loads((run_dir / 'run.json').read_text())
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def finished(record: dict[str, Any] | None) -> bool:
+    """A final status: 'ok', or 'failed' for another reason than an interruption."""
+    if record is None:
+        return False
+    status = record.get('status')
+    return status == 'ok' or (status == 'failed' and record.get('failure') not in NOT_FINAL)
+
+
+def salvage_bag(run_dir: Path) -> dict[str, Any] | None:
+    """Salvage run_dir/bag if it was not closed (no metadata.yaml or no MCAP footer); None if the bag
+    is complete or absent, else what was recovered (or why nothing could be)."""
+    from tdrslip_ros.io.bags import BagError, bag_info, find_storage, salvage
+
+    bag = run_dir / 'bag'
+    if not bag.is_dir():
+        return None
+    try:
+        storage = find_storage(bag)
+        if (bag / 'metadata.yaml').is_file() and bag_info(bag).complete:
+            return None
+        tmp = run_dir / 'bag.salvaged'
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        report = salvage(bag, tmp)
+    except BagError as exc:
+        return {'salvaged': False, 'error': str(exc)}
+    partial = run_dir / 'bag.partial'
+    if partial.exists():
+        shutil.rmtree(partial)
+    bag.rename(partial)
+    raw = partial / storage.name
+    raw.rename(raw.with_name(raw.name + '.partial'))  # not *.mcap: the analysis reads the salvaged bag only
+    tmp.rename(bag)
+    return {'salvaged': True, 'messages': report.message_count, 'complete_chunks': report.complete_chunks,
+            'stopped_by': report.stopped_by, 'raw': str(partial)}
+
+
+#: What a run (and its salvage) writes into its folder; anything else there is the user's.
+RUN_OUTPUTS = frozenset({'run.json', 'bag', 'bag.partial', 'bag.salvaged',
+                         *(f'{exe}.log' for exe in NODE_NAMES)})
+
+
+def check_run_dir(run_dir: Path) -> None:
+    """ExperimentConfigError unless run_dir is absent or a real folder holding only what runs
+    write: the campaign removes a run folder before it reruns it, and must never follow a link
+    or delete someone's files."""
+    if run_dir.is_symlink():
+        msg = f'{run_dir} is a symbolic link; a campaign writes only real folders under --out: remove it'
+        raise ExperimentConfigError(msg)
+    if not run_dir.exists():
+        return
+    if not run_dir.is_dir():
+        msg = f'{run_dir} is not a folder; a campaign needs that name for a run: move it away'
+        raise ExperimentConfigError(msg)
+    foreign = sorted(p.name for p in run_dir.iterdir() if p.name not in RUN_OUTPUTS or p.is_symlink())
+    if foreign:
+        shown = ', '.join(foreign[:5]) + (f' and {len(foreign) - 5} more' if len(foreign) > 5 else '')
+        msg = (f'{run_dir} holds files no run wrote ({shown}); a rerun would delete them: move them '
+               'away or choose another --out')
+        raise ExperimentConfigError(msg)
+
+
+def fingerprint(config: ExperimentConfig, params: Sequence[str]) -> str:
+    """What a finished run must have been made with to be kept: the experiment file, robot.yaml and
+    sim.yaml (contents) and the extra -p assignments (the atlas path is left out)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for f in (*base_params_files(), config.path):
+        h.update(Path(f).read_bytes())
+        h.update(b'\0')
+    h.update('\n'.join(params).encode())
+    return h.hexdigest()[:16]
+
+
+@dataclass
+class RunOutcome:
+    experiment: str
+    run: int
+    runs: int
+    run_dir: Path
+    status: str
+    reason: str
+    wall_time_s: float
+    skipped: bool = False
+    salvage: dict[str, Any] | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.status == 'ok'
+
+
+@dataclass
+class CampaignResult:
+    out: Path
+    atlas: Path | None
+    experiments: list[str] = field(default_factory=list)
+    outcomes: list[RunOutcome] = field(default_factory=list)
+    wall_time_s: float = 0.0
+
+    @property
+    def failed(self) -> list[RunOutcome]:
+        return [o for o in self.outcomes if not o.ok]
+
+
+def plan_runs(configs: Sequence[ExperimentConfig], runs: int | None, *, all_runs: bool = False
+              ) -> list[tuple[ExperimentConfig, int, int]]:
+    """(config, run k, runs of that experiment), run 1 of every experiment first. runs None: each
+    file's experiment.runs, capped at DEFAULT_RUNS unless all_runs; < 1 or more than the seeds: error."""
+    if runs is not None and runs < 1:
+        msg = f'--runs must be >= 1, got {runs}'
+        raise ExperimentConfigError(msg)
+    names = [c.name for c in configs]
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        msg = f'experiment given twice: {", ".join(dupes)}'
+        raise ExperimentConfigError(msg)
+    counts = []
+    for c in configs:
+        n = runs if runs is not None else (c.runs if all_runs else min(c.runs, DEFAULT_RUNS))
+        if n > len(c.seeds):
+            msg = f'{c.path}: experiment.seeds: {len(c.seeds)} seeds for {n} runs'
+            raise ExperimentConfigError(msg)
+        counts.append(n)
+    last = max(counts, default=0)
+    return [(c, k, n) for k in range(1, last + 1) for c, n in zip(configs, counts, strict=True) if k <= n]
+
+
+def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = None, all_runs: bool = False,
+                 force: bool = False, retry_failed: bool = False, atlas: Path | None = None,
+                 params: Sequence[str] = (), progress: Progress = _stderr) -> CampaignResult:
+    """Run the campaign (see the module docstring). runs: per experiment (None: DEFAULT_RUNS, or each
+    file's experiment.runs with all_runs). params: NODE:PARAM:=VALUE for every experiment, after the
+    planner's atlas. Raises ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
+    t0 = time.monotonic()
+    loaded = [load_experiment(p) for p in config_files]
+    schedule = plan_runs(loaded, runs, all_runs=all_runs)
+    out = Path(out)
+    for cfg, k, _ in schedule:  # before the atlas and any run: a refusal leaves everything as it was
+        check_run_dir(out / cfg.name / f'run_{k}')
+    needs_planner = any('planner_node' in c.nodes for c in loaded)
+    atlas_path = ensure_atlas(out, atlas, progress) if needs_planner else None
+    extra = ([f'planner:atlas:={atlas_path.resolve()}'] if atlas_path else []) + list(params)
+    configs = {c.name: with_params(c, extra) for c in loaded}
+    prints = {c.name: fingerprint(c, params) for c in loaded}
+    result = CampaignResult(out=out, atlas=atlas_path, experiments=[c.name for c in loaded])
+    out.mkdir(parents=True, exist_ok=True)
+    with (out / 'campaign.log').open('a') as log:
+        def detail(line: str) -> None:
+            log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
+            log.flush()
+
+        detail(f'campaign: {len(schedule)} runs of {", ".join(configs)} (force={force})')
+        for i, (cfg, k, n) in enumerate(schedule, 1):
+            config = configs[cfg.name]
+            exp_dir = out / config.name
+            run_dir = exp_dir / f'run_{k}'
+            head = f'[{i}/{len(schedule)}] {config.name} run {k}/{n}'
+            record = read_run_json(run_dir)
+            fp = prints[config.name]
+            stale = record is not None and (record.get('campaign') or {}).get('fingerprint') != fp
+            again = force or stale or (retry_failed and record is not None and record.get('status') != 'ok')
+            if finished(record) and not again:
+                assert record is not None
+                why = str(record.get('reason', ''))
+                if record.get('status') != 'ok':
+                    why = f"{record.get('failure')}: {why}"
+                o = RunOutcome(config.name, k, n, run_dir, str(record.get('status')), why,
+                               float(record.get('wall_time_s') or 0.0), skipped=True)
+                result.outcomes.append(o)
+                progress(f'{head}: skipped ({o.status}, finished before: {o.reason})')
+                continue
+            if stale and finished(record) and not force:
+                progress(f'{head}: recorded with other settings (experiment, robot or sim file, -p): rerun')
+            if run_dir.exists():  # a rerun, a stale or interrupted run or one without run.json
+                shutil.rmtree(run_dir)
+            try:
+                r = run_once(config, k, exp_dir, progress=detail)
+            except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
+                progress(f'{head}: interrupted')
+                raise
+            salvaged = salvage_bag(run_dir) if not r.ok else None
+            doc = r.to_json()
+            doc['campaign'] = {'fingerprint': fp, 'params': list(params)}
+            if salvaged is not None:
+                doc['bag_salvage'] = salvaged
+            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
+            reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
+            o = RunOutcome(config.name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
+            result.outcomes.append(o)
+            extra_note = ''
+            if salvaged:
+                extra_note = (f'; bag salvaged ({salvaged["messages"]} messages)' if salvaged.get('salvaged')
+                              else f'; bag not salvageable: {salvaged.get("error")}')
+            progress(f'{head}: {o.status} ({o.reason}){extra_note} in {o.wall_time_s:.1f} s wall')
+    result.wall_time_s = time.monotonic() - t0
+    return result
+
+
+# ---------------------------------------------------------------------- analysis
+
+
+def experiment_folders(out: Path) -> list[Path]:
+    """Every OUT/<experiment> that holds a bag (the analysis refuses a folder without one)."""
+    return [d for d in sorted(Path(out).iterdir())
+            if d.is_dir() and d.name != ANALYSIS and any(d.rglob('*.mcap'))]
+
+
+def run_counts(out: Path) -> dict[str, tuple[int, int]]:
+    """Experiment -> (runs ok, runs failed) from every OUT/<experiment>/run_*/run.json with a final status."""
+    counts: dict[str, tuple[int, int]] = {}
+    for d in sorted(p for p in Path(out).iterdir() if p.is_dir() and p.name != ANALYSIS):
+        records = [read_run_json(r) for r in sorted(d.glob('run_*'))]
+        done = [r for r in records if finished(r)]
+        if done:
+            ok = sum(r is not None and r.get('status') == 'ok' for r in done)
+            counts[d.name] = (ok, len(done) - ok)
+    return counts
+
+
+@dataclass
+class Analysis:
+    summary: dict[str, dict[str, Any]]  # summary.json 'experiments'
+    comparison: list[dict[str, str]]  # the paper's observations with verdicts
+    warnings: list[str]
+    out: Path
+
+
+def analyse(out: Path, analysis_out: Path | None = None) -> Analysis:
+    """Analyse every experiment folder of OUT that holds a bag into OUT/analysis."""
+    folders = experiment_folders(out)
+    target = analysis_out or Path(out) / ANALYSIS
+    if not folders:
+        msg = f'{out}: no experiment folder holds a bag; nothing to analyse'
+        raise ValueError(msg)
+    try:
+        from tdrslip_ros.reporting.experiment_report import write_report
+    except ImportError:
+        exe = Path(sys.executable).parent / 'tdrslip'
+        cmd = [str(exe), 'analyze', *map(str, folders), '--out', str(target)]
+        done = subprocess.run(cmd, capture_output=True, text=True)
+        if done.returncode != 0:
+            msg = f'tdrslip analyze failed: {(done.stderr.strip().splitlines() or ["(no output)"])[-1]}'
+            raise ValueError(msg) from None
+        doc = json.loads((target / 'summary.json').read_text())
+        return Analysis(dict(doc['experiments']), list(doc.get('comparison', [])),
+                        list(doc.get('warnings', [])), target)
+    summary, warnings, rows = write_report(folders, target)
+    return Analysis(summary, rows, list(warnings), target)
+
+
+def _num(x: Any, spec: str = '.2f') -> str:
+    return '-' if x is None else format(float(x), spec)
+
+
+def summary_table(summary: dict[str, dict[str, Any]], counts: dict[str, tuple[int, int]]) -> str:
+    """The terminal table: one line per experiment (runs from run.json, numbers from the analysis)."""
+    head = (f"{'experiment':<18} {'ok/failed':>9} {'req m/s':>7} {'avg m/s':>7} {'flight % (mean+-std)':>21} "
+            f"{'pitch deg':>9} {'Fz/mg':>6}")
+    lines = [head, '-' * len(head)]
+    for name in sorted(set(summary) | set(counts)):
+        v = summary.get(name, {})
+        ok, failed = counts.get(name, (v.get('runs_ok', 0), v.get('runs_failed', 0)))
+        ff = v.get('flight_fraction') or {}
+        flight = '-' if ff.get('mean') is None else (
+            f"{100 * ff['mean']:.1f} +- {100 * ff['std']:.1f}" if ff.get('std') is not None
+            else f"{100 * ff['mean']:.1f}")
+        lines.append(f"{name:<18} {f'{ok}/{failed}':>9} {_num(v.get('requested_speed_mps')):>7} "
+                     f"{_num(v.get('average_speed_mps')):>7} {flight:>21} "
+                     f"{_num(v.get('pitch_amplitude_deg')):>9} "
+                     f"{_num(v.get('vertical_force_over_weight')):>6}")
+    return '\n'.join(lines)

@@ -1,0 +1,1 @@
+"""Reports and figures (matplotlib Figure API): the atlas report and the experiment analysis."""

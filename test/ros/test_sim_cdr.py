@@ -1,0 +1,69 @@
+"""The simulator's pre-serialized messages decode to the intended messages, same size as rclpy's.
+
+(rclpy leaves alignment padding uninitialised, so the bytes are compared through decoding.)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from geometry_msgs.msg import WrenchStamped
+from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message, serialize_message
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+
+from tdrslip_ros.graph import HIP_JOINTS, KNEE_JOINTS
+from tdrslip_ros.io.cdr import (
+    clock_template,
+    joint_state_template,
+    odometry_template,
+    wrench_stamped_template,
+)
+
+
+def _same(data, msg):
+    ref = serialize_message(msg)
+    assert len(data) == len(ref)
+    assert deserialize_message(ref, type(msg)) == deserialize_message(data, type(msg))
+
+
+NS = 12 * 1_000_000_000 + 345_678_000
+
+
+def test_clock():
+    t = clock_template()
+    t.set_stamp(NS)
+    m = Clock()
+    m.clock.sec, m.clock.nanosec = 12, 345_678_000
+    _same(t.data(), m)
+
+
+def test_wrench_stamped():
+    t, view = wrench_stamped_template('force_plate_1')
+    t.set_stamp(NS)
+    view[:] = [1.5, -2.0, 30.25, 0.1, -0.2, 0.3]
+    m = deserialize_message(t.data(), WrenchStamped)
+    assert m.header.frame_id == 'force_plate_1' and m.header.stamp.nanosec == 345_678_000
+    assert [m.wrench.force.x, m.wrench.force.z, m.wrench.torque.y] == [1.5, 30.25, -0.2]
+    _same(t.data(), m)
+
+
+def test_joint_state():
+    names = [*HIP_JOINTS, *KNEE_JOINTS]
+    t, pos, vel, eff = joint_state_template(names)
+    t.set_stamp(NS)
+    pos[:], vel[:], eff[:] = np.arange(12.0), -np.arange(12.0), np.full(12, 0.5)
+    m = deserialize_message(t.data(), JointState)
+    assert list(m.name) == names and list(m.velocity) == list(-np.arange(12.0))
+    _same(t.data(), m)
+
+
+def test_odometry():
+    t, pose, twist = odometry_template('odom', 'base_link')
+    t.set_stamp(NS)
+    pose[:] = [1, 2, 3, 0, 0, 0.6, 0.8]
+    twist[:] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    m = deserialize_message(t.data(), Odometry)
+    assert m.child_frame_id == 'base_link' and m.pose.pose.orientation.w == 0.8
+    assert m.twist.twist.angular.z == 0.6
+    _same(t.data(), m)
