@@ -42,7 +42,7 @@ def scipy_evaluate_map(params: Any, beta: Any, v: Any, alpha: Any, **_: Any) -> 
         rows[i, [K.O_STATUS, K.O_V, K.O_ALPHA, K.O_T_STANCE, K.O_T_FLIGHT, K.O_X, K.O_XD, K.O_X_TD]] = (
             code, r.next_v, r.next_alpha, r.stance_time, r.flight_time, r.liftoff.x, r.liftoff.xdot,
             r.x_touchdown)
-    ok = rows[:, K.O_STATUS] == 0
+    ok = rows[:, K.O_STATUS] == K.OK
     return rm.MapValues(v=rows[:, K.O_V].reshape(shape), alpha=rows[:, K.O_ALPHA].reshape(shape),
                         ok=ok.reshape(shape), rows=rows.reshape((*shape, K.NOUT)))
 

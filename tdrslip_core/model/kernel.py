@@ -21,6 +21,7 @@ from numba import njit, prange
 from scipy.integrate._ivp import dop853_coefficients as _dop
 
 from tdrslip_core.model import dynamics as _dyn
+from tdrslip_core.model.failures import Failure
 
 # The stage tableau: 12 stages, FSAL 13th evaluation for the error estimate.
 N_STAGES = int(_dop.N_STAGES)
@@ -32,17 +33,17 @@ C = np.ascontiguousarray(_dop.C[:N_STAGES], dtype=np.float64)  # stage times (to
 
 NSTATE = 6  # theta, phi, theta_dot, phi_dot, work of tau, damper dissipation
 
-# Status codes (names in tdrslip_core.model.stride.FAILURE_REASONS).
-OK = 0
-FAIL_NEGATIVE_FORCE_TD = 1
-FAIL_RIM_THROUGH_GROUND = 2
-FAIL_MASS_THROUGH_GROUND = 3
-FAIL_STANCE_TOO_LONG = 4
-FAIL_BACKWARD_LIFTOFF = 5
-FAIL_APEX_BELOW_TD = 6
-FAIL_SINGULAR = 7
-FAIL_NONFINITE = 8
-FAIL_BAD_TOUCHDOWN = 9
+# Status codes as plain ints, compile-time constants for numba (the list: failures.Failure).
+OK = int(Failure.OK)
+FAIL_NEGATIVE_FORCE_TD = int(Failure.NEGATIVE_FORCE_AT_TOUCHDOWN)
+FAIL_RIM_THROUGH_GROUND = int(Failure.RIM_THROUGH_GROUND)
+FAIL_MASS_THROUGH_GROUND = int(Failure.MASS_THROUGH_GROUND)
+FAIL_STANCE_TOO_LONG = int(Failure.STANCE_TOO_LONG)
+FAIL_BACKWARD_LIFTOFF = int(Failure.BACKWARD_LIFTOFF)
+FAIL_APEX_BELOW_TD = int(Failure.APEX_BELOW_TOUCHDOWN)
+FAIL_SINGULAR = int(Failure.SINGULAR_LEG)
+FAIL_NONFINITE = int(Failure.NON_FINITE)
+FAIL_BAD_TOUCHDOWN = int(Failure.BAD_TOUCHDOWN)
 
 # Output columns of a stride row.
 O_STATUS, O_V, O_ALPHA, O_T_STANCE, O_T_FLIGHT = 0, 1, 2, 3, 4

@@ -21,24 +21,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tdrslip_core.model import dynamics as dyn
+from tdrslip_core.model.failures import Failure
 from tdrslip_core.model.params import ModelParams
 
 FloatArray = NDArray[np.float64]
 
-#: Failure reasons by kernel status code: (name, description).
-FAILURE_REASONS: dict[int, tuple[str, str]] = {
-    0: ('ok', 'stride completed'),
-    1: ('negative_force_at_touchdown', 'vertical ground force negative at touchdown'),
-    2: ('rim_through_ground', 'rim end or joint reaches the ground (cos(phi - theta) <= 0)'),
-    3: ('mass_through_ground', 'mass reaches the ground in stance'),
-    4: ('stance_too_long', 'stance longer than the bound t_max'),
-    5: ('backward_liftoff', 'liftoff with xdot <= 0, eq. (11)'),
-    6: ('apex_below_touchdown', 'flight never reaches the touchdown height descending, eq. (12)'),
-    7: ('singular_leg', 'leg nearly straight: |sin phi + cos theta| < 0.02 (Jacobian singular)'),
-    8: ('non_finite', 'integration produced non-finite values'),
-    9: ('bad_touchdown', 'touchdown state not finite, negative speed or impossible leg pose'),
-}
-REASON_CODES = {name: code for code, (name, _) in FAILURE_REASONS.items()}
 
 DEFAULT_RTOL = 1e-11
 DEFAULT_ATOL = 1e-13
@@ -172,7 +159,7 @@ def _result_from_row(params: ModelParams, beta: float, v: float, alpha: float, r
     lo = LiftoffState(*(float(row[i]) for i in (K.O_TH, K.O_PH, K.O_THD, K.O_PHD,
                                                 K.O_X, K.O_Y, K.O_XD, K.O_YD)))
     return StrideResult(
-        ok=code == 0, reason=FAILURE_REASONS[code][0], beta=beta, v=v, alpha=alpha,
+        ok=code == Failure.OK, reason=Failure(code).reason, beta=beta, v=v, alpha=alpha,
         next_v=float(row[K.O_V]), next_alpha=float(row[K.O_ALPHA]),
         stance_time=float(row[K.O_T_STANCE]), flight_time=float(row[K.O_T_FLIGHT]),
         liftoff=lo, work_tau=float(row[K.O_WORK]), dissipated=float(row[K.O_DISS]),
@@ -219,7 +206,9 @@ def simulate_stride(params: ModelParams, beta: float, v: float, alpha: float, *,
     empty_t = np.empty(0)
     K.stride_one(p, beta, v, alpha, rtol, atol, t_max, empty_t, np.empty((1, K.NSTATE + 1)), row)
     stance = None
-    if samples and int(row[K.O_STATUS]) in (0, 5, 6):
+    # Stance ended at liftoff (flight checks come after): sample it.
+    if samples and int(row[K.O_STATUS]) in (Failure.OK, Failure.BACKWARD_LIFTOFF,
+                                            Failure.APEX_BELOW_TOUCHDOWN):
         t_end = float(row[K.O_T_STANCE])
         t_s = np.linspace(0.0, t_end, samples)[:-1]
         buf = np.empty((samples + 2, K.NSTATE + 1))
@@ -278,27 +267,27 @@ def _reference_stride(params: ModelParams, beta: float, v: float, alpha: float, 
     straight.direction = -1.0  # type: ignore[attr-defined]
 
     if fy0 < -1e-12:
-        row[K.O_STATUS] = 1
+        row[K.O_STATUS] = Failure.NEGATIVE_FORCE_AT_TOUCHDOWN
         return _result_from_row(params, beta, v, alpha, row, None)
     sol = solve_ivp(rhs, (0.0, t_max), [th0, ph0, thd0, phd0, 0.0, 0.0], method='DOP853',
                     rtol=rtol, atol=atol, events=[liftoff, rim, straight], dense_output=samples > 0,
                     first_step=1e-6)
     if sol.status == 1 and sol.t_events[0].size:
-        code = 0
+        code = Failure.OK
         t_end = float(sol.t_events[0][0])
         s_end = sol.y_events[0][0]
     elif sol.status == 1:
         which = 1 if sol.t_events[1].size else 2
-        code = 2 if which == 1 else 7
+        code = Failure.RIM_THROUGH_GROUND if which == 1 else Failure.SINGULAR_LEG
         t_end = float(sol.t_events[which][0])
         s_end = sol.y_events[which][0]
     else:
-        code = 4 if sol.status == 0 else 8
+        code = Failure.STANCE_TOO_LONG if sol.status == 0 else Failure.NON_FINITE
         t_end = float(sol.t[-1])
         s_end = sol.y[:, -1]
     th, ph, thd, phd = (float(s_end[0]), float(s_end[1]), float(s_end[2]), float(s_end[3]))
-    if code == 0 and liftoff(float(sol.t[1]), sol.y[:, 1]) <= 0.0 and fy0 <= 1e-12:
-        code = 1
+    if code == Failure.OK and liftoff(float(sol.t[1]), sol.y[:, 1]) <= 0.0 and fy0 <= 1e-12:
+        code = Failure.NEGATIVE_FORCE_AT_TOUCHDOWN
     x, y = dyn.mass_position(th, ph, p.l, p.r, p.phi0, beta)
     xd, yd = dyn.mass_velocity(th, ph, thd, phd, p.l, p.r)
     spring = 0.5 * p.k * (ph - p.phi0) ** 2
@@ -317,14 +306,14 @@ def _reference_stride(params: ModelParams, beta: float, v: float, alpha: float, 
         stance = _trajectory(params, beta, t_s, q[:, :4])
         ok = stance.fy >= K.FRICTION_MIN_FY
         row[K.O_FRICTION] = float(np.max(np.abs(stance.fx[ok]) / stance.fy[ok])) if ok.any() else 0.0
-    if code == 0:
+    if code == Failure.OK:
         if not xd > 0.0:
-            code = 5
+            code = Failure.BACKWARD_LIFTOFF
         else:
             disc = yd * yd + 2.0 * (y - y_td)
             tf = yd + math.sqrt(disc) if disc > 0.0 else -1.0
             if not tf > 0.0:
-                code = 6
+                code = Failure.APEX_BELOW_TOUCHDOWN
             else:
                 yd_td = yd - tf
                 row[K.O_T_FLIGHT] = tf

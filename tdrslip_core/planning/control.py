@@ -394,10 +394,9 @@ def simulate_strides(point: OperatingPoint, v0: float, alpha0: float, n: int, *,
         us.append(np.asarray(u, dtype=np.float64))
         if not bool(m.ok):
             from tdrslip_core.model import kernel as K
-            from tdrslip_core.model.stride import FAILURE_REASONS
+            from tdrslip_core.model.failures import Failure
 
-            code = int(np.asarray(m.rows).reshape(-1)[K.O_STATUS])
-            failure = FAILURE_REASONS.get(code, (f'status {code}', ''))[0]
+            failure = Failure(int(np.asarray(m.rows).reshape(-1)[K.O_STATUS])).reason
             break
         vs.append(float(m.v))
         als.append(float(m.alpha))

@@ -119,7 +119,8 @@ def _design(args: argparse.Namespace) -> int:
 
 
 def _identify(args: argparse.Namespace) -> int:
-    from tdrslip_core.damper import TABLE_II_K_T, identify_free_vibration, read_decay_csv
+    from tdrslip_core.damper import TABLE_II_K_T, identify_free_vibration
+    from tdrslip_ros.io.decay_csv import read_decay_csv
 
     k_t = TABLE_II_K_T if args.k_t is None else args.k_t
     t, angle = read_decay_csv(args.file)  # its errors already name the file

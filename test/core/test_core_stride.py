@@ -12,17 +12,17 @@ import pytest
 from tdrslip_core.maps.return_map import evaluate_map
 from tdrslip_core.model import dynamics as dyn
 from tdrslip_core.model import kernel as K  # row columns of the batched map's raw rows
+from tdrslip_core.model.failures import Failure
 from tdrslip_core.model.params import ModelParams
 from tdrslip_core.model.stride import (
     DEFAULT_ATOL,
     DEFAULT_RTOL,
-    FAILURE_REASONS,
     StrideResult,
     simulate_stride,
 )
 
-REASON_NAMES = {name for name, _ in FAILURE_REASONS.values()}
-CODE = {name: code for code, (name, _) in FAILURE_REASONS.items()}
+REASON_NAMES = {f.reason for f in Failure}
+CODE = {f.reason: int(f) for f in Failure}
 
 R_SLIP = ModelParams(k=5.0, c=0.0, tau=0.0)
 TDR = ModelParams(k=5.0, c=1.0, tau=0.3)
@@ -237,7 +237,7 @@ def test_every_failure_is_named_and_where_the_physics_puts_it() -> None:
         n_all += b.size
         for i in range(b.size):
             row = rows[i]
-            name = FAILURE_REASONS[int(row[K.O_STATUS])][0]
+            name = Failure(int(row[K.O_STATUS])).reason
             assert name in REASON_NAMES
             seen.add(name)
             if name != 'ok':
@@ -338,7 +338,7 @@ def test_stance_bound_and_bad_touchdown_are_named() -> None:
     # The batched map does no argument checks: a non-finite or negative speed is a named failure.
     m = evaluate_map(TDR, b, np.array([math.nan, -1.0, v]), a)
     assert m.ok.tolist() == [False, False, True]
-    assert [FAILURE_REASONS[int(c)][0] for c in m.rows[:2, K.O_STATUS]] == ['bad_touchdown'] * 2
+    assert [Failure(int(c)).reason for c in m.rows[:2, K.O_STATUS]] == ['bad_touchdown'] * 2
     assert np.isnan(m.v[:2]).all() and np.isnan(m.alpha[:2]).all()
 
 
@@ -355,7 +355,7 @@ def test_reference_agrees_on_failure_reasons() -> None:
         a = rng.uniform(0.01, 1.55, n)
         rows = evaluate_map(p, b, v, a).rows
         for i in range(n):
-            name = FAILURE_REASONS[int(rows[i, K.O_STATUS])][0]
+            name = Failure(int(rows[i, K.O_STATUS])).reason
             if name not in shared:
                 continue  # the reference has no singular-leg guard or step bound
             if name in ('ok', 'backward_liftoff', 'apex_below_touchdown') and \
@@ -378,7 +378,7 @@ def test_zero_force_touchdown_is_handled() -> None:
             continue
         for i in range(b.size):
             row = rows[i]
-            name = FAILURE_REASONS[int(row[K.O_STATUS])][0]
+            name = Failure(int(row[K.O_STATUS])).reason
             if _pulls_right_after_touchdown(p, b[i], v[i], a[i]):
                 if name != 'negative_force_at_touchdown':
                     pulls.append((b[i], v[i], a[i], name))
@@ -398,7 +398,7 @@ def test_no_liftoff_with_the_rim_through_the_ground() -> None:
         lifted = np.isin(st, [0, 5, 6])
         cu = np.cos(rows[:, K.O_PH] - rows[:, K.O_TH])
         for i in np.flatnonzero(lifted & (cu <= 0.0)):
-            bad.append((p.k, p.c, p.tau, b[i], v[i], a[i], FAILURE_REASONS[st[i]][0]))
+            bad.append((p.k, p.c, p.tau, b[i], v[i], a[i], Failure(st[i]).reason))
     assert not bad, f'{len(bad)} liftoffs with the rim through the ground, e.g. {bad[:2]}'
 
 

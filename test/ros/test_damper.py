@@ -22,10 +22,10 @@ from tdrslip_core.damper import (
     design_damping,
     dynamic_viscosity,
     identify_free_vibration,
-    read_decay_csv,
     resolve_damper,
 )
 from tdrslip_ros.cli import main as cli_main
+from tdrslip_ros.io.decay_csv import read_decay_csv
 
 OILS = {row.name: row for row in TABLE_II}
 
