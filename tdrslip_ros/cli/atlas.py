@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -76,6 +77,7 @@ def cmd_atlas(args: argparse.Namespace) -> int:
         bar.total = total
         bar.update(done - bar.n)
 
+    t0 = time.perf_counter()
     try:
         atlas = run_sweep(spec, args.out, workers=args.workers, scheduler=args.scheduler,
                           progress=progress)
@@ -94,5 +96,6 @@ def cmd_atlas(args: argparse.Namespace) -> int:
     tdr = atlas.select(kind='tdr')
     rs = atlas.select(kind='rslip')
     print(f'atlas: {len(tdr)} TDR-SLIP fixed points ({sum(p.is_stable for p in tdr)} stable), '
-          f'{len(rs)} R-SLIP ({sum(p.is_stable for p in rs)} stable) -> {args.out}')
+          f'{len(rs)} R-SLIP ({sum(p.is_stable for p in rs)} stable) -> {args.out} '
+          f'({time.perf_counter() - t0:.0f} s)')
     return 0

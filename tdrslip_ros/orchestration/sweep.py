@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import json
 import os
-import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
@@ -143,7 +142,6 @@ def run_sweep(spec: AtlasSpec, out: Path, *, workers: int | None = None, schedul
     if progress is not None:
         progress(total - len(todo), total)
     journal = _Journal(jpath, spec)
-    t0 = time.perf_counter()
     try:
         stream = (_dask_results(spec, todo, scheduler) if scheduler
                   else _local_results(spec, todo, n_workers))
@@ -154,8 +152,8 @@ def run_sweep(spec: AtlasSpec, out: Path, *, workers: int | None = None, schedul
                 progress(len(done), total)
     finally:
         journal.close()
-    meta = {'elapsed_s_last_run': time.perf_counter() - t0, 'cells': total,
-            'scheduler': scheduler or f'local x{n_workers}'}
+    # No wall times in the file: the same spec gives the same bytes (the CLI prints the time taken).
+    meta = {'cells': total, 'scheduler': scheduler or f'local x{n_workers}'}
     atlas = assemble(spec, done, meta)
     out.parent.mkdir(parents=True, exist_ok=True)
     atlas.save(out)
