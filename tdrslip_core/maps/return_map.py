@@ -22,7 +22,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tdrslip_core.model.params import ModelParams
+from tdrslip_core.model.params import ModelParams, ParameterError
 from tdrslip_core.model.stride import (
     DEFAULT_ATOL,
     DEFAULT_RTOL,
@@ -81,7 +81,7 @@ def evaluate_map(params: ModelParams | Sequence[ModelParams], beta: FloatArray |
         prow = np.ascontiguousarray(np.stack([params_row(p) for p in params]))
         if prow.shape[0] != b1.size:
             msg = f'params has {prow.shape[0]} models for {b1.size} states'
-            raise ValueError(msg)
+            raise ParameterError(msg)
     rows = K.stride_batch(prow, b1, v1, a1, rtol, atol, t_max)
     ok = rows[:, K.O_STATUS] == K.OK
     return MapValues(v=rows[:, K.O_V].reshape(shape), alpha=rows[:, K.O_ALPHA].reshape(shape),
@@ -129,7 +129,7 @@ def map_jacobian(params: ModelParams, beta: float, v: float, alpha: float, *,
         return np.array([[(m.v[1] - m.v[0]) / hv, (m.v[2] - m.v[0]) / ha],
                          [(m.alpha[1] - m.alpha[0]) / hv, (m.alpha[2] - m.alpha[0]) / ha]])
     msg = f"method = {method!r} must be 'central' or 'forward'"
-    raise ValueError(msg)
+    raise ParameterError(msg)
 
 
 @dataclass(frozen=True)
@@ -193,14 +193,14 @@ class SearchGrid:
     def __post_init__(self) -> None:
         if not 0.0 < self.v_min < self.v_max or not math.isfinite(self.v_max):
             msg = f'v range ({self.v_min!r}, {self.v_max!r}) must satisfy 0 < v_min < v_max'
-            raise ValueError(msg)
+            raise ParameterError(msg)
         if not 0.0 < self.alpha_min < self.alpha_max < math.pi / 2:
             msg = (f'alpha range ({self.alpha_min!r}, {self.alpha_max!r}) rad must lie in '
                    f'(0, pi/2) with alpha_min < alpha_max')
-            raise ValueError(msg)
+            raise ParameterError(msg)
         if self.n_v < 2 or self.n_alpha < 2:
             msg = f'n_v = {self.n_v!r} and n_alpha = {self.n_alpha!r} must be >= 2'
-            raise ValueError(msg)
+            raise ParameterError(msg)
 
     def v_values(self) -> FloatArray:
         return np.linspace(self.v_min, self.v_max, self.n_v)
@@ -405,12 +405,12 @@ def find_fixed_points(params: ModelParams, betas: Sequence[float] | FloatArray, 
     conservative = params.is_conservative
     if v_values is not None and not conservative:
         msg = 'v_values applies to R-SLIP only (c = tau = 0): a dissipative model selects v itself'
-        raise ValueError(msg)
+        raise ParameterError(msg)
     speeds = np.asarray(g.v_values() if v_values is None else v_values, dtype=np.float64)
     betas = np.asarray(betas, dtype=np.float64)
     if betas.ndim != 1 or not np.all(np.isfinite(betas)) or np.any(betas <= 0) or np.any(betas >= math.pi):
         msg = 'betas must be finite landing angles in (0, pi) rad'
-        raise ValueError(msg)
+        raise ParameterError(msg)
     found: list[FixedPoint] = []
     for ib, beta in enumerate(betas):
         b = float(beta)

@@ -26,6 +26,10 @@ from tdrslip_core.model import dynamics as _dyn
 
 G_EARTH = 9.80665
 
+
+class ParameterError(ValueError):
+    """A model input (parameter, state, grid) is outside its domain; the message names it."""
+
 #: Longest relaxation time c_t / k_t of a leg's spring-damper, in units of sqrt(l0 / g) (about one
 #: stance at the paper's speeds). The model's passive joint is massless, so its angle relaxes with
 #: exactly c / k (eq. (6) with no joint inertia): a slower damper keeps the spring from compressing
@@ -41,14 +45,14 @@ def _check(name: str, value: float, *, low: float = 0.0, high: float = math.inf,
         x = float(value)
     except (TypeError, ValueError):
         msg = f'{name} must be a number, got {value!r}'
-        raise ValueError(msg) from None
+        raise ParameterError(msg) from None
     lo_ok = x > low if low_open else x >= low
     hi_ok = x < high if high_open else x <= high
     if not math.isfinite(x) or not lo_ok or not hi_ok:
         lo_b = '(' if low_open else '['
         hi_b = ')' if high_open else ']'
         msg = f'{name} = {value!r} is outside the allowed range {lo_b}{low:g}, {high:g}{hi_b}'
-        raise ValueError(msg)
+        raise ParameterError(msg)
     return x
 
 
@@ -116,7 +120,7 @@ class ModelParams:
         if l <= 0.0:
             msg = (f'r_over_l0 = {r_over_l0!r} with phi0 = {math.degrees(p0):g} deg leaves no upper '
                    f'segment (l = {l:g}); need r (1 - cos phi0) < 1')
-            raise ValueError(msg)
+            raise ParameterError(msg)
         return cls(l=l, r=r, phi0=p0, k=k, c=c, tau=tau, tau_rise=tau_rise)
 
 
@@ -149,11 +153,11 @@ class RobotParams:
         if isinstance(self.legs_in_stance, bool) or not isinstance(self.legs_in_stance, int) \
                 or self.legs_in_stance < 1:
             msg = f'legs_in_stance = {self.legs_in_stance!r} must be an integer >= 1'
-            raise ValueError(msg)
+            raise ParameterError(msg)
         if self.r * (1.0 - math.cos(self.phi0)) >= self.l0:
             msg = (f'r = {self.r!r} m with phi0 = {math.degrees(self.phi0):g} deg is geometrically '
                    f'impossible for l0 = {self.l0!r} m: need r (1 - cos phi0) < l0')
-            raise ValueError(msg)
+            raise ParameterError(msg)
 
     @property
     def l(self) -> float:

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from tdrslip_core.model import dynamics as dyn
 from tdrslip_core.model.failures import Failure
-from tdrslip_core.model.params import ModelParams
+from tdrslip_core.model.params import ModelParams, ParameterError
 
 FloatArray = NDArray[np.float64]
 
@@ -115,13 +115,13 @@ def _check_state(beta: float, v: float, alpha: float) -> None:
     for name, value in (('beta', beta), ('v', v), ('alpha', alpha)):
         if not math.isfinite(value):
             msg = f'{name} = {value!r} must be finite'
-            raise ValueError(msg)
+            raise ParameterError(msg)
     if v < 0.0:
         msg = f'v = {v!r} must be >= 0'
-        raise ValueError(msg)
+        raise ParameterError(msg)
     if not 0.0 < beta < math.pi:
         msg = f'beta = {beta!r} rad is outside (0, pi)'
-        raise ValueError(msg)
+        raise ParameterError(msg)
 
 
 def params_row(params: ModelParams) -> FloatArray:
@@ -192,13 +192,13 @@ def simulate_stride(params: ModelParams, beta: float, v: float, alpha: float, *,
     _check_state(beta, v, alpha)
     if samples < 0 or samples == 1:
         msg = f'samples = {samples!r} must be 0 or >= 2'
-        raise ValueError(msg)
+        raise ParameterError(msg)
     if method == 'reference':
         return _reference_stride(params, beta, v, alpha, samples=samples, rtol=rtol, atol=atol,
                                  t_max=t_max)
     if method != 'compiled':
         msg = f"method = {method!r} must be 'compiled' or 'reference'"
-        raise ValueError(msg)
+        raise ParameterError(msg)
     from tdrslip_core.model import kernel as K
 
     p = params_row(params)

@@ -50,6 +50,16 @@ def writable_file(path: Path, option: str) -> None:
         raise CliError(msg)
 
 
+#: Packages whose error classes carry messages for the user (bad input, each naming what is wrong).
+_OWN_PACKAGES = ('tdrslip_core', 'tdrslip_ros', 'hexapod_sim_node')
+
+
+def _is_user_error(exc: BaseException) -> bool:
+    """CliError or one of the packages' own error classes (AtlasError, BagError, ParameterError,
+    ...); a builtin ValueError, KeyError or TypeError is a bug and keeps its traceback."""
+    return any(cls.__module__.split('.')[0] in _OWN_PACKAGES for cls in type(exc).__mro__)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog='tdrslip',
@@ -58,13 +68,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument('--version', action='version', version=f'tdrslip {__version__}')
     subparsers = parser.add_subparsers(dest='command', metavar='COMMAND')
     for name in _COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name == name:  # group not written yet
-                continue
-            raise
-        module.register(subparsers)
+        importlib.import_module(name).register(subparsers)
     return parser
 
 
@@ -76,19 +80,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     try:
         return int(args.func(args) or 0)
-    except CliError as exc:
-        print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
-        return 2
-    except ValueError as exc:
-        print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
-        return 2
+    except BrokenPipeError:  # output piped into head and the like
+        sys.stderr.close()
+        return 0
     except OSError as exc:  # a file or connection the user named: one line, not a traceback
         where = f'{exc.filename}: ' if exc.filename else ''
         print(f'tdrslip {args.command}: error: {where}{exc.strerror or exc}', file=sys.stderr)
         return 2
-    except BrokenPipeError:  # output piped into head and the like
-        sys.stderr.close()
-        return 0
+    except Exception as exc:
+        if not _is_user_error(exc):
+            raise  # a bug: the traceback says where
+        print(f'tdrslip {args.command}: error: {exc}', file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f'tdrslip {args.command}: interrupted', file=sys.stderr)
         return 130

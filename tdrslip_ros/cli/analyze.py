@@ -24,15 +24,11 @@ def register(subparsers: Any) -> None:
 
 
 def cmd_analyze(args: argparse.Namespace) -> int:
-    from tdrslip_ros.io.bag_reader import BagReadError
     from tdrslip_ros.reporting.experiment_report import AnalysisOptions, PlateLayout, write_report
 
     opts = AnalysisOptions() if args.plates is None else AnalysisOptions(plates=PlateLayout(*args.plates))
     out = args.out or args.dirs[0] / 'analysis'
-    try:
-        summary, warnings, rows = write_report(args.dirs, out, opts, plots=not args.no_plots)
-    except BagReadError as exc:
-        raise ValueError(str(exc)) from None
+    summary, warnings, rows = write_report(args.dirs, out, opts, plots=not args.no_plots)
     for w in warnings:
         print(f'tdrslip analyze: warning: {w}', file=sys.stderr)
     print(f"{'experiment':<24} {'ok/fail':>7} {'strides':>7} {'req m/s':>8} {'avg m/s':>8} {'flight %':>9} "

@@ -13,6 +13,8 @@ import json
 import math
 from typing import Any
 
+from tdrslip_ros.cli import CliError
+
 
 def _positive_float(text: str) -> float:
     try:
@@ -80,16 +82,16 @@ def _design(args: argparse.Namespace) -> int:
     if args.inner_radius >= args.outer_radius:
         msg = (f'--inner-radius ({args.inner_radius:g} m) must be smaller than '
                f'--outer-radius ({args.outer_radius:g} m)')
-        raise ValueError(msg)
+        raise CliError(msg)
     if args.viscosity_cst is not None:
         if args.density is None:
             msg = '--density is required with --viscosity-cst'
-            raise ValueError(msg)
+            raise CliError(msg)
         viscosity = dynamic_viscosity(args.viscosity_cst, args.density)
     else:
         if args.density is not None:
             msg = '--density only applies with --viscosity-cst (--viscosity is already in Pa s)'
-            raise ValueError(msg)
+            raise CliError(msg)
         viscosity = args.viscosity
     c_t = design_damping(args.inner_radius, args.outer_radius, args.length, viscosity)
     if args.json:
@@ -128,7 +130,7 @@ def _identify(args: argparse.Namespace) -> int:
         fit = identify_free_vibration(t, angle, k_t)
     except ValueError as exc:
         msg = f'{args.file}: {exc}'
-        raise ValueError(msg) from None
+        raise CliError(msg) from None
     if args.json:
         out: dict[str, Any] = {'file': str(args.file), 'k_t': k_t}
         for key in ('natural_frequency', 'decay_rate', 'c_over_k', 'c_t', 'damped_frequency'):

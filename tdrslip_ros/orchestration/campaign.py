@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import subprocess
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -361,19 +360,9 @@ def analyse(out: Path, analysis_out: Path | None = None) -> Analysis:
     target = analysis_out or Path(out) / ANALYSIS
     if not folders:
         msg = f'{out}: no experiment folder holds a bag; nothing to analyse'
-        raise ValueError(msg)
-    try:
-        from tdrslip_ros.reporting.experiment_report import write_report
-    except ImportError:
-        exe = Path(sys.executable).parent / 'tdrslip'
-        cmd = [str(exe), 'analyze', *map(str, folders), '--out', str(target)]
-        done = subprocess.run(cmd, capture_output=True, text=True)
-        if done.returncode != 0:
-            msg = f'tdrslip analyze failed: {(done.stderr.strip().splitlines() or ["(no output)"])[-1]}'
-            raise ValueError(msg) from None
-        doc = json.loads((target / 'summary.json').read_text())
-        return Analysis(dict(doc['experiments']), list(doc.get('comparison', [])),
-                        list(doc.get('warnings', [])), target)
+        raise ExperimentConfigError(msg)
+    from tdrslip_ros.reporting.experiment_report import write_report
+
     summary, warnings, rows = write_report(folders, target)
     return Analysis(summary, rows, list(warnings), target)
 
