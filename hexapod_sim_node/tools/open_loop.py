@@ -23,7 +23,8 @@ def clock_angle(s: np.ndarray, q_touchdown: float, sweep: float) -> np.ndarray:
     f = s - k
     stance = q_touchdown + sweep * (f / 0.5)
     flight = q_touchdown + sweep + (2.0 * math.pi - sweep) * ((f - 0.5) / 0.5)
-    return 2.0 * math.pi * k + np.where(f < 0.5, stance, flight)
+    angle: np.ndarray = 2.0 * math.pi * k + np.where(f < 0.5, stance, flight)
+    return angle
 
 
 def tripod_trajectory(t: np.ndarray, *, period: float = 1.0, ramp: float = 0.5, start: float = 0.2,

@@ -163,7 +163,7 @@ def _identify(args: argparse.Namespace) -> int:
 def _table(args: argparse.Namespace) -> int:
     from tdrslip_core.damper import DAMPER_PRESETS, TABLE_II, TABLE_II_K_T
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for oil in TABLE_II:
         c_over_k = 2.0 * oil.decay_rate / oil.natural_frequency ** 2
         rows.append({

@@ -42,7 +42,7 @@ def _non_negative(name: str):  # type: ignore[no-untyped-def]
     finite = _finite(name)
 
     def parse(text: str) -> float:
-        value = finite(text)
+        value: float = finite(text)
         if value < 0.0:
             msg = f'{name}: {text!r} must be >= 0'
             raise argparse.ArgumentTypeError(msg)

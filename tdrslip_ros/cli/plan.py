@@ -57,7 +57,7 @@ def load_robot(path: Path | None) -> Any:
     return robot_params(_robot_config(path), c_t=0.0, tau=0.0)
 
 
-def robot_params(cfg: Any, **changes: float) -> Any:
+def robot_params(cfg: Any, **changes: Any) -> Any:
     """The RobotParams of a RobotConfig (its mass, hip height l0, rim, rest angle and spring), with
     ``changes`` (e.g. c_t, tau) on top."""
     from tdrslip_core.model.params import RobotParams

@@ -45,11 +45,12 @@ def quat_mul(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, floa
             aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
 
 
-def quat_rotate(q: Sequence[float], v: Sequence[float]) -> np.ndarray:
+def quat_rotate(q: Sequence[float], v: Sequence[float] | np.ndarray) -> np.ndarray:
     x, y, z, w = q
     u = np.array([x, y, z])
     vv = np.asarray(v, dtype=float)
-    return 2.0 * np.dot(u, vv) * u + (w * w - np.dot(u, u)) * vv + 2.0 * w * np.cross(u, vv)
+    rotated: np.ndarray = 2.0 * np.dot(u, vv) * u + (w * w - np.dot(u, u)) * vv + 2.0 * w * np.cross(u, vv)
+    return rotated
 
 
 @dataclass(frozen=True)

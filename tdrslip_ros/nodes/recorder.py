@@ -196,7 +196,7 @@ class RecorderNode(Node):
         self._tf_channels: tuple[int, int] | None = None
         self._skipped: set[str] = set()
         self._last_wait_log = -WAIT_LOG_PERIOD_S
-        self._clock = self.get_clock()
+        self._sim_clock = self.get_clock()
         # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
         # started /clock must not stop them.
         wall = Clock(clock_type=ClockType.STEADY_TIME)
@@ -268,7 +268,7 @@ class RecorderNode(Node):
         channel = self._writer.add_topic(spec)
         qos = subscription_qos(offered, self._depth)
         write = self._writer.write
-        clock = self._clock
+        clock = self._sim_clock
         self._add_tf_hook(topic, msg_class, channel)
         hooks = self._hooks
 
@@ -293,7 +293,7 @@ class RecorderNode(Node):
         per message (its wait-set rebuild and coroutine wrapping cost ~3x the write; the sensor
         topics arrive interleaved, so draining only the woken topic still cost a wake-up each)."""
         write = self._writer.write
-        clock = self._clock
+        clock = self._sim_clock
         hooks = self._hooks
         for _ in range(DRAIN_ROUNDS):
             taken_any = False

@@ -230,7 +230,7 @@ def with_params(config: ExperimentConfig, assignments: Sequence[str]) -> Experim
     import dataclasses
 
     params = list(config.params)
-    changes: dict[str, float] = {}
+    changes: dict[str, Any] = {}
     for text in assignments:
         head, sep, value = text.partition(':=')
         node, colon, key = head.partition(':')
@@ -398,6 +398,7 @@ class _Proc:
         return f'{self.exe} {how}: {_last_line(self.log)}'
 
 
+_prctl: Callable[..., int] | None
 try:
     _prctl = ctypes.CDLL(None, use_errno=True).prctl  # resolved here: no dlopen after fork
 except (OSError, AttributeError):  # not Linux
