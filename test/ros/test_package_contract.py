@@ -172,6 +172,15 @@ def test_package_xml_is_format_3_ament_python() -> None:
     assert pkg.version == _setup_keywords()['version'] == __version__
 
 
+def test_license_file_matches_package_xml() -> None:
+    from catkin_pkg.package import parse_package
+
+    licenses = [str(x) for x in parse_package(str(REPO / 'package.xml')).licenses]
+    assert licenses == ['BSD-3-Clause'] == [_setup_keywords()['license']]
+    text = (REPO / 'LICENSE').read_text()
+    assert text.startswith('BSD 3-Clause License') and 'Neither the name of the copyright holder' in text
+
+
 @pytest.mark.parametrize('name', sorted(_console_scripts()))
 def test_entry_point_target_is_importable(name: str) -> None:
     module_name, _, attr = _console_scripts()[name].partition(':')

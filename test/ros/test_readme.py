@@ -84,3 +84,32 @@ def test_inline_tdrslip_commands_parse() -> None:
         if placeholder or not any(w.startswith('-') or '/' in w for w in span.split()):
             continue  # a synopsis or a command's name, not a command line
         _check(words(span, VARIABLES))
+
+
+def _layout_entries() -> list[tuple[int, str]]:
+    """(indent, name) of each entry of README's Layout block (the first word of a line)."""
+    text = (REPO / 'README.md').read_text()
+    block = text.split('## Layout', 1)[1].split('```', 2)[1]
+    entries = []
+    for line in block.splitlines():
+        if line.strip() and not line.startswith(' ' * 8):
+            name = line.split()[0]
+            entries.append((len(line) - len(line.lstrip()), name))
+    return entries
+
+
+def test_readme_layout_matches_the_tree() -> None:
+    """Every folder and file the Layout section names exists; every package and subpackage is named."""
+    named: set[str] = set()
+    parent = ''
+    for indent, name in _layout_entries():
+        path = f'{parent}{name}' if indent else name
+        if not indent:
+            parent = name if name.endswith('/') else ''
+        named.add(path.rstrip('/'))
+        assert (REPO / path).exists(), f'README Layout names {path}, which does not exist'
+    packages = {p.parent.relative_to(REPO).as_posix()
+                for top in ('tdrslip_core', 'tdrslip_ros', 'hexapod_sim_node')
+                for p in (REPO / top).rglob('__init__.py')}
+    missing = sorted(packages - named)
+    assert missing == [], f'packages missing from README Layout: {missing}'
