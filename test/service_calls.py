@@ -9,7 +9,8 @@ and a read-only call (list, describe, get) is sent again when no answer comes.
 from __future__ import annotations
 
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 # Long enough for the server's side of discovery to catch up on a loaded machine.
 SETTLE_S = 1.0

@@ -202,10 +202,10 @@ def test_launch_files_compile_and_start_only_existing_executables() -> None:
 
 def _list_parameters(node: Any, executor: Any, name: str) -> set[str]:
     from rcl_interfaces.srv import ListParameters
-
     from service_calls import call_idempotent, ready_client
 
-    client = ready_client(node, executor, ListParameters, f'/{name}/list_parameters')
+    # The planner serves its parameters once its first plan is made: seconds, or minutes on busy cores.
+    client = ready_client(node, executor, ListParameters, f'/{name}/list_parameters', timeout=240.0)
     return set(call_idempotent(executor, client, ListParameters.Request()).result.names)
 
 
