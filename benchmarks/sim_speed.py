@@ -22,7 +22,6 @@ import dataclasses
 import math
 import os
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
@@ -41,6 +40,7 @@ from hexapod_sim_node.tools.open_loop import tripod_trajectory  # noqa: E402
 from hexapod_sim_node.trajectory import HipCommander  # noqa: E402
 from hexapod_sim_node.world import World, load_sim_config  # noqa: E402
 from tdrslip_ros.graph import HIP_JOINTS  # noqa: E402
+from tdrslip_ros.io.cdr import read_stamp  # noqa: E402
 
 
 def physics_alone(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray
@@ -96,7 +96,7 @@ def full_node(duration: float, t: np.ndarray, q: np.ndarray, q0: np.ndarray,
               '/force_plate_1/wrench': WrenchStamped, '/force_plate_2/wrench': WrenchStamped}
     for topic, msg_type in topics.items() if listen else ():
         def cb(data: bytes, topic: str = topic) -> None:
-            struct.unpack_from('<iI', data, 4)
+            read_stamp(data)
             counts[topic] += 1
         node.create_subscription(msg_type, topic, cb, qos, raw=True)
     finals: list[dict[str, str]] = []

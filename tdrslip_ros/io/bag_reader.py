@@ -52,6 +52,7 @@ from tdrslip_ros.graph import (
     TRAJECTORY_TOPIC,
     plate_of_topic,
 )
+from tdrslip_ros.io import cdr
 from tdrslip_ros.io.bags import BagError, ScanResult, find_storage, scan
 
 FloatArray = npt.NDArray[np.float64]
@@ -132,27 +133,12 @@ class RunData:
         return np.asarray(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)), dtype=np.float64)
 
 
-# --- CDR layout ---------------------------------------------------------------------------------
-
-def _align(off: int, n: int) -> int:
-    """Align an offset into the CDR buffer (offsets count the 4-byte encapsulation header)."""
-    rel = off - 4
-    return 4 + (rel + n - 1) // n * n
-
-
-def _skip_string(raw: bytes, off: int) -> int:
-    off = _align(off, 4)
-    (n,) = struct.unpack_from('<I', raw, off)
-    return off + 4 + int(n)
-
-
-def _skip_header(raw: bytes) -> int:
-    return _skip_string(raw, 12)  # stamp (8 bytes after the encapsulation header), frame_id
-
+# --- CDR layout (tdrslip_ros.io.cdr) ------------------------------------------------------------
 
 def _stamps(block: npt.NDArray[np.uint8]) -> FloatArray:
-    sec = block[:, 4:8].copy().view('<i4')[:, 0].astype(np.float64)
-    nsec = block[:, 8:12].copy().view('<u4')[:, 0].astype(np.float64)
+    s = cdr.HEADER_SIZE
+    sec = block[:, s:s + 4].copy().view('<i4')[:, 0].astype(np.float64)
+    nsec = block[:, s + 4:s + 8].copy().view('<u4')[:, 0].astype(np.float64)
     return np.asarray(sec + nsec * 1e-9, dtype=np.float64)
 
 
@@ -172,7 +158,7 @@ def _stack(raws: Sequence[bytes]) -> npt.NDArray[np.uint8] | None:
 def _decode_wrench(raws: Sequence[bytes], deser: Any) -> tuple[FloatArray, FloatArray]:
     block = _stack(raws)
     if block is not None:
-        off = _align(_skip_header(raws[0]), 8)
+        off = cdr.align(cdr.after_header(raws[0]), 8)
         return _stamps(block), _doubles(block, off, 3)
     msgs = [deser(r, WRENCH_TYPE) for r in raws]
     t = np.array([m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in msgs])
@@ -183,7 +169,7 @@ def _decode_wrench(raws: Sequence[bytes], deser: Any) -> tuple[FloatArray, Float
 def _decode_odom(raws: Sequence[bytes], deser: Any) -> tuple[FloatArray, ...]:
     block = _stack(raws)
     if block is not None:
-        off = _align(_skip_string(raws[0], _skip_header(raws[0])), 8)  # child_frame_id
+        off = cdr.align(cdr.skip_string(raws[0], cdr.after_header(raws[0])), 8)  # child_frame_id
         pose = _doubles(block, off, 7)
         twist = _doubles(block, off + 8 * (7 + 36), 6)
         t = _stamps(block)
@@ -206,20 +192,20 @@ def _decode_joints(raws: Sequence[bytes], deser: Any
     block = _stack(raws)
     if block is not None:
         raw = raws[0]
-        off = _align(_skip_header(raw), 4)
+        off = cdr.align(cdr.after_header(raw), 4)
         (count,) = struct.unpack_from('<I', raw, off)
         off += 4
         names = []
         for _ in range(count):
-            off = _align(off, 4)
+            off = cdr.align(off, 4)
             (n,) = struct.unpack_from('<I', raw, off)
             names.append(raw[off + 4:off + 4 + n - 1].decode())
             off += 4 + n
         cols = []
         for _ in range(2):  # position, velocity
-            off = _align(off, 4)
+            off = cdr.align(off, 4)
             (k,) = struct.unpack_from('<I', raw, off)
-            off = _align(off + 4, 8)
+            off = cdr.align(off + 4, 8)
             cols.append(_doubles(block, off, k) if k == count else np.full((len(raws), count), np.nan))
             off += 8 * k
         return _stamps(block), tuple(names), cols[0], cols[1]

@@ -1,4 +1,6 @@
-"""Pre-serialized (CDR) messages that the sim loop updates in place and publishes as bytes.
+"""The CDR layout of the messages the simulator publishes: written (templates) and read (offsets).
+
+Writing: pre-serialized messages that the sim loop updates in place and publishes as bytes.
 
 Publishing a Python message from rclpy converts it field by field (~11 us for a WrenchStamped
 here); publishing ready CDR bytes costs ~4 us. Each template is laid out once (little-endian
@@ -6,6 +8,9 @@ CDR, XCDR1 as Fast DDS writes for ROS 2: primitives aligned to their size from t
 payload, after the 4-byte encapsulation header); the loop then writes the stamp and the numeric
 fields through numpy views. test_sim_cdr.py checks every template against rclpy's own
 serialize_message.
+
+Reading (the bag reader's fast path): `align`, `skip_string`, `after_header` and `STAMP` walk the
+same layout.
 """
 
 from __future__ import annotations
@@ -15,7 +20,32 @@ import struct
 import numpy as np
 
 _ENCAPSULATION = b'\x00\x01\x00\x00'  # CDR, little endian
-_STAMP = struct.Struct('<iI')
+HEADER_SIZE = len(_ENCAPSULATION)  # offsets into a CDR buffer count the encapsulation header
+STAMP = struct.Struct('<iI')  # builtin_interfaces/Time (sec, nanosec), first in every stamped message
+
+
+def align(offset: int, n: int) -> int:
+    """`offset` rounded up to a multiple of `n` counted from the start of the payload."""
+    rel = offset - HEADER_SIZE
+    return HEADER_SIZE + (rel + n - 1) // n * n
+
+
+def skip_string(raw: bytes, offset: int) -> int:
+    """The offset after the string (u32 length with its NUL, then the bytes) at `offset`."""
+    offset = align(offset, 4)
+    (n,) = struct.unpack_from('<I', raw, offset)
+    return offset + 4 + int(n)
+
+
+def after_header(raw: bytes) -> int:
+    """The offset after a std_msgs/Header (stamp, frame_id) at the start of the payload."""
+    return skip_string(raw, HEADER_SIZE + STAMP.size)
+
+
+def read_stamp(raw: bytes) -> tuple[int, int]:
+    """(sec, nanosec) of a stamped message (or of a Clock)."""
+    sec, nanosec = STAMP.unpack_from(raw, HEADER_SIZE)
+    return int(sec), int(nanosec)
 
 
 class CdrTemplate:
@@ -27,11 +57,11 @@ class CdrTemplate:
 
     # building
     def _align(self, n: int) -> None:
-        self.buf += b'\x00' * ((-(len(self.buf) - 4)) % n)
+        self.buf += b'\x00' * (align(len(self.buf), n) - len(self.buf))
 
     def stamp(self) -> CdrTemplate:
-        assert len(self.buf) == 4, 'the stamp must come first'
-        self.buf += _STAMP.pack(0, 0)
+        assert len(self.buf) == HEADER_SIZE, 'the stamp must come first'
+        self.buf += STAMP.pack(0, 0)
         return self
 
     def u32(self, value: int) -> CdrTemplate:
@@ -66,7 +96,7 @@ class CdrTemplate:
 
     # updating
     def set_stamp(self, ns: int) -> None:
-        _STAMP.pack_into(self.buf, 4, ns // 1_000_000_000, ns % 1_000_000_000)
+        STAMP.pack_into(self.buf, HEADER_SIZE, ns // 1_000_000_000, ns % 1_000_000_000)
 
     def data(self) -> bytes:
         return bytes(self.buf)

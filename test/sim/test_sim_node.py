@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import struct
 import subprocess
 import sys
 import time
@@ -15,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+
+from tdrslip_ros.io.cdr import read_stamp
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -79,7 +80,7 @@ class Listener:
 
     def _raw_cb(self, topic: str):
         def cb(data: bytes) -> None:
-            sec, nsec = struct.unpack_from('<iI', data, 4)
+            sec, nsec = read_stamp(data)  # the layout itself: test_sim_cdr against rclpy
             self.stamps[topic].append(sec * 1_000_000_000 + nsec)
             self.raw[topic].append(data)
         return cb
