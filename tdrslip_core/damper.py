@@ -105,7 +105,7 @@ TABLE_II: Final[tuple[OilRow, ...]] = (
 )
 
 #: Per-leg c_t in N m s/rad: legs without oil and the measured row of Table II.
-DAMPER_PRESETS: Final[dict[str, float]] = {'none': 0.0, '200k': 0.069, '500k': 0.1036, '1M': 0.1674}
+DAMPER_PRESETS: Final[dict[str, float]] = {'none': 0.0, **{row.name: row.measured_c_t for row in TABLE_II}}
 
 _PRESET_ALIASES: Final[dict[str, str]] = {
     'none': 'none', '0k': 'none',

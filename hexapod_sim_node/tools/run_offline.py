@@ -5,29 +5,9 @@ fed to the hip controllers every step (what the sim node does with /hip_trajecto
 and the body trajectory, plate forces, rim contacts and the fault that ended the run come back.
 `initial_vx` gives the body a forward velocity at t = 0 (a rolling start, for diagnosis only).
 
-What it took for the robot to run on the planner's plans (measured with this module, ramp
-2 s, start_duty 0.6; see config/robot.yaml for the numbers):
-- A start-up walk (TripodGait(..., start_duty=0.6)): with the plan's own timing the ramp's
-  slow strides leave both tripods in the air and the body drops onto its belly within ~1 s.
-  A 0.5 s ramp is too short even as a walk (pitch over, 1M at 2 m/s); 1-2 s works.
-- Middle hips at twice the lateral offset of the outer ones (robot.hip_y_middle): a tripod's
-  identical legs carry equal loads, so with all hips at 0.125 m every stance rolls the body
-  (+-40 deg, one-legged bouncing); with the tripod's centroid on the centre line +-10-20 deg.
-- Stiffer hip PD (60 N m/rad, 0.8 N m s/rad): halves the stance tracking error before the
-  6 N m motor saturates. Raising the motor to 12 N m / 80 rad/s did not help (the runs got
-  less, not more, repeatable), nor did friction 1.2-2.0 or 50 solver iterations.
-- Not done: no body-pitch or heading controller, no leg-inertia feedforward.
-Left over, physical: the legs are 54 % of the robot's mass (6 x 0.26 kg of 2.9 kg), so the
-fast recirculation of a tripod (3 x 0.26 kg, CoM 0.11 m from the hip, 32-69 rad/s at the top)
-swings 3-6 kg m/s of horizontal momentum forward over the top;
-in flight the body recoils (+-1 m/s oscillation of the body's vx). Heading is not
-controlled and drifts 10-30 deg within a few metres (a 1 m runway is left after ~2.5 m).
-Measured (atlas plans, 6 seeds with 5 mm / 0.5 deg initial noise, 3 s after the ramp): 1M 2.0
-m/s 6/6 ran, 1.91-2.13 m/s; 1M 1.5 m/s 5/6, 1.40-1.53; 500k 2.0 m/s 4/6, 2.56-2.97 (2 fell);
-none 2.0 m/s 2/6, 2.16-2.72 (4 drifted off the 4 m runway). The 500k and none plans need
-recirculation at 69 and 50 rad/s, above the motor's 40 rad/s: the legs lag and the robot runs
-faster than planned; a 12 N m / 80 rad/s motor makes 500k run 6/6 (-15 to -23 %) but the 1M
-plan at 2 m/s drifts off the runway in 5 of 6 runs and 'none' falls in the ramp in 6 of 6.
+What this module showed about running the planner's plans on the robot (the start-up walk,
+the middle hips, the hip PD, the legs' momentum) is in docs/decisions.md, "Issue 14: figures
+moved from comments".
 """
 
 from __future__ import annotations

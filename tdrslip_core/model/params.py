@@ -22,9 +22,17 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from tdrslip_core.damper import DAMPER_PRESETS, TABLE_II_K_T
 from tdrslip_core.model import dynamics as _dyn
 
 G_EARTH = 9.80665
+
+# Table I (the built robot's legs) and its mass, which the paper does not give: RobotParams'
+# defaults; config/robot.yaml holds the same values (test_params_files checks them).
+ROBOT_MASS_KG = 2.9
+TABLE_I_L0_M = 0.146  # leg length: hip height standing on the rim, eq. (2) at theta = 90 deg
+TABLE_I_RIM_RADIUS_M = 0.070
+TABLE_I_PHI0_DEG = 60.0  # damper position: the spring's rest angle
 
 
 class ParameterError(ValueError):
@@ -131,12 +139,12 @@ class RobotParams:
     legs' worth. ``tau_rise_s``: the torque's rise time after touchdown (s).
     """
 
-    mass: float = 2.9
-    l0: float = 0.146
-    r: float = 0.070
-    phi0: float = math.radians(60.0)
-    k_t: float = 7.0
-    c_t: float = 0.1674
+    mass: float = ROBOT_MASS_KG
+    l0: float = TABLE_I_L0_M
+    r: float = TABLE_I_RIM_RADIUS_M
+    phi0: float = math.radians(TABLE_I_PHI0_DEG)
+    k_t: float = TABLE_II_K_T
+    c_t: float = DAMPER_PRESETS['1M']
     tau: float = 0.0
     legs_in_stance: int = 3
     g: float = field(default=G_EARTH)

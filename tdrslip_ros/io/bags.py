@@ -6,15 +6,11 @@ channel's metadata carrying ``offered_qos_profiles`` (YAML) and ``topic_type_has
 writes them. Both rosbags' ``AnyReader`` and mcap_ros2's reader read such bags, and a latched
 (transient-local) topic replays latched because its offered QoS is stored.
 
-Why mcap's ``Writer`` and not rosbags' ``Writer(version=9, storage_plugin=MCAP)``: measured by
-``benchmarks/recorder.py`` on raw JointState CDR, rosbags' writer is somewhat faster per message
-(~0.8-1.1x: 130-340k msg/s against 170-340k msg/s on this shared machine), but both are more
-than 10x the experiment's ~11k msg/s, so the writer is not what limits a recording (the rclpy
-subscription is). What decides is control over chunks: rosbags fixes the chunk size at 1 MiB,
-writes through a buffered file and cannot close a chunk early, while mcap's writer takes a
-chunk size and a ``flush()``. Here closed chunks go to the file unbuffered the moment they
-close, so a writer that is killed loses only its open chunk (at most ``chunk_size`` bytes of
-records, or what arrived since the last :meth:`BagWriter.flush`).
+Why mcap's ``Writer`` and not rosbags' (both are fast enough, docs/decisions.md "Issue 14" has the
+figures): control over chunks. mcap's writer takes a chunk size and a ``flush()``; here closed
+chunks go to the file unbuffered the moment they close, so a writer that is killed loses only its
+open chunk (at most ``chunk_size`` bytes of records, or what arrived since the last
+:meth:`BagWriter.flush`).
 
 :func:`salvage` turns what such a killed writer left (an MCAP file without footer or summary,
 usually no ``metadata.yaml``) into a valid bag holding every message of every complete chunk.

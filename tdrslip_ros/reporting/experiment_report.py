@@ -11,9 +11,8 @@ still count: they were measured before the fault.
 
 Statistics across runs pool every stride of every run of the experiment (mean, ddof = 0 std).
 Mass: from the URDF in /robot_description (sum of link masses), else the plan's 'mass_kg'.
-Plate layout: not in the bag (see tdrslip_core.experiments.strides); taken from the experiment file named
-by run.json's 'config' when it sets plate_x / plate_length, else ``AnalysisOptions.plates``, which
-defaults to the runway of config/sim.yaml (plates at x = 2.0 and 2.61, 0.6 m long each).
+Plate layout: config/sim.yaml's plates with the experiment file named by run.json's 'config' on top
+(as the simulator layers them); without a run.json, ``AnalysisOptions.plates`` (default: sim.yaml's).
 Experiment name: run.json's 'experiment' when present, else from the folders as above.
 R-SLIP or TDR-SLIP: the plan's 'c_t_per_leg_nms' (> 0: TDR-SLIP), else its hip torque (!= 0).
 Velocities: the body's (/odom, what the paper's cameras saw) and the whole robot's CoM (URDF link
@@ -52,17 +51,46 @@ CHANNEL_LABELS = {'vx': 'Vx (m/s)', 'vz': 'Vz (m/s)', 'fx': 'Fx (N)', 'fz': 'Fz 
 
 @dataclass(frozen=True)
 class PlateLayout:
-    """Span of the force plates along the runway (world x, m)."""
+    """Span of the force plates on the runway (world x and y, m)."""
 
-    x_min: float = 1.7
-    x_max: float = 2.91
-    y_min: float = -0.25
-    y_max: float = 0.25
+    x_min: float
+    x_max: float
+    y_min: float
+    y_max: float
+
+    @classmethod
+    def from_sim_params(cls, params: dict[str, Any]) -> PlateLayout:
+        """The span of the plates of a hexapod_sim parameter set (plate_x, plate_y, plate_length,
+        plate_width: one entry per plate)."""
+        xs, ys = params['plate_x'], params['plate_y']
+        ls, ws = params['plate_length'], params['plate_width']
+        return cls(min(x - le / 2 for x, le in zip(xs, ls, strict=True)),
+                   max(x + le / 2 for x, le in zip(xs, ls, strict=True)),
+                   max(y - w / 2 for y, w in zip(ys, ws, strict=True)),
+                   min(y + w / 2 for y, w in zip(ys, ws, strict=True)))
+
+
+_PLATE_KEYS = ('plate_x', 'plate_y', 'plate_length', 'plate_width')
+
+
+def _sim_plate_params() -> dict[str, Any]:
+    """The plate parameters of config/sim.yaml (the simulator's defaults)."""
+    from tdrslip_ros.graph import SIM_NODE
+    from tdrslip_ros.io.params_files import ParamsFileError, load_yaml
+    from tdrslip_ros.io.share import config_dir
+
+    params = load_yaml(config_dir() / 'sim.yaml', ParamsFileError)[SIM_NODE]['ros__parameters']
+    return {k: params[k] for k in _PLATE_KEYS}
+
+
+def default_plates() -> PlateLayout:
+    """The plates of config/sim.yaml."""
+    return PlateLayout.from_sim_params(_sim_plate_params())
 
 
 @dataclass(frozen=True)
 class AnalysisOptions:
-    plates: PlateLayout = field(default_factory=PlateLayout)
+    plates: PlateLayout = field(default_factory=default_plates)
     on_fraction: float = 0.2  # contact once the force exceeds this share of m g
     off_fraction: float = 0.05  # contact ends below this share of m g
     min_gap_s: float = 0.01  # shorter flights are bounces within one stance
@@ -139,7 +167,8 @@ def _json_failed(info: dict[str, Any]) -> str:
 
 
 def plate_layout(info: dict[str, Any], default: PlateLayout) -> PlateLayout:
-    """The plates of the run's experiment file (run.json 'config', section hexapod_sim) if it sets them."""
+    """The plates of the run: config/sim.yaml's with the run's experiment file (run.json 'config',
+    section hexapod_sim) on top; `default` without a readable experiment file."""
     import yaml
 
     config = info.get('config')
@@ -148,14 +177,10 @@ def plate_layout(info: dict[str, Any], default: PlateLayout) -> PlateLayout:
     try:
         doc = yaml.safe_load(Path(config).read_text())
         params = doc['hexapod_sim']['ros__parameters']
-        if 'plate_x' not in params:
+        if not any(k in params for k in _PLATE_KEYS):
             return default
-        xs, ls = params['plate_x'], params['plate_length']
-        ys, ws = params.get('plate_y', [0.0] * len(xs)), params.get('plate_width', [0.5] * len(xs))
-        return PlateLayout(min(x - le / 2 for x, le in zip(xs, ls, strict=True)),
-                           max(x + le / 2 for x, le in zip(xs, ls, strict=True)),
-                           max(y - w / 2 for y, w in zip(ys, ws, strict=True)),
-                           min(y + w / 2 for y, w in zip(ys, ws, strict=True)))
+        layered = {**_sim_plate_params(), **{k: params[k] for k in _PLATE_KEYS if k in params}}
+        return PlateLayout.from_sim_params(layered)
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError):
         return default
 

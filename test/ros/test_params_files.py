@@ -11,12 +11,13 @@ from pathlib import Path
 
 import pytest
 
+from tdrslip_ros.graph import NODE_EXECUTABLES
 from tdrslip_ros.io.params_files import ParamsFileError, check_files, params_file_args
 
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.prefix) / 'bin'
 ROBOT, SIM = REPO / 'config' / 'robot.yaml', REPO / 'config' / 'sim.yaml'
-EXECUTABLES = ('hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node')
+EXECUTABLES = NODE_EXECUTABLES
 
 
 def test_layered_types_as_rcl_reads_them(tmp_path: Path) -> None:
@@ -98,3 +99,20 @@ def test_misspelled_key_in_a_node_section_is_reported(tmp_path: Path) -> None:
     text = ''.join(seen)
     assert "parameter 'windw_s'" in text and 'misspelled' in text and 'typo.yaml' in text, text + rest
     assert proc.returncode == 0, text + rest
+
+
+def test_robot_yaml_holds_table_i_and_ii() -> None:
+    """config/robot.yaml is the robot's params file; its Table I / II values are the model's constants
+    (tdrslip_core.model.params, tdrslip_core.damper), not a second copy that may drift."""
+    import math
+
+    from hexapod_sim_node.robot_model import load_robot_config
+    from tdrslip_core.damper import DAMPER_PRESETS, TABLE_II_K_T
+    from tdrslip_core.model import params
+
+    cfg = load_robot_config(ROBOT)
+    assert cfg.mass == params.ROBOT_MASS_KG
+    assert cfg.leg_r == params.TABLE_I_RIM_RADIUS_M and cfg.phi0_deg == params.TABLE_I_PHI0_DEG
+    assert math.isclose(cfg.l0, params.TABLE_I_L0_M, abs_tol=5e-4)  # leg_l + leg_r (1 - cos phi0)
+    assert cfg.k_t == TABLE_II_K_T
+    assert dict(zip(cfg.damper_settings, cfg.damper_c_t, strict=True)) == DAMPER_PRESETS
