@@ -302,15 +302,8 @@ def _too_few_cycles(wd: float, span: float) -> str:
             f'fewer than {MIN_CYCLES} (too short, overdamped or not oscillating)')
 
 
-def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeVibrationFit:
-    """Fit a free-vibration ring-down and return w_n, c/2I, c/k and c_t with 1-sigma uncertainties.
-
-    ``t`` in s (strictly increasing), ``angle`` in rad, ``k_t`` in N m/rad. Raises
-    DamperError when the record is not a usable decay: non-finite values, too few samples,
-    time not increasing, fewer than 1.5 cycles, growing or undamped amplitude, or a poor
-    fit (R^2 < 0.9).
-    """
-    k = _positive('k_t', k_t)
+def _checked_record(t: ArrayLike, angle: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """The record as float arrays, time from 0; DamperError unless it can be fitted at all."""
     tt = np.asarray(t, dtype=np.float64).ravel()
     y = np.asarray(angle, dtype=np.float64).ravel()
     if tt.shape != y.shape:
@@ -328,14 +321,15 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
         bad = int(np.flatnonzero(steps <= 0.0)[0]) + 1
         msg = f'time must be strictly increasing; it is not at sample {bad} (t = {tt[bad]:g} s)'
         raise DamperError(msg)
-    t0 = float(tt[0])
-    tt = tt - t0
-    span = float(tt[-1])
-    sst = float(np.sum((y - y.mean()) ** 2))
     if float(np.ptp(y)) <= 1e-12 * max(float(np.max(np.abs(y))), 1e-300):
         msg = 'angle is constant: no oscillation to fit'
         raise DamperError(msg)
+    return tt - float(tt[0]), y
 
+
+def _fit_oscillator(tt: FloatArray, y: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Least-squares damped oscillator (a, b, s, w_d, c) and its covariance, from a linear start."""
+    span = float(tt[-1])
     s0, wd0 = _initial_guess(tt, y)
     (a0, b0, c0), _ = _linear_part(tt, y, s0, wd0)
     w_nyquist = math.pi * (tt.size - 1) / span
@@ -356,15 +350,11 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
             reason = str(exc).splitlines()[0]
             msg = f'damped-oscillator fit did not converge ({reason}): not a free-vibration decay'
         raise DamperError(msg) from None
-    a, b, s, wd, c = (float(v) for v in popt)
-    resid = y - _model(tt, a, b, s, wd, c)
-    rss = float(resid @ resid)
-    r_squared = 1.0 - rss / sst
-    cycles = wd * span / (2.0 * math.pi)
-    if not np.all(np.isfinite(pcov)):
-        msg = 'damped-oscillator fit is degenerate (no finite covariance): not a free-vibration decay'
-        raise DamperError(msg)
-    s_std = math.sqrt(max(float(pcov[2, 2]), 0.0))
+    return np.asarray(popt, dtype=np.float64), np.asarray(pcov, dtype=np.float64)
+
+
+def _check_decay(s: float, s_std: float, wd: float, span: float, r_squared: float) -> None:
+    """DamperError unless the fit is a good, decaying oscillation of enough cycles."""
     if r_squared < MIN_R_SQUARED:
         msg = (f'poor damped-oscillator fit (R^2 = {r_squared:.3f} < {MIN_R_SQUARED}): '
                'not a free-vibration decay')
@@ -373,7 +363,7 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
         msg = (f'amplitude grows (decay rate {s:.3g} +/- {s_std:.2g} 1/s < 0, '
                f'{100.0 * math.expm1(-s * span):.3g} % over the record): not a free-vibration decay')
         raise DamperError(msg)
-    if cycles < MIN_CYCLES:
+    if wd * span / (2.0 * math.pi) < MIN_CYCLES:
         raise DamperError(_too_few_cycles(wd, span))
     total_decay = -math.expm1(-s * span)
     if s <= 3.0 * s_std or total_decay < MIN_TOTAL_DECAY:
@@ -381,11 +371,34 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
                f'{100.0 * total_decay:.1f} % over the record): not a free-vibration decay')
         raise DamperError(msg)
 
-    cov = np.asarray(pcov, dtype=np.float64)[2:4, 2:4]  # (s, w_d)
+
+def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeVibrationFit:
+    """Fit a free-vibration ring-down and return w_n, c/2I, c/k and c_t with 1-sigma uncertainties.
+
+    ``t`` in s (strictly increasing), ``angle`` in rad, ``k_t`` in N m/rad. Raises
+    DamperError when the record is not a usable decay: non-finite values, too few samples,
+    time not increasing, fewer than 1.5 cycles, growing or undamped amplitude, or a poor
+    fit (R^2 < 0.9).
+    """
+    k = _positive('k_t', k_t)
+    tt, y = _checked_record(t, angle)
+    span = float(tt[-1])
+    popt, pcov = _fit_oscillator(tt, y)
+    a, b, s, wd, c = (float(v) for v in popt)
+    resid = y - _model(tt, a, b, s, wd, c)
+    rss = float(resid @ resid)
+    r_squared = 1.0 - rss / float(np.sum((y - y.mean()) ** 2))
+    if not np.all(np.isfinite(pcov)):
+        msg = 'damped-oscillator fit is degenerate (no finite covariance): not a free-vibration decay'
+        raise DamperError(msg)
+    s_std = math.sqrt(max(float(pcov[2, 2]), 0.0))
+    _check_decay(s, s_std, wd, span, r_squared)
+
+    # c/k = 2 s / w_n^2 with w_n^2 = w_d^2 + s^2; uncertainties by the gradients in (s, w_d).
+    cov = pcov[2:4, 2:4]
     wn2 = wd * wd + s * s
     wn = math.sqrt(wn2)
     c_over_k = 2.0 * s / wn2
-    # Gradients with respect to (s, w_d).
     g_wn = np.array([s / wn, wd / wn])
     g_cok = np.array([2.0 * (wd * wd - s * s) / (wn2 * wn2), -4.0 * s * wd / (wn2 * wn2)])
 
@@ -412,5 +425,5 @@ def identify_free_vibration(t: ArrayLike, angle: ArrayLike, k_t: float) -> FreeV
         residual_rms=math.sqrt(rss / tt.size),
         r_squared=r_squared,
         n_samples=int(tt.size),
-        cycles=cycles,
+        cycles=wd * span / (2.0 * math.pi),
     )
