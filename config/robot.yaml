@@ -16,15 +16,9 @@
       body_size: [0.5, 0.2, 0.05]     # m, box (length x, width y, height z); box inertia
       hip_x: [0.2, 0.0, -0.2]         # m, hip positions along x for legs 1 (front), 2, 3 (rear)
       hip_y: 0.125                    # m, |y| of the front and rear hips (legs just outside the body)
-      hip_y_middle: 0.25              # m, |y| of the middle hips. Twice hip_y so that each tripod's legs
-                                      # (front + rear on one side, middle on the other) have their centroid
-                                      # on the centre line: the legs of a tripod are identical and follow
-                                      # one trajectory, so they carry about equal loads; with all hips at
-                                      # 0.125 the load centre sits 42 mm to the side of the CoM, a roll
-                                      # moment of 0.042 F_z alternating every stance (~5 rad/s of roll rate
-                                      # per 1M stance: +-40 deg roll, one-legged bouncing, measured with
-                                      # hexapod_sim_node.tools.run_offline) and, with equal fore-aft forces, a
-                                      # yaw moment too. The paper gives no hip positions.
+      hip_y_middle: 0.25              # m, |y| of the middle hips: twice hip_y puts each tripod's load
+                                      # centre on the centre line (no roll moment each stance; the paper
+                                      # gives no hip positions; docs/decisions.md, Issue 14)
       leg_l: 0.111                    # m, hip to passive joint (upper beam)
       leg_r: 0.070                    # m, rim radius (Table I)
       leg_width: 0.030                # m, rim width (Table I)
@@ -37,13 +31,10 @@
       damper: '1M'                    # leg setting, one of damper_settings
       damper_settings: ['none', '200k', '500k', '1M']
       damper_c_t: [0.0, 0.069, 0.1036, 0.1674]   # N m s/rad per leg (Table II measured c_t)
-      hip_kp: 60.0                    # N m/rad, hip PD (was 30: the tracking error at which the 6 N m
-                                      # motor saturates is 0.1 rad, not 0.2; the running plans sweep only
-                                      # 0.6-0.9 rad in stance; see hexapod_sim_node/tools/run_offline.py)
-      hip_kd: 0.8                     # N m s/rad (was 0.5; damping ratio ~0.8 with the leg's 4.5e-3 kg m^2
-                                      # about the hip)
+      hip_kp: 60.0                    # N m/rad, hip PD: the 6 N m motor saturates at 0.1 rad of tracking
+                                      # error, small against the 0.6-0.9 rad a stance sweeps
+      hip_kd: 0.8                     # N m s/rad: damping ratio ~0.8 with the leg's 4.5e-3 kg m^2 about the hip
       hip_torque_limit: 6.0           # N m, stall torque of a hip motor
-                                      # (12 N m / 80 rad/s tried: runs no better, less repeatable)
       hip_speed_limit: 40.0           # rad/s, no-load speed (torque falls linearly to 0 there). The
                                       # planner keeps every plan's hip speed and torque over the whole leg
                                       # cycle inside this torque-speed line (tdrslip_core.planning.planner
@@ -51,10 +42,7 @@
       friction: 0.9                   # rim lateral friction (pybullet multiplies it by the ground's)
       rolling_friction: 0.0           # rim rolling friction (m)
       # The rims' rubber tread (pybullet contactStiffness / contactDamping; 0: rigid contact, whose
-      # touchdowns put the legs' momentum into the plates within one step). Derived, not tuned, by
-      # benchmarks/rim_contact.py (defaults: a 3 mm Shore 60A tread, Gent's modulus, as a Winkler layer
-      # on the 30 mm x 70 mm rim, linearised at one leg's share of the model's touchdown peak; damping
-      # from the rubber's loss factor 0.15 on the leg's mass). A 6 mm tread halves the peaks again but
-      # slows the 1M 2 m/s plan and makes fast plans fall (docs/decisions.md, issue 11).
+      # touchdowns put the legs' momentum into the plates within one step): a 3 mm Shore 60A tread,
+      # derived by benchmarks/rim_contact.py (docs/decisions.md, issue 11, has the alternatives).
       rim_contact_stiffness: 453000.0 # N/m
       rim_contact_damping: 51.5       # N s/m

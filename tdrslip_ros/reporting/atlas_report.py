@@ -317,50 +317,51 @@ def plot_tdrslip(atlas: Atlas, path: Path) -> None:
     fig.savefig(path)
 
 
-def plot_return_map(data: ReturnMapData, path: Path) -> None:
-    """Fig. 3: (a) R-SLIP's 1-D map; (b.1) speed map at one landing angle; (b.2) angle map."""
-    fig = _figure(11.5, 8.8)
-    (ax_a, ax_b1), (ax_d, ax_b2) = fig.subplots(2, 2)
+def _panel_rslip(ax: Any, data: ReturnMapData) -> None:
+    """Fig. 3 (a): R-SLIP's 1-D angle map at one speed, per landing angle."""
     deg = math.degrees
-    # (a)
     cm = _cmap('cividis')
     nb = max(len(data.rslip_curves), 1)
     for i, (beta, als, a_next) in enumerate(data.rslip_curves):
         col = cm(0.15 + 0.7 * i / max(nb - 1, 1))
-        ax_a.plot(np.degrees(als), np.degrees(a_next), color=col, lw=1.5, label=f'beta = {deg(beta):.0f} deg')
+        ax.plot(np.degrees(als), np.degrees(a_next), color=col, lw=1.5, label=f'beta = {deg(beta):.0f} deg')
         for r in _sign_roots(als, a_next - als):
-            ax_a.plot(deg(r), deg(r), 'o', color='tab:orange', mec='k', ms=6, zorder=4)
+            ax.plot(deg(r), deg(r), 'o', color='tab:orange', mec='k', ms=6, zorder=4)
     lim = 90.0
-    ax_a.plot([0, lim], [0, lim], 'k-', lw=1.0, label='diagonal')
-    ax_a.set_xlim(0, lim)
-    ax_a.set_ylim(0, lim)
-    ax_a.set_xlabel('alpha_n (deg)')
-    ax_a.set_ylabel('alpha_{n+1} (deg)')
-    ax_a.set_title(f'(a) R-SLIP 1-D return map at v = {data.rslip_v:.2f}', fontsize=10)
-    ax_a.legend(fontsize=8, loc='upper left')
-    ax_a.grid(alpha=0.3)
-    # (b.1)
+    ax.plot([0, lim], [0, lim], 'k-', lw=1.0, label='diagonal')
+    ax.set_xlim(0, lim)
+    ax.set_ylim(0, lim)
+    ax.set_xlabel('alpha_n (deg)')
+    ax.set_ylabel('alpha_{n+1} (deg)')
+    ax.set_title(f'(a) R-SLIP 1-D return map at v = {data.rslip_v:.2f}', fontsize=10)
+    ax.legend(fontsize=8, loc='upper left')
+    ax.grid(alpha=0.3)
+
+
+def _panel_speed(ax: Any, ax_d: Any, data: ReturnMapData) -> None:
+    """Fig. 3 (b.1): the speed map at one landing angle, and below it its distance from the diagonal."""
+    deg = math.degrees
     cm = _cmap('viridis')
     n = max(len(data.speed_curves), 1)
     xs: list[float] = []
     for i, cur in enumerate(data.speed_curves):
         col = cm(i / max(n - 1, 1))
-        ax_b1.plot(cur.v, cur.v_next, color=col, lw=1.4, label=f'alpha = {deg(cur.alpha):.1f} deg')
+        ax.plot(cur.v, cur.v_next, color=col, lw=1.4, label=f'alpha = {deg(cur.alpha):.1f} deg')
         fin = np.isfinite(cur.v_next)
         xs += [*cur.v[fin].tolist(), *cur.v_next[fin].tolist()]
         for v in cur.fixed_v:
-            ax_b1.plot(v, v, 'o', color='tab:orange', mec='k', ms=6, zorder=4)
+            ax.plot(v, v, 'o', color='tab:orange', mec='k', ms=6, zorder=4)
     lo, hi = (min(xs), max(xs)) if xs else (0.0, 5.0)
     pad = 0.05 * (hi - lo) + 1e-3
     lo, hi = max(0.0, lo - pad), hi + pad
-    ax_b1.plot([lo, hi], [lo, hi], 'k-', lw=1.0, label='diagonal')
-    ax_b1.set_xlim(lo, hi)
-    ax_b1.set_ylim(lo, hi)
-    ax_b1.set_xlabel('v_n')
-    ax_b1.set_ylabel('v_{n+1}')
-    ax_b1.set_title(f'(b.1) speed map at beta = {deg(data.beta_b1):.0f} deg', fontsize=10)
-    ax_b1.legend(fontsize=7, loc='upper left', ncol=2)
-    ax_b1.grid(alpha=0.3)
+    ax.plot([lo, hi], [lo, hi], 'k-', lw=1.0, label='diagonal')
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(lo, hi)
+    ax.set_xlabel('v_n')
+    ax.set_ylabel('v_{n+1}')
+    ax.set_title(f'(b.1) speed map at beta = {deg(data.beta_b1):.0f} deg', fontsize=10)
+    ax.legend(fontsize=7, loc='upper left', ncol=2)
+    ax.grid(alpha=0.3)
     # (b.1) detail: the distance from the diagonal, v_{n+1} - v_n, where the crossings show.
     for i, cur in enumerate(data.speed_curves):
         ax_d.plot(cur.v, cur.v_next - cur.v, color=cm(i / max(n - 1, 1)), lw=1.4)
@@ -372,7 +373,11 @@ def plot_return_map(data: ReturnMapData, path: Path) -> None:
     ax_d.set_ylabel('v_{n+1} - v_n')
     ax_d.set_title('(b.1) detail: distance from the diagonal (same lines)', fontsize=10)
     ax_d.grid(alpha=0.3)
-    # (b.2)
+
+
+def _panel_angle(ax: Any, data: ReturnMapData) -> None:
+    """Fig. 3 (b.2): the angle map along the speed's fixed-point curve."""
+    deg = math.degrees
     cm = _cmap('cividis')
     nb = max(len(data.angle_curves), 1)
     amax = 5.0
@@ -384,22 +389,31 @@ def plot_return_map(data: ReturnMapData, path: Path) -> None:
             ok = np.isfinite(y)
             if not ok.any():
                 continue
-            ax_b2.plot(np.degrees(ac.alpha), np.degrees(y), color=col, lw=1.5, marker='.', ms=2.5,
+            ax.plot(np.degrees(ac.alpha), np.degrees(y), color=col, lw=1.5, marker='.', ms=2.5,
                        label=f'beta = {deg(ac.beta):.0f} deg' if k == 0 else None)
             amax = max(amax, float(np.degrees(ac.alpha[ok]).max()), float(np.degrees(y[ok]).max()))
             amin = min(amin, float(np.degrees(ac.alpha[ok]).min()), float(np.degrees(y[ok]).min()))
         for _v, a in ac.fixed:
-            ax_b2.plot(deg(a), deg(a), 'o', color='tab:orange', mec='k', ms=7, zorder=4)
+            ax.plot(deg(a), deg(a), 'o', color='tab:orange', mec='k', ms=7, zorder=4)
     amax = min(90.0, amax * 1.05)
     amin = max(0.0, min(amin, amax) - 0.05 * amax)
-    ax_b2.plot([amin, amax], [amin, amax], 'k-', lw=1.0, label='diagonal')
-    ax_b2.set_xlim(amin, amax)
-    ax_b2.set_ylim(amin, amax)
-    ax_b2.set_xlabel('alpha_n (deg), along v = v*(alpha_n)')
-    ax_b2.set_ylabel('alpha_{n+1} (deg)')
-    ax_b2.set_title('(b.2) angle map along the v fixed-point curve', fontsize=10)
-    ax_b2.legend(fontsize=8, loc='upper left')
-    ax_b2.grid(alpha=0.3)
+    ax.plot([amin, amax], [amin, amax], 'k-', lw=1.0, label='diagonal')
+    ax.set_xlim(amin, amax)
+    ax.set_ylim(amin, amax)
+    ax.set_xlabel('alpha_n (deg), along v = v*(alpha_n)')
+    ax.set_ylabel('alpha_{n+1} (deg)')
+    ax.set_title('(b.2) angle map along the v fixed-point curve', fontsize=10)
+    ax.legend(fontsize=8, loc='upper left')
+    ax.grid(alpha=0.3)
+
+
+def plot_return_map(data: ReturnMapData, path: Path) -> None:
+    """Fig. 3: (a) R-SLIP's 1-D map; (b.1) speed map at one landing angle; (b.2) angle map."""
+    fig = _figure(11.5, 8.8)
+    (ax_a, ax_b1), (ax_d, ax_b2) = fig.subplots(2, 2)
+    _panel_rslip(ax_a, data)
+    _panel_speed(ax_b1, ax_d, data)
+    _panel_angle(ax_b2, data)
     fig.suptitle(f'Return-map construction, TDR-SLIP c = {data.c:g}, tau = {data.tau:g}; '
                  f'orange: fixed points on the diagonal', fontsize=11)
     fig.savefig(path)

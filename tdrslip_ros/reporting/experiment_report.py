@@ -590,14 +590,12 @@ def markdown(summary: dict[str, dict[str, Any]], rows: list[dict[str, str]], war
 def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
     """Fig. 8 (rows: experiments, columns Vx, Vz, Fx, Fz; mean +- std of the body and of the whole-robot
     CoM, model dashed, RMSE against the model: of the CoM where measured) and Fig. 9 (pitch)."""
-    import matplotlib
-
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # the Figure API: no pyplot, no global backend
 
     names = list(summary)
     rows = max(len(names), 1)
-    fig, axes = plt.subplots(rows, 4, figsize=(14, 2.4 * rows + 0.6), squeeze=False, sharex=True)
+    fig = Figure(figsize=(14, 2.4 * rows + 0.6))
+    axes = fig.subplots(rows, 4, squeeze=False, sharex=True)
     for i, name in enumerate(names):
         tr = summary[name]['_traces']
         s = tr['s']
@@ -628,8 +626,8 @@ def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
     fig.tight_layout()
     p8 = out / 'fig8_strides.png'
     fig.savefig(p8, dpi=100)
-    plt.close(fig)
-    fig, axes = plt.subplots(rows, 1, figsize=(6, 1.8 * rows + 0.6), squeeze=False, sharex=True)
+    fig = Figure(figsize=(6, 1.8 * rows + 0.6))
+    axes = fig.subplots(rows, 1, squeeze=False, sharex=True)
     for i, name in enumerate(names):
         ax = axes[i][0]
         tr = summary[name]['_traces']
@@ -645,7 +643,6 @@ def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
     fig.tight_layout()
     p9 = out / 'fig9_pitch.png'
     fig.savefig(p9, dpi=100)
-    plt.close(fig)
     return [p8, p9]
 
 
