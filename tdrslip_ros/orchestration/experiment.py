@@ -557,46 +557,14 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     result.ros_domain_id = lease.domain_id
     try:
         observer = _Observer(lease.domain_id)
-        first = [exe for exe in config.nodes if exe not in START_LAST]
-        last = [exe for exe in config.nodes if exe in START_LAST]
-        progress(f'{tag}: starting {", ".join(first)}')
-        for exe in first:
-            procs.append(_start(exe, commands[exe], run_dir, env))
-        _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in first], config, wall0)
-        if last:
-            progress(f'{tag}: graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
-            for exe in last:
-                procs.append(_start(exe, commands[exe], run_dir, env))
-            _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic())
+        say: Progress = lambda m: progress(f'{tag}: {m}')  # noqa: E731
+        _start_graph(config, commands, run_dir, env, observer, procs, say, wall0)
         result.pids = {p.exe: p.popen.pid for p in procs}
         progress(f'{tag}: all {len(procs)} nodes up after {time.monotonic() - wall0:.1f} s; running '
                  f'{config.duration_s:g} s of sim time')
         sim = next(p for p in procs if p.exe == CLOCK_SOURCE)
-        deadline = time.monotonic() + config.run_timeout_s
-        plan_reported = False
-        while sim.popen.poll() is None:
-            _check_alive(procs, exclude=CLOCK_SOURCE)
-            if time.monotonic() > deadline:
-                raise _RunFailed('run_timeout', f'the simulator did not finish within run_timeout_s = '
-                                 f'{config.run_timeout_s:g} s of wall time')
-            observer.spin(0.1)
-            if observer.plan and not plan_reported:
-                plan_reported = True
-                p = observer.plan
-                progress(f'{tag}: plan {p.get("plan_id", "?")} after {time.monotonic() - wall0:.1f} s: '
-                         f'{p.get("average_speed_mps", "?")} m/s average, {p.get("stability", "?")}')
-        code = sim.popen.returncode
-        if code not in (SIM_EXIT_OK, SIM_EXIT_FAULT):
-            raise _RunFailed('node_died', sim.death(), sim.exe)
-        end = time.monotonic() + 2.0  # the final status is latched; normally here already
-        while not observer.final and time.monotonic() < end:
-            observer.spin(0.05)
-        _check_alive(procs, exclude=CLOCK_SOURCE)
-        result.end_reason = observer.final.get('end_reason') or _end_from_log(sim.log)[0]
-        if code == SIM_EXIT_FAULT:
-            reason = result.end_reason or f'{sim.exe} exited with code 3 (fault)'
-            raise _RunFailed('sim_fault', reason, sim.exe)
-        result.status, result.reason = 'ok', result.end_reason or 'duration reached'
+        code = _wait_for_sim(config, sim, procs, observer, say, wall0)
+        _end_of_run(result, sim, code, procs, observer)
     except _RunFailed as exc:
         result.status, result.reason = 'failed', exc.reason
         result.failure, result.failed_node = exc.failure, exc.node
@@ -605,21 +573,7 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
         result.status, result.reason, result.failure = 'failed', 'interrupted', 'interrupted'
     finally:
         stop_timeout = config.stop_timeout_s if not interrupted else min(config.stop_timeout_s, 5.0)
-        result.stopped_by = stop_processes(procs, stop_timeout)
-        result.exit_codes = {p.exe: p.popen.returncode for p in procs}
-        result.pids = {p.exe: p.popen.pid for p in procs}
-        if observer is not None:
-            if observer.final:
-                try:
-                    result.sim_time_s = float(observer.final.get('sim_time_s', 'nan'))
-                except ValueError:
-                    pass
-            else:
-                clock = next((p for p in procs if p.exe == CLOCK_SOURCE), None)
-                if clock is not None and clock.popen.poll() is not None:
-                    result.sim_time_s = _end_from_log(clock.log)[1]
-            result.plan = dict(observer.plan)
-            observer.close()
+        _stop_and_record(result, procs, observer, stop_timeout)
         lease.release()
         result.wall_time_s = round(time.monotonic() - wall0, 3)
         if result.ok:
@@ -630,6 +584,79 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     detail = result.reason if result.ok else f'{result.failure}: {result.reason}'
     progress(f'{tag}: {result.status} ({detail}) in {result.wall_time_s:.1f} s wall')
     return result
+
+
+def _start_graph(config: ExperimentConfig, commands: dict[str, list[str]], run_dir: Path,
+                 env: dict[str, str], observer: _Observer, procs: list[_Proc], progress: Progress,
+                 wall0: float) -> None:
+    """Start the nodes (into `procs`), the START_LAST ones once the others are on the graph."""
+    first = [exe for exe in config.nodes if exe not in START_LAST]
+    last = [exe for exe in config.nodes if exe in START_LAST]
+    progress(f'starting {", ".join(first)}')
+    for exe in first:
+        procs.append(_start(exe, commands[exe], run_dir, env))
+    _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in first], config, wall0)
+    if last:
+        progress(f'graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
+        for exe in last:
+            procs.append(_start(exe, commands[exe], run_dir, env))
+        _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic())
+
+
+def _wait_for_sim(config: ExperimentConfig, sim: _Proc, procs: Sequence[_Proc], observer: _Observer,
+                  progress: Progress, wall0: float) -> int:
+    """Spin the observer until the simulator exits (the others must stay up); its exit code."""
+    deadline = time.monotonic() + config.run_timeout_s
+    plan_reported = False
+    while sim.popen.poll() is None:
+        _check_alive(procs, exclude=CLOCK_SOURCE)
+        if time.monotonic() > deadline:
+            raise _RunFailed('run_timeout', f'the simulator did not finish within run_timeout_s = '
+                             f'{config.run_timeout_s:g} s of wall time')
+        observer.spin(0.1)
+        if observer.plan and not plan_reported:
+            plan_reported = True
+            p = observer.plan
+            progress(f'plan {p.get("plan_id", "?")} after {time.monotonic() - wall0:.1f} s: '
+                     f'{p.get("average_speed_mps", "?")} m/s average, {p.get("stability", "?")}')
+    return int(sim.popen.returncode)
+
+
+def _end_of_run(result: RunResult, sim: _Proc, code: int, procs: Sequence[_Proc],
+                observer: _Observer) -> None:
+    """The run's status from the simulator's exit code and final /diagnostics status."""
+    if code not in (SIM_EXIT_OK, SIM_EXIT_FAULT):
+        raise _RunFailed('node_died', sim.death(), sim.exe)
+    end = time.monotonic() + 2.0  # the final status is latched; normally here already
+    while not observer.final and time.monotonic() < end:
+        observer.spin(0.05)
+    _check_alive(procs, exclude=CLOCK_SOURCE)
+    result.end_reason = observer.final.get('end_reason') or _end_from_log(sim.log)[0]
+    if code == SIM_EXIT_FAULT:
+        reason = result.end_reason or f'{sim.exe} exited with code 3 (fault)'
+        raise _RunFailed('sim_fault', reason, sim.exe)
+    result.status, result.reason = 'ok', result.end_reason or 'duration reached'
+
+
+def _stop_and_record(result: RunResult, procs: Sequence[_Proc], observer: _Observer | None,
+                     stop_timeout: float) -> None:
+    """Stop every node; record how each stopped, the sim time reached and the plan."""
+    result.stopped_by = stop_processes(procs, stop_timeout)
+    result.exit_codes = {p.exe: p.popen.returncode for p in procs}
+    result.pids = {p.exe: p.popen.pid for p in procs}
+    if observer is None:
+        return
+    if observer.final:
+        try:
+            result.sim_time_s = float(observer.final.get('sim_time_s', 'nan'))
+        except ValueError:
+            pass
+    else:
+        clock = next((p for p in procs if p.exe == CLOCK_SOURCE), None)
+        if clock is not None and clock.popen.poll() is not None:
+            result.sim_time_s = _end_from_log(clock.log)[1]
+    result.plan = dict(observer.plan)
+    observer.close()
 
 
 def _check_alive(procs: Sequence[_Proc], exclude: str = '') -> None:
