@@ -9,7 +9,7 @@ and the time the default campaign (6 experiments x 5 runs x ~5 s of sim time) wo
 measured rate, from the bags' messages per simulated second.
 
 Run: .venv/bin/python benchmarks/analysis.py DIR... [--repeat 3]   (DIR: experiment or campaign
-folders with bags, e.g. from ``tdrslip experiment run`` or test/test_analysis.py's recorder run)
+folders with bags, e.g. from ``tdrslip experiment run`` or test/ros/test_analysis.py's recorder run)
 """
 
 from __future__ import annotations

@@ -193,5 +193,5 @@ def _print_figures() -> None:
           f'compiled vs reference (v\', alpha\'): {cmp:.2e}')
 
 
-if __name__ == '__main__':  # .venv/bin/python test/test_core_torque_profile.py
+if __name__ == '__main__':  # .venv/bin/python test/core/test_core_torque_profile.py
     _print_figures()

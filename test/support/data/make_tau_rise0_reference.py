@@ -1,11 +1,11 @@
-"""Write test/data/tau_rise0_reference.json: strides, sampled stances and fixed points of the
+"""Write test/support/data/tau_rise0_reference.json: strides, sampled stances and fixed points of the
 model as computed BEFORE the torque profile existed (run once at commit 96f9a85).
 
 test_core_torque_profile.py checks that tau_rise = 0 reproduces every value bit for bit.
 Rerunning this script on a later commit would only re-record that commit's values: do not,
 unless a deliberate change of the numerics is being recorded.
 
-    .venv/bin/python test/data/make_tau_rise0_reference.py
+    .venv/bin/python test/support/data/make_tau_rise0_reference.py
 """
 
 from __future__ import annotations
