@@ -214,6 +214,84 @@ def _friction_at_crossing(t: float, y: Any, f: Any, ynew: Any, fnew: Any, h: flo
     return abs(fx) / max(fyv, FRICTION_MIN_FY)
 
 
+@njit(cache=True, inline='always', error_model='numpy')
+def _pushes_at_touchdown(fy0: float, y: Any, f: Any, p: Any, K: Any, ynew: Any, fnew: Any,
+                         ytmp: Any) -> bool:
+    """The ground force at touchdown is not pulling: Fy > 0, or Fy = 0 and positive just after."""
+    if not fy0 > -1e-12:
+        return False
+    if fy0 <= 1e-12:
+        # Fy = 0 at touchdown (R-SLIP: spring at rest, no torque): its sign just after
+        # touchdown decides, before any step could step over a short negative dip.
+        _step(0.0, y, f, 1e-7, p, K, ynew, fnew, ytmp)
+        if not _fy(1e-7, ynew, p) > 0.0:
+            return False
+    return True
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _liftoff_step(t: float, y: Any, f: Any, ynew: Any, fnew: Any, h_try: float, fy_prev: float,
+                  fy_new: float, p: Any, K: Any, ytmp: Any, fl: Any, yl: Any) -> tuple[float, bool]:
+    """(h, pulls): the step from t to liftoff (Fy = 0, eq. (10)) within an accepted step whose end
+    has Fy <= 0, by safeguarded Newton from the Hermite estimate, the state there left in ytmp;
+    pulls when the force is already negative just after a touchdown with Fy = 0."""
+    a_h = 0.0
+    fa_root = fy_prev
+    if fy_prev <= 1e-12:
+        # Only at touchdown (R-SLIP has Fy = 0 exactly there): look just after it.
+        # If the force is already negative the leg would pull on the ground.
+        h_probe = 1e-6 * h_try
+        _step(t, y, f, h_probe, p, K, ytmp, fl, yl)
+        fa_root = _fy(t + h_probe, ytmp, p)
+        if not fa_root > 0.0:
+            return 0.0, True
+        a_h = h_probe
+    b_h = h_try
+    m_h, slope = _hermite_root(t, y, f, ynew, fnew, h_try, max(fy_prev, fa_root), fy_new, p, ytmp)
+    for _ in range(60):
+        if not (a_h < m_h < b_h):
+            m_h = 0.5 * (a_h + b_h)
+        _step(t, y, f, m_h, p, K, ytmp, fl, yl)
+        fm = _fy(t + m_h, ytmp, p)
+        if fm > 0.0:
+            a_h = m_h
+        else:
+            b_h = m_h
+        if abs(fm) < 1e-14 or b_h - a_h <= 1e-15:
+            break
+        m_h = m_h - fm / slope
+    return m_h, False
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _leg_geometry_failure(th: float, ph: float, l: float, r: float) -> int:
+    """OK, or why the leg pose is impossible: rim or mass through the ground, leg singular."""
+    if math.cos(ph - th) <= 0.0:
+        return FAIL_RIM_THROUGH_GROUND
+    if r + r * math.sin(ph - th) + l * math.sin(th) <= 0.0:
+        return FAIL_MASS_THROUGH_GROUND
+    if abs(math.sin(ph) + math.cos(th)) < SINGULAR_TOL:
+        return FAIL_SINGULAR
+    return OK
+
+
+@njit(cache=True, inline='always', error_model='numpy')
+def _write_stance(out: Any, status: int, t: float, y: Any, friction: float, reversed_: bool,
+                  steps: int) -> None:
+    """The stance's columns of a stride row: status, duration, end state, work, statistics."""
+    out[O_STATUS] = status
+    out[O_T_STANCE] = t
+    out[O_TH] = y[0]
+    out[O_PH] = y[1]
+    out[O_THD] = y[2]
+    out[O_PHD] = y[3]
+    out[O_WORK] = y[4]
+    out[O_DISS] = y[5]
+    out[O_FRICTION] = friction
+    out[O_REVERSE] = 1.0 if reversed_ else 0.0
+    out[O_STEPS] = steps
+
+
 @njit(cache=True, error_model='numpy')
 def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_max: float,
                      t_samples: Any, samples: Any, out: Any) -> int:
@@ -238,16 +316,9 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
 
     fy0 = _fy(0.0, y, p)
     out[O_FY_TD] = fy0
-    if not fy0 > -1e-12:
+    if not _pushes_at_touchdown(fy0, y, f, p, K, ynew, fnew, ytmp):
         out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
         return 0
-    if fy0 <= 1e-12:
-        # Fy = 0 at touchdown (R-SLIP: spring at rest, no torque): its sign just after
-        # touchdown decides, before any step could step over a short negative dip.
-        _step(0.0, y, f, 1e-7, p, K, ynew, fnew, ytmp)
-        if not _fy(1e-7, ynew, p) > 0.0:
-            out[O_STATUS] = FAIL_NEGATIVE_FORCE_TD
-            return 0
     n_samp = t_samples.shape[0]
     i_samp = 0
     n_rec = 0
@@ -297,34 +368,11 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
         h_next = h_try * fac
         fy_new = _fy(t + h_try, ynew, p)
         if fy_new <= 0.0:
-            a_h = 0.0
-            fa_root = fy_prev
-            if fy_prev <= 1e-12:
-                # Only at touchdown (R-SLIP has Fy = 0 exactly there): look just after it.
-                # If the force is already negative the leg would pull on the ground.
-                h_probe = 1e-6 * h_try
-                _step(t, y, f, h_probe, p, K, ytmp, fl, yl)
-                fa_root = _fy(t + h_probe, ytmp, p)
-                if not fa_root > 0.0:
-                    status = FAIL_NEGATIVE_FORCE_TD
-                    break
-                a_h = h_probe
-            b_h = h_try
-            m_h, slope = _hermite_root(t, y, f, ynew, fnew, h_try, max(fy_prev, fa_root), fy_new, p,
-                                       ytmp)
-            for _ in range(60):
-                if not (a_h < m_h < b_h):
-                    m_h = 0.5 * (a_h + b_h)
-                _step(t, y, f, m_h, p, K, ytmp, fl, yl)
-                fm = _fy(t + m_h, ytmp, p)
-                if fm > 0.0:
-                    a_h = m_h
-                else:
-                    b_h = m_h
-                if abs(fm) < 1e-14 or b_h - a_h <= 1e-15:
-                    break
-                m_h = m_h - fm / slope
-            # Liftoff state: the last trial step (|Fy| at round-off level).
+            m_h, pulls = _liftoff_step(t, y, f, ynew, fnew, h_try, fy_prev, fy_new, p, K, ytmp, fl, yl)
+            if pulls:
+                status = FAIL_NEGATIVE_FORCE_TD
+                break
+            # Liftoff state: the last trial step (|Fy| at round-off level), in ytmp.
             t = t + m_h
             for j in range(n):
                 y[j] = ytmp[j]
@@ -362,31 +410,16 @@ def integrate_stance(p: Any, beta: float, y0: Any, rtol: float, atol: float, t_m
             break
         # The leg-geometry checks apply to the liftoff state too (a liftoff step may end
         # with the rim through the ground).
-        if math.cos(ph - th) <= 0.0:
-            status = FAIL_RIM_THROUGH_GROUND
-            break
-        if r + r * math.sin(ph - th) + l * math.sin(th) <= 0.0:
-            status = FAIL_MASS_THROUGH_GROUND
-            break
-        if abs(math.sin(ph) + math.cos(th)) < SINGULAR_TOL:
-            status = FAIL_SINGULAR
+        bad_leg = _leg_geometry_failure(th, ph, l, r)
+        if bad_leg != OK:
+            status = bad_leg
             break
         if status == OK:
             break
         if t > t_max:
             status = FAIL_STANCE_TOO_LONG
             break
-    out[O_STATUS] = status
-    out[O_T_STANCE] = t
-    out[O_TH] = y[0]
-    out[O_PH] = y[1]
-    out[O_THD] = y[2]
-    out[O_PHD] = y[3]
-    out[O_WORK] = y[4]
-    out[O_DISS] = y[5]
-    out[O_FRICTION] = friction
-    out[O_REVERSE] = 1.0 if (thd_min < 0.0 < thd_max) else 0.0
-    out[O_STEPS] = steps
+    _write_stance(out, status, t, y, friction, thd_min < 0.0 < thd_max, steps)
     if n_samp > 0:
         samples[n_rec, 0] = t
         for j in range(n):
