@@ -39,7 +39,6 @@ import numpy as np
 import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.float64]
-G = 9.81
 
 
 @dataclass(frozen=True)

@@ -70,22 +70,38 @@ class PlateLayout:
                    min(y + w / 2 for y, w in zip(ys, ws, strict=True)))
 
 
-_PLATE_KEYS = ('plate_x', 'plate_y', 'plate_length', 'plate_width')
+#: The simulator parameters the analysis needs: the plates and gravity.
+_SIM_KEYS = ('plate_x', 'plate_y', 'plate_length', 'plate_width', 'gravity')
 
 
-def _sim_plate_params() -> dict[str, Any]:
-    """The plate parameters of config/sim.yaml (the simulator's defaults)."""
+def _sim_defaults() -> dict[str, Any]:
+    """Those parameters as config/sim.yaml sets them (the simulator's defaults)."""
     from tdrslip_ros.graph import SIM_NODE
     from tdrslip_ros.io.params_files import ParamsFileError, load_yaml
     from tdrslip_ros.io.share import config_dir
 
     params = load_yaml(config_dir() / 'sim.yaml', ParamsFileError)[SIM_NODE]['ros__parameters']
-    return {k: params[k] for k in _PLATE_KEYS}
+    return {k: params[k] for k in _SIM_KEYS}
 
 
 def default_plates() -> PlateLayout:
     """The plates of config/sim.yaml."""
-    return PlateLayout.from_sim_params(_sim_plate_params())
+    return PlateLayout.from_sim_params(_sim_defaults())
+
+
+def run_sim_params(info: dict[str, Any]) -> dict[str, Any] | None:
+    """The run's plate and gravity parameters: config/sim.yaml's with the run's experiment file
+    (run.json 'config', section hexapod_sim) on top; None without a readable experiment file."""
+    import yaml
+
+    config = info.get('config')
+    if not isinstance(config, str) or not Path(config).is_file():
+        return None
+    try:
+        params = yaml.safe_load(Path(config).read_text())['hexapod_sim']['ros__parameters']
+        return {**_sim_defaults(), **{k: params[k] for k in _SIM_KEYS if k in params}}
+    except (OSError, yaml.YAMLError, KeyError, TypeError):
+        return None
 
 
 @dataclass(frozen=True)
@@ -112,6 +128,7 @@ class RunResult:
     slip: FloatArray  # |slip velocity| samples of stance legs in the valid strides
     plan: Any
     mass: float
+    gravity: float  # m/s^2, the simulator's
     messages: int
     warnings: list[str]
 
@@ -167,22 +184,18 @@ def _json_failed(info: dict[str, Any]) -> str:
 
 
 def plate_layout(info: dict[str, Any], default: PlateLayout) -> PlateLayout:
-    """The plates of the run: config/sim.yaml's with the run's experiment file (run.json 'config',
-    section hexapod_sim) on top; `default` without a readable experiment file."""
-    import yaml
-
-    config = info.get('config')
-    if not isinstance(config, str) or not Path(config).is_file():
-        return default
+    """The plates of the run (run_sim_params); `default` without a readable experiment file."""
+    params = run_sim_params(info)
     try:
-        doc = yaml.safe_load(Path(config).read_text())
-        params = doc['hexapod_sim']['ros__parameters']
-        if not any(k in params for k in _PLATE_KEYS):
-            return default
-        layered = {**_sim_plate_params(), **{k: params[k] for k in _PLATE_KEYS if k in params}}
-        return PlateLayout.from_sim_params(layered)
-    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError):
+        return default if params is None else PlateLayout.from_sim_params(params)
+    except (KeyError, TypeError, ValueError):
         return default
+
+
+def run_gravity(info: dict[str, Any]) -> float:
+    """The gravity the run was simulated with (m/s^2): its experiment file's, else config/sim.yaml's."""
+    params = run_sim_params(info)
+    return float((params or _sim_defaults())['gravity'])
 
 
 def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> RunResult:
@@ -193,7 +206,8 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     if not math.isfinite(mass) or mass <= 0.0:
         msg = f'{run.path}: no robot mass (neither /robot_description nor mass_kg in the plan)'
         raise BagReadError(msg)
-    weight = mass * an.G
+    gravity = run_gravity(info)
+    weight = mass * gravity
     fz = run.plate_force[:, 2]
     contacts = an.segment_contacts(run.plate_t, fz, on=opts.on_fraction * weight,
                                    off=opts.off_fraction * weight, min_gap_s=opts.min_gap_s,
@@ -243,7 +257,7 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, detected=len(strides),
                      traces=traces,
                      pitch_deg=pitch, speed=speed, force_over_weight=fow, slip=slip, plan=run.plan, mass=mass,
-                     messages=run.message_count, warnings=warnings)
+                     gravity=gravity, messages=run.message_count, warnings=warnings)
 
 
 def _body_at_joint_times(run: RunData) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -359,7 +373,7 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
     rmse = {c: _f(an.rmse(stats[c].mean, model[MODEL_ROW[c]])) if has(c) else None for c in TRACES}
     offset = {c: _f(float(np.mean(stats[c].mean - model[MODEL_ROW[c]]))) if has(c) else None for c in TRACES}
     avg_speed = float(np.mean(speed)) if n else math.nan
-    weight = runs[0].mass * an.G if runs else math.nan
+    weight = runs[0].mass * runs[0].gravity if runs else math.nan
     std_norm = {c: float(np.mean(stats[c].std)) if n else math.nan for c in CHANNELS}
     repeat = (std_norm['vx'] + std_norm['vz']) / 2.0 + (std_norm['fx'] + std_norm['fz']) / (2.0 * weight) \
         if n else math.nan
