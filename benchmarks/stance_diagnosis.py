@@ -266,6 +266,10 @@ def main() -> int:
     ap.add_argument('--cancel-recirc-inertia', action='store_true',
                     help="cancel the recirculating legs' vertical inertial load on the body (a test)")
     ap.add_argument('--set', nargs='*', default=[], metavar='NAME=VALUE', help='robot.* overrides')
+    ap.add_argument('--timing', choices=('single', 'phased', 'phased-noff', 'single-ff'), default='single',
+                    help='recirculation: single (today), phased against the other stance '
+                    '(tdrslip_core.recirc_phasing) with / without (-noff) the legs\' feedforward torque, '
+                    'or single with the feedforward')
     args = ap.parse_args()
     atlas = Atlas.load(args.atlas)
     robot_p = load_robot(Path('config/robot.yaml'))
@@ -285,7 +289,15 @@ def main() -> int:
         fp = new.fixed_point
         stance = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=201).stance
         cfg = dataclasses.replace(load_robot_config().with_damper(damper), **changes)
-        gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
+        timing = None
+        if args.timing != 'single':
+            from tdrslip_core.recirc_phasing import RecirculationTiming, describe
+            lim = load_limits(Path('config/robot.yaml'), 1.0)
+            timing = RecirculationTiming(lim, feedforward=args.timing != 'phased-noff')
+            if args.timing == 'single-ff':
+                timing.phasing = lambda _plan: None  # type: ignore[method-assign]
+            print(f'{name}: {describe(timing.phasing(plan))}')
+        gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY, timing=timing)
         try:
             a = record(gait, cfg, sim, args.duration, args.rim_inertia_scale, args.cancel_recirc_inertia)
         except RuntimeError as e:

@@ -63,6 +63,7 @@ from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
     from tdrslip_core.params import RobotParams
+    from tdrslip_core.recirc_phasing import RecirculationTiming
     from tdrslip_core.return_map import FixedPoint
 
 FloatArray = NDArray[np.float64]
@@ -487,7 +488,10 @@ class TripodGait:
     """The gait of one run: a first plan, a start-up ramp and later plan switches (immutable)."""
 
     def __init__(self, plan: ModelPlan, *, start_s: float, ramp_s: float,
-                 start_duty: float | None = None) -> None:
+                 start_duty: float | None = None, timing: RecirculationTiming | None = None) -> None:
+        # timing: phase the recirculations against the other tripod's stance and feed forward the
+        # legs' inertia (tdrslip_core.recirc_phasing); None: the single recirculation, effort 0.
+        self._timing = timing
         self._start = _finite('start_s', start_s, nonnegative=True)
         self._ramp = _finite('ramp_s', ramp_s, positive=True)
         self._epochs: tuple[_Epoch, ...] = (_Epoch(plan, 0, 0.0),)
@@ -571,7 +575,8 @@ class TripodGait:
         and the gait restarts with ``plan`` (same start and ramp)."""
         t_min = _finite('not_before_s', not_before_s)
         if t_min <= self._start:
-            return TripodGait(plan, start_s=self._start, ramp_s=self._ramp, start_duty=self._start_duty)
+            return TripodGait(plan, start_s=self._start, ramp_s=self._ramp, start_duty=self._start_duty,
+                              timing=self._timing)
         w_min = max(float(self.schedule_time(t_min)[0]), self._w_ramp0 + 0.5 * self._ramp)
         last = self._epochs[-1]
         T, ts = last.plan.period_s, last.plan.stance_s
@@ -585,7 +590,7 @@ class TripodGait:
                 lo = self._td(last, k) + ts
         gait = TripodGait.__new__(TripodGait)
         gait._start, gait._ramp, gait._w_ramp0 = self._start, self._ramp, self._w_ramp0
-        gait._start_duty, gait._walk = self._start_duty, self._walk
+        gait._start_duty, gait._walk, gait._timing = self._start_duty, self._walk, self._timing
         gait._epochs = (*self._epochs, _Epoch(plan, k + 1, lo + plan.flight_s))
         return gait
 
@@ -663,18 +668,46 @@ class TripodGait:
             qb = np.where(retarget, q1_old, q1)
             vb = np.where(retarget, v1_old, v1)
             h = tb - t0
-            qa, va, _ = recirculation((wr - t0) / h, h, q0, v0, qb, vb, P[er])
+            qa, va, aa = recirculation((wr - t0) / h, h, q0, v0, qb, vb, P[er])
+            if self._timing is not None:
+                qa, va, aa = self._phased(wr - t0, h, q0, v0, qb, vb, er, en, retarget, qa, va, aa)
             if np.any(retarget):
                 late = retarget & (wr > t_sw)
                 hs = t_old - t0
                 qs, vs, _ = recirculation((t_sw - t0) / hs, hs, q0, v0, q1_old, v1_old, P[er])
                 h2 = np.where(late, t1 - t_sw, 1.0)
-                q2, v2, _ = recirculation((wr - t_sw) / h2, h2, qs, vs, q1, v1, P[en])
+                q2, v2, a2 = recirculation((wr - t_sw) / h2, h2, qs, vs, q1, v1, P[en])
                 qa = np.where(late, q2, qa)
                 va = np.where(late, v2, va)
+                aa = np.where(late, a2, aa)
             q[rec] = qa
             v[rec] = va
+            if self._timing is not None and self._timing.feedforward:
+                from tdrslip_core.recirc_phasing import recirculation_feedforward
+                effort[rec] = recirculation_feedforward(qa, aa, self._timing.limits)
         return q, v, effort
+
+    def _phased(self, tau: FloatArray, h: FloatArray, q0: FloatArray, v0: FloatArray, q1: FloatArray,
+                v1: FloatArray, er: IntArray, en: IntArray, retarget: NDArray[np.bool_], qa: FloatArray,
+                va: FloatArray, aa: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """The single recirculation (qa, va, aa) replaced by the phased one
+        (tdrslip_core.recirc_phasing) where it runs between two strides of one plan."""
+        from tdrslip_core.recirc_phasing import phased_recirculation
+
+        assert self._timing is not None
+        qa, va, aa = qa.copy(), va.copy(), aa.copy()
+        for i, e in enumerate(self._epochs):
+            sel = (er == i) & (en == i) & ~retarget
+            if not np.any(sel):
+                continue
+            ph = self._timing.phasing(e.plan)
+            if ph is None:
+                continue
+            tf, ts = e.plan.flight_s, e.plan.stance_s
+            q, v, a = phased_recirculation(tau[sel], tf, ts, h[sel] - tf - ts, q0[sel], v0[sel], q1[sel],
+                                           v1[sel], ph.travel_first, ph.rate, e.plan.recirculation_shape)
+            qa[sel], va[sel], aa[sel] = q, v, a
+        return qa, va, aa
 
     # ------------------------------------------------------------------ commands
 

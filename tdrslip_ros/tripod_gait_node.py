@@ -41,6 +41,12 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   recirculating legs; 0.5 s ramps failed even as a walk: hexapod_sim_node/run_offline.py); 0 = off;
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
+- recirculation (string, RECIRCULATION_DEFAULT): 'phased' times each recirculation against the
+  other tripod's stance and feeds forward the legs' inertia and weight torque
+  (tdrslip_core.recirc_phasing, within the robot.* limits below); 'single': one recirculation
+  from liftoff to touchdown with effort 0 (the gait before issue 11's anchor mapping).
+- robot.* (read-only, config/robot.yaml; the planner node's ROBOT_PARAMETERS): the leg's mass,
+  geometry and the hip motor's limits, for the phased recirculation.
 While it waits (for a plan, or for sim time to move once it has published) it says so every few
 seconds of wall time, with the publisher and subscriber counts. SIGINT and SIGTERM stop it with
 exit code 0 at any moment (`tdrslip_ros.spinning`).
@@ -71,6 +77,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
+from tdrslip_core.recirc_phasing import RecirculationTiming, describe
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
@@ -100,6 +107,11 @@ PARAMETERS: dict[str, tuple[float, float, float, str]] = {
 }
 
 
+#: Values of the 'recirculation' parameter.
+RECIRCULATION_MODES = ('phased', 'single')
+RECIRCULATION_DEFAULT = 'phased'
+
+
 class TripodGaitNode(Node):
     """Publishes /hip_trajectory windows of the tripod gait of the newest plan."""
 
@@ -111,6 +123,7 @@ class TripodGaitNode(Node):
                 description=text, read_only=True,
                 floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
         p = {name: float(self.get_parameter(name).value) for name in PARAMETERS}
+        self._timing = self._recirculation_timing()
         self._dt_ns = round(p['command_dt_s'] * 1e9)
         self._steps = round(p['window_s'] / p['command_dt_s'])
         if self._steps < 2:
@@ -198,6 +211,37 @@ class TripodGaitNode(Node):
         self._summary = msg
         self._take_plan()
 
+    def _recirculation_timing(self) -> RecirculationTiming | None:
+        """The 'recirculation' parameter and the robot.* limits it uses (None: 'single')."""
+        from hexapod_sim_node.robot_model import LegGeometry
+        from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
+        from tdrslip_ros.planner_node import ROBOT_PARAMETERS
+
+        self.declare_parameter('recirculation', RECIRCULATION_DEFAULT, ParameterDescriptor(
+            read_only=True, description=f'recirculation timing, one of {", ".join(RECIRCULATION_MODES)}'))
+        for name, (default, low, high, text) in ROBOT_PARAMETERS.items():
+            self.declare_parameter(f'robot.{name}', default, ParameterDescriptor(
+                description=text, read_only=True,
+                floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        mode = self.get_parameter('recirculation').value
+        if mode not in RECIRCULATION_MODES:
+            msg = f"parameter 'recirculation' = {mode!r} is not one of {', '.join(RECIRCULATION_MODES)}"
+            raise ValueError(msg)
+        if mode == 'single':
+            return None
+        r = {name: float(self.get_parameter(f'robot.{name}').value) for name in ROBOT_PARAMETERS}
+        if r['rim_mass'] >= r['leg_mass']:
+            msg = f"parameter 'robot.rim_mass' = {r['rim_mass']!r} kg must be below robot.leg_mass"
+            raise ValueError(msg)
+        leg = LegGeometry(leg_l=r['leg_l'], leg_r=r['leg_r'], leg_width=r['leg_width'],
+                          leg_bar_width=r['leg_bar_width'], phi0_deg=r['phi0_deg'], leg_mass=r['leg_mass'],
+                          rim_mass=r['rim_mass'])
+        # Friction plays no part in the recirculation; the planner's default ground factor.
+        limits = robot_limits(leg=leg, hip_speed_limit=r['hip_speed_limit'],
+                              hip_torque_limit=r['hip_torque_limit'], friction=r['friction'],
+                              ground_friction=DEFAULT_GROUND_FRICTION)
+        return RecirculationTiming(limits)
+
     def _take_plan(self) -> None:
         if self._traj is None or self._summary is None:
             return
@@ -221,7 +265,7 @@ class TripodGaitNode(Node):
         if self._gait is None:
             start = max(self._start_delay_ns, self._ceil_grid(now + self._lead_ns))
             self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s,
-                                    start_duty=self._start_duty)
+                                    start_duty=self._start_duty, timing=self._timing)
             self._next_window = now // self._window_ns
             self.get_logger().info(f'plan {plan.plan_id}: gait starts at t = {start * 1e-9:.3f} s, '
                                    f'running from {self._gait.ramp_end_s:.3f} s; recirculation '
@@ -233,6 +277,8 @@ class TripodGaitNode(Node):
             when = f'switch at t = {switches[-1]:.4f} s' if len(self._gait.plans) > 1 and switches \
                 else f'gait restarts at t = {self._gait.start_s:.3f} s'
             self.get_logger().info(f'plan {plan.plan_id}: {when}; recirculation {lo:.1f} to {hi:.1f} rad/s')
+        if self._timing is not None:
+            self.get_logger().info(f'plan {plan.plan_id}: {describe(self._timing.phasing(plan))}')
         self._plan = plan
         self._publish_due(max(now + self._lead_ns, round(self._gait.start_s * 1e9)))
         self._publish_status()

@@ -1,0 +1,195 @@
+"""Recirculation phased against the other tripod's stance (issue 11, template to anchor).
+
+The template's legs are massless; the robot's are 54 % of its mass. A recirculating leg
+(mass m, centre of mass r(q) from the hip) pulls on the body with -m z_rel''(t), z_rel(q) the
+height of its centre of mass above the hip. Over the other tripod's stance [t_s, t_e] the
+mean of that pull is
+
+    -m (z_rel'(t_e) - z_rel'(t_s)) / T_s,    z_rel' = dz_rel/dq qdot,
+
+so it depends only on the leg's vertical velocity when the other tripod touches down and lifts
+off. With the single recirculation of ``gait.recirculation`` the legs pass over the top at their
+fastest during the other's stance, and the body is pulled up by 0.8-1.0 of the model's mean
+stance force (docs/decisions.md, "Issue 11: why the robot's stance is shorter").
+
+The phased recirculation splits the recirculation (from liftoff, T_s + 2 T_f) into three pieces:
+
+1. the first flight (T_f): ``gait.recirculation`` (the plan's flat-topped shape p) from
+   (q_LO, qdot_LO) to (q_a, omega);
+2. the other tripod's stance (T_s): constant rate omega, q = q_a + omega (t - T_f): no tangential
+   acceleration, so no hip-torque reaction on the body while the other tripod is on the ground;
+3. the second flight (T_f): ``gait.recirculation`` from (q_a + omega T_s, omega) to
+   (q_TD + 2 pi, qdot_TD).
+
+Position and rate are continuous. (q_a, omega) is chosen (``choose_phasing``) to make the mean
+pull above as small as the motors allow: among the grid's candidates whose two flight pieces keep
+the rate in [0, the no-load speed] and need no more stall torque than the motor has on its
+torque-speed line (leg inertia x acceleration, as the planner's hip_torque check), the smallest
+|mean pull|; ties go to the smaller stall torque. When no candidate is feasible the gait keeps
+the single recirculation.
+
+``recirculation_feedforward``: the hip torque that the recirculating leg needs, leg inertia x
+qddot + the leg's own weight about the hip, so that the PD does not supply it late.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tdrslip_core.analysis import G
+from tdrslip_core.gait import TWO_PI, ModelPlan, recirculation
+
+if TYPE_CHECKING:
+    from tdrslip_core.planner import RobotLimits
+
+FloatArray = NDArray[np.float64]
+
+#: Grid of the search in ``choose_phasing``: rates omega and first-flight travels (q_a - q_LO).
+PHASING_GRID = 81
+#: Samples per flight piece for the rate and torque checks.
+PHASING_SAMPLES = 201
+
+
+@dataclass(frozen=True)
+class Phasing:
+    """The phased recirculation of one plan: travel in the first flight q_a - q_LO (rad), the
+    rate through the other tripod's stance omega (rad/s), and the figures it was chosen on: the
+    mean vertical pull per leg on the body during the other's stance (N, > 0 upwards on the body;
+    ``pull_single_n`` is the single recirculation's), and the stall torque it needs (N m)."""
+
+    travel_first: float
+    rate: float
+    pull_n: float
+    pull_single_n: float
+    stall_torque: float
+
+
+def _z_rel_slope(q: FloatArray | float, leg_com: tuple[float, float]) -> FloatArray:
+    """dz_rel/dq: the leg's centre-of-mass height above the hip is z_rel = -x0 sin q + z0 cos q
+    (R_y(q) of the URDF's (x0, z0) at q = 0)."""
+    x0, z0 = leg_com
+    q = np.asarray(q, dtype=np.float64)
+    return np.asarray(-x0 * np.cos(q) - z0 * np.sin(q), dtype=np.float64)
+
+
+def mean_pull(q_start: FloatArray | float, v_start: FloatArray | float, q_end: FloatArray | float,
+              v_end: FloatArray | float, stance_s: float, limits: RobotLimits) -> FloatArray:
+    """Mean vertical force (N, > 0 up) one recirculating leg puts on the body over the other
+    tripod's stance, from its (q, qdot) at that stance's touchdown and liftoff:
+    -m (z_rel'(t_e) - z_rel'(t_s)) / T_s (gravity and the body's own acceleration excluded)."""
+    ze = _z_rel_slope(q_end, limits.leg_com) * np.asarray(v_end, dtype=np.float64)
+    zs = _z_rel_slope(q_start, limits.leg_com) * np.asarray(v_start, dtype=np.float64)
+    return np.asarray(-limits.leg_mass * (ze - zs) / stance_s, dtype=np.float64)
+
+
+def _stall_needed(tau: FloatArray, qdot: FloatArray, hip_speed: float) -> FloatArray:
+    """Per row: the stall torque for which tau stays on the torque-speed line (planner's
+    _stall_torque_needed, vectorized over the last axis)."""
+    w = np.abs(qdot)
+    driving = tau * qdot > 0.0
+    room = 1.0 - w / hip_speed
+    with np.errstate(divide='ignore', invalid='ignore'):
+        need = np.where(driving, np.where(room > 0.0, np.abs(tau) / np.maximum(room, 1e-300), np.inf),
+                        np.abs(tau))
+    return np.asarray(np.max(need, axis=-1), dtype=np.float64)
+
+
+def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
+    """The phased recirculation of ``plan`` within ``limits`` (module docstring), or None when no
+    candidate on the grid keeps the flights inside the motor's torque-speed line."""
+    ts, tf, p = plan.stance_s, plan.flight_s, plan.recirculation_shape
+    q0, v0 = plan.q_liftoff, plan.qdot_liftoff
+    q1, v1 = plan.q_touchdown + TWO_PI, plan.qdot_touchdown
+    travel = q1 - q0
+    # The single recirculation's state at the other tripod's touchdown and liftoff.
+    h = ts + 2.0 * tf
+    qs, vs, _ = recirculation(np.array([tf / h, (tf + ts) / h]), h, q0, v0, q1, v1, p)
+    pull_single = float(mean_pull(qs[0], vs[0], qs[1], vs[1], ts, limits))
+    omega = np.linspace(0.0, min(limits.hip_speed, travel / ts), PHASING_GRID)
+    frac = np.linspace(0.0, 1.0, PHASING_GRID)
+    om, fr = np.meshgrid(omega, frac, indexing='ij')
+    room = travel - om * ts  # travel left for the two flights
+    d1 = fr * room
+    om, d1 = om.ravel(), d1.ravel()
+    s = np.linspace(0.0, 1.0, PHASING_SAMPLES)[None, :]
+    _, va, aa = recirculation(s, tf, 0.0, v0, d1[:, None], om[:, None], p)
+    _, vb, ab = recirculation(s, tf, 0.0, om[:, None], (travel - om * ts - d1)[:, None], v1, p)
+    ok_rate = ((va.min(axis=1) >= 0.0) & (vb.min(axis=1) >= 0.0)
+               & (va.max(axis=1) <= limits.hip_speed) & (vb.max(axis=1) <= limits.hip_speed))
+    stall = np.maximum(_stall_needed(limits.leg_inertia * aa, va, limits.hip_speed),
+                       _stall_needed(limits.leg_inertia * ab, vb, limits.hip_speed))
+    ok = ok_rate & (stall <= limits.hip_torque)
+    if not np.any(ok):
+        return None
+    pull = mean_pull(q0 + d1, om, q0 + d1 + om * ts, om, ts, limits)
+    idx = np.flatnonzero(ok)
+    order = np.lexsort((stall[idx], np.abs(pull[idx])))
+    i = int(idx[order[0]])
+    return Phasing(float(d1[i]), float(om[i]), float(pull[i]), pull_single, float(stall[i]))
+
+
+def phased_recirculation(tau: ArrayLike, first_s: FloatArray | float, other_s: FloatArray | float,
+                         second_s: FloatArray | float, q0: FloatArray | float, v0: FloatArray | float,
+                         q1: FloatArray | float, v1: FloatArray | float, travel_first: FloatArray | float,
+                         rate: FloatArray | float, shape: FloatArray | float
+                         ) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Position, rate and acceleration of the phased recirculation at times tau (s) from liftoff:
+    first flight (``first_s``), the other tripod's stance at constant ``rate`` (``other_s``), second
+    flight (``second_s``), from (q0, v0) to (q1, v1)."""
+    tau = np.asarray(tau, dtype=np.float64)
+    f1, f2, st = (np.asarray(x, dtype=np.float64) for x in (first_s, second_s, other_s))
+    om = np.asarray(rate, dtype=np.float64)
+    qa = np.asarray(q0, dtype=np.float64) + np.asarray(travel_first, dtype=np.float64)
+    qb = qa + om * st
+    s1 = np.clip(tau / f1, 0.0, 1.0)
+    s3 = np.clip((tau - f1 - st) / f2, 0.0, 1.0)
+    qa1, va1, aa1 = recirculation(s1, f1, q0, v0, qa, om, shape)
+    qc, vc, ac = recirculation(s3, f2, qb, om, q1, v1, shape)
+    first = tau <= f1
+    second = tau >= f1 + st
+    q = np.where(first, qa1, np.where(second, qc, qa + om * (tau - f1)))
+    v = np.where(first, va1, np.where(second, vc, om))
+    a = np.where(first, aa1, np.where(second, ac, 0.0))
+    return (np.asarray(q, dtype=np.float64), np.asarray(v, dtype=np.float64),
+            np.asarray(a, dtype=np.float64))
+
+
+def recirculation_feedforward(q: ArrayLike, qddot: ArrayLike, limits: RobotLimits) -> FloatArray:
+    """Hip torque (N m) that moves a recirculating leg along q(t): leg inertia about the hip x
+    qddot + the leg's weight about the hip, m g dz_rel/dq (the motor holds the leg up; body's
+    acceleration excluded)."""
+    q = np.asarray(q, dtype=np.float64)
+    return np.asarray(limits.leg_inertia * np.asarray(qddot, dtype=np.float64)
+                      + limits.leg_mass * G * _z_rel_slope(q, limits.leg_com), dtype=np.float64)
+
+
+@dataclass
+class RecirculationTiming:
+    """What ``TripodGait`` needs to phase its recirculations: the robot's limits, with the
+    phasing of each plan computed once (``phasing``). ``feedforward``: also command the leg's
+    inertia and weight torque in recirculation (``recirculation_feedforward``)."""
+
+    limits: RobotLimits
+    feedforward: bool = True
+    # Keyed by id(plan); the plan is kept alongside so that its id cannot be reused.
+    _cache: dict[int, tuple[ModelPlan, Phasing | None]] = field(default_factory=dict, repr=False)
+
+    def phasing(self, plan: ModelPlan) -> Phasing | None:
+        key = id(plan)
+        if key not in self._cache:
+            self._cache[key] = (plan, choose_phasing(plan, self.limits))
+        return self._cache[key][1]
+
+
+def describe(ph: Phasing | None) -> str:
+    """One line for logs."""
+    if ph is None:
+        return 'phased recirculation: none within the limits, single recirculation kept'
+    return (f'phased recirculation: {math.degrees(ph.travel_first):.0f} deg in the first flight, '
+            f'{ph.rate:.1f} rad/s through the other stance; mean pull {ph.pull_n:.2f} N per leg '
+            f'(single {ph.pull_single_n:.2f} N), stall torque {ph.stall_torque:.2f} N m')
