@@ -49,10 +49,11 @@ if TYPE_CHECKING:
 
 FloatArray = NDArray[np.float64]
 
-#: Grid of the search in ``choose_phasing``: rates omega and first-flight travels (q_a - q_LO).
-PHASING_GRID = 81
+#: Grid of the search in ``choose_phasing`` (per axis, coarse and refined): rates omega and the
+#: share of the flights' travel in the first flight.
+PHASING_GRID = 21
 #: Samples per flight piece for the rate and torque checks.
-PHASING_SAMPLES = 201
+PHASING_SAMPLES = 101
 
 
 @dataclass(frozen=True)
@@ -101,7 +102,9 @@ def _stall_needed(tau: FloatArray, qdot: FloatArray, hip_speed: float) -> FloatA
 
 def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
     """The phased recirculation of ``plan`` within ``limits`` (module docstring), or None when no
-    candidate on the grid keeps the flights inside the motor's torque-speed line."""
+    candidate on the grid keeps the flights inside the motor's torque-speed line. The search: a
+    PHASING_GRID x PHASING_GRID grid over (omega, share of the flights' travel in the first flight),
+    then the same grid again over the best cell's neighbours."""
     ts, tf, p = plan.stance_s, plan.flight_s, plan.recirculation_shape
     q0, v0 = plan.q_liftoff, plan.qdot_liftoff
     q1, v1 = plan.q_touchdown + TWO_PI, plan.qdot_touchdown
@@ -110,27 +113,42 @@ def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
     h = ts + 2.0 * tf
     qs, vs, _ = recirculation(np.array([tf / h, (tf + ts) / h]), h, q0, v0, q1, v1, p)
     pull_single = float(mean_pull(qs[0], vs[0], qs[1], vs[1], ts, limits))
-    omega = np.linspace(0.0, min(limits.hip_speed, travel / ts), PHASING_GRID)
-    frac = np.linspace(0.0, 1.0, PHASING_GRID)
-    om, fr = np.meshgrid(omega, frac, indexing='ij')
-    room = travel - om * ts  # travel left for the two flights
-    d1 = fr * room
-    om, d1 = om.ravel(), d1.ravel()
     s = np.linspace(0.0, 1.0, PHASING_SAMPLES)[None, :]
-    _, va, aa = recirculation(s, tf, 0.0, v0, d1[:, None], om[:, None], p)
-    _, vb, ab = recirculation(s, tf, 0.0, om[:, None], (travel - om * ts - d1)[:, None], v1, p)
-    ok_rate = ((va.min(axis=1) >= 0.0) & (vb.min(axis=1) >= 0.0)
-               & (va.max(axis=1) <= limits.hip_speed) & (vb.max(axis=1) <= limits.hip_speed))
-    stall = np.maximum(_stall_needed(limits.leg_inertia * aa, va, limits.hip_speed),
-                       _stall_needed(limits.leg_inertia * ab, vb, limits.hip_speed))
-    ok = ok_rate & (stall <= limits.hip_torque)
-    if not np.any(ok):
-        return None
-    pull = mean_pull(q0 + d1, om, q0 + d1 + om * ts, om, ts, limits)
-    idx = np.flatnonzero(ok)
-    order = np.lexsort((stall[idx], np.abs(pull[idx])))
-    i = int(idx[order[0]])
-    return Phasing(float(d1[i]), float(om[i]), float(pull[i]), pull_single, float(stall[i]))
+
+    def evaluate(om: FloatArray, fr: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        d1 = fr * (travel - om * ts)  # the first flight's share of the travel left for the flights
+        _, va, aa = recirculation(s, tf, 0.0, v0, d1[:, None], om[:, None], p)
+        _, vb, ab = recirculation(s, tf, 0.0, om[:, None], (travel - om * ts - d1)[:, None], v1, p)
+        ok = ((va.min(axis=1) >= 0.0) & (vb.min(axis=1) >= 0.0)
+              & (va.max(axis=1) <= limits.hip_speed) & (vb.max(axis=1) <= limits.hip_speed))
+        stall = np.maximum(_stall_needed(limits.leg_inertia * aa, va, limits.hip_speed),
+                           _stall_needed(limits.leg_inertia * ab, vb, limits.hip_speed))
+        ok &= stall <= limits.hip_torque
+        pull = mean_pull(q0 + d1, om, q0 + d1 + om * ts, om, ts, limits)
+        return ok, stall, pull, d1
+
+    om_max = min(limits.hip_speed, travel / ts)
+    d_om, d_fr = om_max / (PHASING_GRID - 1), 1.0 / (PHASING_GRID - 1)
+    best: tuple[float, float, float, float, float] | None = None  # |pull|, stall, om, fr, d1
+    om_lo, om_hi, fr_lo, fr_hi = 0.0, om_max, 0.0, 1.0
+    for _ in range(2):
+        om, fr = (x.ravel() for x in np.meshgrid(np.linspace(om_lo, om_hi, PHASING_GRID),
+                                                 np.linspace(fr_lo, fr_hi, PHASING_GRID), indexing='ij'))
+        ok, stall, pull, d1 = evaluate(om, fr)
+        if np.any(ok):
+            idx = np.flatnonzero(ok)
+            i = int(idx[np.lexsort((stall[idx], np.abs(pull[idx])))[0]])
+            cand = (abs(float(pull[i])), float(stall[i]), float(om[i]), float(fr[i]), float(d1[i]))
+            if best is None or cand[:2] < best[:2]:
+                best = cand
+        if best is None:
+            return None
+        om_lo, om_hi = max(0.0, best[2] - d_om), min(om_max, best[2] + d_om)
+        fr_lo, fr_hi = max(0.0, best[3] - d_fr), min(1.0, best[3] + d_fr)
+    assert best is not None
+    om_b, d1_b = best[2], best[4]
+    pull_b = float(mean_pull(q0 + d1_b, om_b, q0 + d1_b + om_b * ts, om_b, ts, limits))
+    return Phasing(d1_b, om_b, pull_b, pull_single, best[1])
 
 
 def phased_recirculation(tau: ArrayLike, first_s: FloatArray | float, other_s: FloatArray | float,

@@ -13,10 +13,13 @@ import pytest
 from model_plans import robot_with_model_tau, stable_fixed_point
 
 from tdrslip_core.gait import HIP_JOINTS, TRIPOD_COLUMNS, TripodGait, plan_from_fixed_point
+from tdrslip_core.recirc_phasing import RecirculationTiming
+from tdrslip_ros.cli.plan import load_limits
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 EXE = Path(sys.executable).parent / 'tripod_gait_node'
+ROBOT_YAML = Path(__file__).resolve().parents[1] / 'config' / 'robot.yaml'
 DT, WINDOW, LEAD, RAMP, START = 0.002, 0.1, 0.05, 0.3, 0.2
 TWO_PI = 2.0 * math.pi
 
@@ -234,7 +237,10 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     assert status['phase'] == 'running' and status['plan_id'] == '2', status
     switches = [float(s) for s in status['switch_times_s'].split(',')]
     assert len(switches) == 1 and 1.2 < switches[0] < 1.2 + 2 * p1.period_s + 0.2
-    gait = TripodGait(parse_plan(traj1, sum1), start_s=START, ramp_s=RAMP)
+    # The node's default: the phased recirculation within config/robot.yaml's limits (its robot.*
+    # defaults are that file's values).
+    timing = RecirculationTiming(load_limits(ROBOT_YAML, 1.0))
+    gait = TripodGait(parse_plan(traj1, sum1), start_s=START, ramp_s=RAMP, timing=timing)
     gait = gait.with_plan(parse_plan(traj2, sum2), not_before_s=switches[0] - 1e-6)
     assert gait.switch_times[0] == pytest.approx(switches[0], abs=1e-12)
     ref = gait.command(t)
@@ -287,7 +293,9 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
 
 @pytest.mark.parametrize(('arg', 'key'), [('command_dt_s:=-1', 'command_dt_s'),
                                           ('ramp_s:=-0.5', 'ramp_s'),
-                                          ('window_s:=0.002', 'window_s')])
+                                          ('window_s:=0.002', 'window_s'),
+                                          ('recirculation:=twice', 'recirculation'),
+                                          ('robot.rim_mass:=0.3', 'robot.rim_mass')])
 def test_bad_parameter_stops_the_node_naming_it(arg, key):
     proc = subprocess.run([str(EXE), '--ros-args', '-p', arg], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2, proc.stderr
