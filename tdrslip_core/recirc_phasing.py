@@ -24,9 +24,10 @@ The phased recirculation splits the recirculation (from liftoff, T_s + 2 T_f) in
 Position and rate are continuous. (q_a, omega) is chosen (``choose_phasing``) to make the mean
 pull above as small as the motors allow: among the grid's candidates whose two flight pieces keep
 the rate in [0, the no-load speed] and need no more stall torque than the motor has on its
-torque-speed line (leg inertia x acceleration, as the planner's hip_torque check), the smallest
-|mean pull|; ties go to the smaller stall torque. When no candidate is feasible the gait keeps
-the single recirculation.
+torque-speed line (leg inertia x acceleration, as the planner's hip_torque check; where the
+single recirculation already needs more speed or torque, up to that), the smallest |mean pull|;
+ties go to the smaller stall torque. When no candidate pulls less than the single recirculation
+the gait keeps the single one.
 
 ``recirculation_feedforward``: the hip torque that the recirculating leg needs, leg inertia x
 qddot + the leg's own weight about the hip, so that the PD does not supply it late.
@@ -102,7 +103,9 @@ def _stall_needed(tau: FloatArray, qdot: FloatArray, hip_speed: float) -> FloatA
 
 def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
     """The phased recirculation of ``plan`` within ``limits`` (module docstring), or None when no
-    candidate on the grid keeps the flights inside the motor's torque-speed line. The search: a
+    candidate on the grid keeps the flights inside the motor's torque-speed line (or within what the
+single recirculation already demands, where that is more) with less pull than the single
+recirculation. The search: a
     PHASING_GRID x PHASING_GRID grid over (omega, share of the flights' travel in the first flight),
     then the same grid again over the best cell's neighbours."""
     ts, tf, p = plan.stance_s, plan.flight_s, plan.recirculation_shape
@@ -114,16 +117,22 @@ def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
     qs, vs, _ = recirculation(np.array([tf / h, (tf + ts) / h]), h, q0, v0, q1, v1, p)
     pull_single = float(mean_pull(qs[0], vs[0], qs[1], vs[1], ts, limits))
     s = np.linspace(0.0, 1.0, PHASING_SAMPLES)[None, :]
+    # What the single recirculation already demands (the planner may have accepted a plan whose
+    # recirculation needs more than the motor line): the phased one may demand as much, no more.
+    _, vr, ar = recirculation(np.linspace(0.0, 1.0, 2 * PHASING_SAMPLES), h, q0, v0, q1, v1, p)
+    speed_cap = max(limits.hip_speed, float(np.max(vr)))
+    need_single = float(_stall_needed(limits.leg_inertia * ar, vr, limits.hip_speed))
+    torque_cap = max(limits.hip_torque, need_single) if math.isfinite(need_single) else limits.hip_torque
 
     def evaluate(om: FloatArray, fr: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         d1 = fr * (travel - om * ts)  # the first flight's share of the travel left for the flights
         _, va, aa = recirculation(s, tf, 0.0, v0, d1[:, None], om[:, None], p)
         _, vb, ab = recirculation(s, tf, 0.0, om[:, None], (travel - om * ts - d1)[:, None], v1, p)
         ok = ((va.min(axis=1) >= 0.0) & (vb.min(axis=1) >= 0.0)
-              & (va.max(axis=1) <= limits.hip_speed) & (vb.max(axis=1) <= limits.hip_speed))
+              & (va.max(axis=1) <= speed_cap) & (vb.max(axis=1) <= speed_cap))
         stall = np.maximum(_stall_needed(limits.leg_inertia * aa, va, limits.hip_speed),
                            _stall_needed(limits.leg_inertia * ab, vb, limits.hip_speed))
-        ok &= stall <= limits.hip_torque
+        ok &= stall <= torque_cap
         pull = mean_pull(q0 + d1, om, q0 + d1 + om * ts, om, ts, limits)
         return ok, stall, pull, d1
 
@@ -148,6 +157,8 @@ def choose_phasing(plan: ModelPlan, limits: RobotLimits) -> Phasing | None:
     assert best is not None
     om_b, d1_b = best[2], best[4]
     pull_b = float(mean_pull(q0 + d1_b, om_b, q0 + d1_b + om_b * ts, om_b, ts, limits))
+    if abs(pull_b) >= abs(pull_single):
+        return None  # no gain over the single recirculation
     return Phasing(d1_b, om_b, pull_b, pull_single, best[1])
 
 
@@ -193,7 +204,7 @@ class RecirculationTiming:
     inertia and weight torque in recirculation (``recirculation_feedforward``)."""
 
     limits: RobotLimits
-    feedforward: bool = True
+    feedforward: bool = False
     # Keyed by id(plan); the plan is kept alongside so that its id cannot be reused.
     _cache: dict[int, tuple[ModelPlan, Phasing | None]] = field(default_factory=dict, repr=False)
 

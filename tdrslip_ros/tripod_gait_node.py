@@ -42,9 +42,10 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
 - recirculation (string, RECIRCULATION_DEFAULT): 'phased' times each recirculation against the
-  other tripod's stance and feeds forward the legs' inertia and weight torque
-  (tdrslip_core.recirc_phasing, within the robot.* limits below); 'single': one recirculation
-  from liftoff to touchdown with effort 0 (the gait before issue 11's anchor mapping).
+  other tripod's stance (tdrslip_core.recirc_phasing, within the robot.* limits below; plans where
+  that lowers the recirculating legs' pull on the body); 'phased_ff' also feeds forward the legs'
+  inertia and weight torque in recirculation; 'single': one recirculation from liftoff to
+  touchdown with effort 0 (the gait before issue 11's anchor mapping).
 - robot.* (read-only, config/robot.yaml; the planner node's ROBOT_PARAMETERS): the leg's mass,
   geometry and the hip motor's limits, for the phased recirculation.
 While it waits (for a plan, or for sim time to move once it has published) it says so every few
@@ -108,7 +109,7 @@ PARAMETERS: dict[str, tuple[float, float, float, str]] = {
 
 
 #: Values of the 'recirculation' parameter.
-RECIRCULATION_MODES = ('phased', 'single')
+RECIRCULATION_MODES = ('phased', 'phased_ff', 'single')
 RECIRCULATION_DEFAULT = 'phased'
 
 
@@ -240,7 +241,7 @@ class TripodGaitNode(Node):
         limits = robot_limits(leg=leg, hip_speed_limit=r['hip_speed_limit'],
                               hip_torque_limit=r['hip_torque_limit'], friction=r['friction'],
                               ground_friction=DEFAULT_GROUND_FRICTION)
-        return RecirculationTiming(limits)
+        return RecirculationTiming(limits, feedforward=mode == 'phased_ff')
 
     def _take_plan(self) -> None:
         if self._traj is None or self._summary is None:

@@ -32,7 +32,7 @@ def setup():
     robot = robot_with_model_tau(0.6)
     plan, _ = plan_from_fixed_point(stable_fixed_point(robot, 88.0), robot, plan_id=1)
     limits = load_limits(ROBOT_YAML, 1.0)
-    timing = RecirculationTiming(limits)
+    timing = RecirculationTiming(limits, feedforward=True)
     phased = TripodGait(plan, start_s=START, ramp_s=RAMP, timing=timing)
     single = TripodGait(plan, start_s=START, ramp_s=RAMP)
     # One leg cycle of tripod B well after the ramp, from its liftoff: tripod A's stance is
@@ -93,7 +93,10 @@ def test_phasing_stays_inside_the_motor_line_and_pull_matches_the_trajectory(set
     assert np.max(v) <= limits.hip_speed and np.min(v) >= 0.0
     acc = np.gradient(v, DT)
     need = _stall_torque_needed(limits.leg_inertia * acc, v, limits)
-    assert need <= limits.hip_torque * 1.001
+    # Within the motor line, or what the single recirculation already needs where that is more.
+    _, vs_all, _ = _tripod_b(setup['single'], t)
+    need_single = _stall_torque_needed(limits.leg_inertia * np.gradient(vs_all, DT), vs_all, limits)
+    assert need <= max(limits.hip_torque, need_single) * 1.001
     assert need == pytest.approx(ph.stall_torque, rel=0.02)
     x0, z0 = limits.leg_com
     t_td = t_lo + plan.flight_s
@@ -155,13 +158,14 @@ def test_feedforward_is_pybullets_inverse_dynamics(tmp_path: Path, setup):
         pb.disconnect(c)
 
 
-def test_no_feasible_phasing_keeps_the_single_recirculation(setup):
+def test_no_gain_keeps_the_single_recirculation_bit_for_bit(setup):
+    """The same stance with the flat-topped shape p = 4: its single recirculation already pulls
+    less than any phasing the motors allow, so the gait commands exactly the single one."""
     import dataclasses
 
-    tight = dataclasses.replace(setup['limits'], hip_torque=1e-3)
-    assert choose_phasing(setup['plan'], tight) is None
-    gait = TripodGait(setup['plan'], start_s=START, ramp_s=RAMP,
-                      timing=RecirculationTiming(tight, feedforward=False))
+    flat = dataclasses.replace(setup['plan'], recirculation_shape=4.0)
+    assert choose_phasing(flat, setup['limits']) is None
+    gait = TripodGait(flat, start_s=START, ramp_s=RAMP, timing=RecirculationTiming(setup['limits']))
     t = np.linspace(START + RAMP, START + RAMP + 0.5, 2001)
-    a, b = gait.command(t), setup['single'].command(t)
+    a, b = gait.command(t), TripodGait(flat, start_s=START, ramp_s=RAMP).command(t)
     assert np.array_equal(a.q, b.q) and np.array_equal(a.effort, b.effort)
