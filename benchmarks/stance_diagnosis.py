@@ -17,8 +17,10 @@ and every leg of that tripod, compared with the model's stance (plan theta(t), p
 - the recirculating tripod: the vertical force its hips put on its legs during the other's stance
   (the body feels the opposite), and the hips' summed torques in the flight before and in the stance.
 Tests: `--set NAME=VALUE` (robot.* fields, e.g. rim_mass=0.018) and `--rim-inertia-scale S` (the
-rims' inertia about their own CoM x S, mass and CoM unchanged). Results: docs/decisions.md, "Issue
-11: why the robot's stance is shorter".
+rims' inertia about their own CoM x S, mass and CoM unchanged). `--timing`: the recirculation
+(tdrslip_core.recirc_phasing; single = today's, phased, phased-noff, single-ff). Results:
+docs/decisions.md, "Issue 11: why the robot's stance is shorter" and "Issue 11: anchor mapping
+(session 4)".
 
 Usage: .venv/bin/python benchmarks/stance_diagnosis.py [--atlas results/atlas.json]
        [--experiments tdr_1m_1p5 rslip_1p5 ...] [--duration 5] [--t0 3.5] [--set NAME=VALUE ...]
@@ -35,8 +37,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-EXPERIMENTS = {'rslip_1p5': ('none', 1.5), 'tdr_500k_1p5': ('500k', 1.5), 'tdr_500k_2p0': ('500k', 2.0),
-               'tdr_1m_1p5': ('1M', 1.5), 'tdr_1m_2p0': ('1M', 2.0)}
+EXPERIMENTS = {'rslip_1p5': ('none', 1.5), 'rslip_2p0': ('none', 2.0), 'tdr_500k_1p5': ('500k', 1.5),
+               'tdr_500k_2p0': ('500k', 2.0), 'tdr_1m_1p5': ('1M', 1.5), 'tdr_1m_2p0': ('1M', 2.0)}
 
 
 def record(gait: Any, robot: Any, sim: Any, duration: float, rim_inertia_scale: float = 1.0,

@@ -30,7 +30,8 @@ ties go to the smaller stall torque. When no candidate pulls less than the singl
 the gait keeps the single one.
 
 ``recirculation_feedforward``: the hip torque that the recirculating leg needs, leg inertia x
-qddot + the leg's own weight about the hip, so that the PD does not supply it late.
+qddot + the leg's own weight about the hip, so that the PD does not supply it late (optional:
+``RecirculationTiming.feedforward``; it did not help in simulation, docs/decisions.md).
 """
 
 from __future__ import annotations
