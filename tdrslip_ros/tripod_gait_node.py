@@ -110,7 +110,9 @@ PARAMETERS: dict[str, tuple[float, float, float, str]] = {
 
 #: Values of the 'recirculation' parameter.
 RECIRCULATION_MODES = ('phased', 'phased_ff', 'single')
-RECIRCULATION_DEFAULT = 'phased'
+# 'single': the phased recirculation made the R-SLIP experiments slower and fall (docs/decisions.md,
+# "Issue 11: anchor mapping (session 4)"); it stays available.
+RECIRCULATION_DEFAULT = 'single'
 
 
 class TripodGaitNode(Node):
@@ -228,12 +230,12 @@ class TripodGaitNode(Node):
         if mode not in RECIRCULATION_MODES:
             msg = f"parameter 'recirculation' = {mode!r} is not one of {', '.join(RECIRCULATION_MODES)}"
             raise ValueError(msg)
-        if mode == 'single':
-            return None
         r = {name: float(self.get_parameter(f'robot.{name}').value) for name in ROBOT_PARAMETERS}
         if r['rim_mass'] >= r['leg_mass']:
             msg = f"parameter 'robot.rim_mass' = {r['rim_mass']!r} kg must be below robot.leg_mass"
             raise ValueError(msg)
+        if mode == 'single':
+            return None
         leg = LegGeometry(leg_l=r['leg_l'], leg_r=r['leg_r'], leg_width=r['leg_width'],
                           leg_bar_width=r['leg_bar_width'], phi0_deg=r['phi0_deg'], leg_mass=r['leg_mass'],
                           rim_mass=r['rim_mass'])

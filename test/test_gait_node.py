@@ -13,13 +13,10 @@ import pytest
 from model_plans import robot_with_model_tau, stable_fixed_point
 
 from tdrslip_core.gait import HIP_JOINTS, TRIPOD_COLUMNS, TripodGait, plan_from_fixed_point
-from tdrslip_core.recirc_phasing import RecirculationTiming
-from tdrslip_ros.cli.plan import load_limits
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 EXE = Path(sys.executable).parent / 'tripod_gait_node'
-ROBOT_YAML = Path(__file__).resolve().parents[1] / 'config' / 'robot.yaml'
 DT, WINDOW, LEAD, RAMP, START = 0.002, 0.1, 0.05, 0.3, 0.2
 TWO_PI = 2.0 * math.pi
 
@@ -180,7 +177,10 @@ def _status_values(status) -> dict[str, str]:
     return {kv.key: kv.value for kv in status.values}
 
 
-def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
+@pytest.mark.parametrize('recirculation', ['default', 'phased_ff'])
+def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans, recirculation):
+    from tdrslip_core.recirc_phasing import RecirculationTiming
+    from tdrslip_ros.cli.plan import load_limits
     from tdrslip_ros.plan_msgs import parse_plan
 
     (p1, pred1, extra), (p2, pred2, _) = plans
@@ -188,6 +188,8 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     cmd = [str(EXE), '--ros-args', '-p', 'use_sim_time:=true', '-p', f'command_dt_s:={DT}',
            '-p', f'window_s:={WINDOW}', '-p', f'lead_s:={LEAD}', '-p', f'ramp_s:={RAMP}',
            '-p', f'start_delay_s:={START}', '-p', 'start_duty:=0.0']
+    if recirculation != 'default':
+        cmd += ['-p', f'recirculation:={recirculation}']
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # Up and waiting: the latched status says so, and without a plan nothing is commanded.
@@ -237,9 +239,10 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
     assert status['phase'] == 'running' and status['plan_id'] == '2', status
     switches = [float(s) for s in status['switch_times_s'].split(',')]
     assert len(switches) == 1 and 1.2 < switches[0] < 1.2 + 2 * p1.period_s + 0.2
-    # The node's default: the phased recirculation within config/robot.yaml's limits (its robot.*
-    # defaults are that file's values).
-    timing = RecirculationTiming(load_limits(ROBOT_YAML, 1.0))
+    # The node's default is the single recirculation; phased_ff within config/robot.yaml's limits
+    # (the node's robot.* defaults are that file's values).
+    timing = None if recirculation == 'default' else RecirculationTiming(
+        load_limits(Path(__file__).resolve().parents[1] / 'config' / 'robot.yaml', 1.0), feedforward=True)
     gait = TripodGait(parse_plan(traj1, sum1), start_s=START, ramp_s=RAMP, timing=timing)
     gait = gait.with_plan(parse_plan(traj2, sum2), not_before_s=switches[0] - 1e-6)
     assert gait.switch_times[0] == pytest.approx(switches[0], abs=1e-12)
