@@ -683,6 +683,7 @@ class TripodGait:
             q[rec] = qa
             v[rec] = va
             if self._timing is not None and self._timing.feedforward:
+                # d2q/dw2: the leg's acceleration after the ramp (during it, scaled by the ramp's blend).
                 from tdrslip_core.recirc_phasing import recirculation_feedforward
                 effort[rec] = recirculation_feedforward(qa, aa, self._timing.limits)
         return q, v, effort
