@@ -17,8 +17,10 @@ and every leg of that tripod, compared with the model's stance (plan theta(t), p
 - the recirculating tripod: the vertical force its hips put on its legs during the other's stance
   (the body feels the opposite), and the hips' summed torques in the flight before and in the stance.
 Tests: `--set NAME=VALUE` (robot.* fields, e.g. rim_mass=0.018) and `--rim-inertia-scale S` (the
-rims' inertia about their own CoM x S, mass and CoM unchanged). Results: docs/decisions.md, "Issue
-11: why the robot's stance is shorter".
+rims' inertia about their own CoM x S, mass and CoM unchanged). `--timing`: the recirculation
+(tdrslip_core.recirc_phasing; single = today's, phased, phased-noff, single-ff). Results:
+docs/decisions.md, "Issue 11: why the robot's stance is shorter" and "Issue 11: anchor mapping
+(session 4)".
 
 Usage: .venv/bin/python benchmarks/stance_diagnosis.py [--atlas results/atlas.json]
        [--experiments tdr_1m_1p5 rslip_1p5 ...] [--duration 5] [--t0 3.5] [--set NAME=VALUE ...]
@@ -35,8 +37,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-EXPERIMENTS = {'rslip_1p5': ('none', 1.5), 'tdr_500k_1p5': ('500k', 1.5), 'tdr_500k_2p0': ('500k', 2.0),
-               'tdr_1m_1p5': ('1M', 1.5), 'tdr_1m_2p0': ('1M', 2.0)}
+EXPERIMENTS = {'rslip_1p5': ('none', 1.5), 'rslip_2p0': ('none', 2.0), 'tdr_500k_1p5': ('500k', 1.5),
+               'tdr_500k_2p0': ('500k', 2.0), 'tdr_1m_1p5': ('1M', 1.5), 'tdr_1m_2p0': ('1M', 2.0)}
 
 
 def record(gait: Any, robot: Any, sim: Any, duration: float, rim_inertia_scale: float = 1.0,
@@ -266,6 +268,10 @@ def main() -> int:
     ap.add_argument('--cancel-recirc-inertia', action='store_true',
                     help="cancel the recirculating legs' vertical inertial load on the body (a test)")
     ap.add_argument('--set', nargs='*', default=[], metavar='NAME=VALUE', help='robot.* overrides')
+    ap.add_argument('--timing', choices=('single', 'phased', 'phased-noff', 'single-ff'), default='single',
+                    help='recirculation: single (today), phased against the other stance '
+                    '(tdrslip_core.recirc_phasing) with / without (-noff) the legs\' feedforward torque, '
+                    'or single with the feedforward')
     args = ap.parse_args()
     atlas = Atlas.load(args.atlas)
     robot_p = load_robot(Path('config/robot.yaml'))
@@ -285,7 +291,15 @@ def main() -> int:
         fp = new.fixed_point
         stance = simulate_stride(fp.params, fp.beta, fp.v, fp.alpha, samples=201).stance
         cfg = dataclasses.replace(load_robot_config().with_damper(damper), **changes)
-        gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
+        timing = None
+        if args.timing != 'single':
+            from tdrslip_core.recirc_phasing import RecirculationTiming, describe
+            lim = load_limits(Path('config/robot.yaml'), 1.0)
+            timing = RecirculationTiming(lim, feedforward=args.timing != 'phased-noff')
+            if args.timing == 'single-ff':
+                timing.phasing = lambda _plan: None  # type: ignore[method-assign]
+            print(f'{name}: {describe(timing.phasing(plan))}')
+        gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY, timing=timing)
         try:
             a = record(gait, cfg, sim, args.duration, args.rim_inertia_scale, args.cancel_recirc_inertia)
         except RuntimeError as e:
