@@ -9,8 +9,10 @@ from __future__ import annotations
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from tdrslip_core.planning.gait import StridePrediction
+from tdrslip_core.planning.tripods import HIP_JOINTS as HIP_JOINTS
+from tdrslip_core.planning.tripods import KNEE_JOINTS as KNEE_JOINTS
 
-# The legs and tripods are the gait's (tdrslip_core); the ROS side re-exports them from here.
+# The legs, tripods and joint names are the gait's (tdrslip_core); the ROS side takes them from here.
 from tdrslip_core.planning.tripods import LEG_NAMES as LEG_NAMES
 from tdrslip_core.planning.tripods import TRIPOD_A as TRIPOD_A
 from tdrslip_core.planning.tripods import TRIPOD_B as TRIPOD_B
@@ -65,8 +67,6 @@ def plate_of_topic(topic: str) -> str:
 
 
 # --------------------------------------------------------------------------- joints and frames
-HIP_JOINTS: tuple[str, ...] = tuple(f'{leg}_hip' for leg in LEG_NAMES)
-KNEE_JOINTS: tuple[str, ...] = tuple(f'{leg}_knee' for leg in LEG_NAMES)
 BASE_FRAME = 'base_link'
 ODOM_FRAME = 'odom'
 PLAN_FRAME = 'tdrslip_model'  # /plan/trajectory: the template's coordinates, not the robot's

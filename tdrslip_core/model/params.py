@@ -25,7 +25,10 @@ from dataclasses import dataclass, field
 from tdrslip_core.damper import DAMPER_PRESETS, TABLE_II_K_T
 from tdrslip_core.model import dynamics as _dyn
 
-G_EARTH = 9.80665
+G_EARTH = 9.80665  # m/s^2, the model's g (standard gravity): atlas, plans
+#: m/s^2, the simulated world's gravity (config/sim.yaml `gravity`, test_params_files checks it):
+#: what the robot's legs weigh there. It differs from G_EARTH by 0.03 % (docs/decisions.md, Issue 14).
+SIM_GRAVITY = 9.81
 
 # Table I (the built robot's legs) and its mass, which the paper does not give: RobotParams'
 # defaults; config/robot.yaml holds the same values (test_params_files checks them).

@@ -1,7 +1,8 @@
-"""The hexapod's legs as the gait sees them: names, order and the two alternating tripods.
+"""The hexapod's legs as the gait sees them: names, order, the two alternating tripods, and the
+joint names that follow from them.
 
-Arrays over legs (hip commands, joint states) are in LEG_NAMES order everywhere; the joint
-and topic names built from these live in tdrslip_ros.graph.
+Arrays over legs (hip commands, joint states) are in LEG_NAMES order everywhere;
+tdrslip_ros.graph re-exports these names with the topic and frame names of the ROS graph.
 """
 
 from __future__ import annotations
@@ -9,4 +10,6 @@ from __future__ import annotations
 LEG_NAMES: tuple[str, ...] = ('L1', 'L2', 'L3', 'R1', 'R2', 'R3')
 TRIPOD_A: tuple[str, ...] = ('L1', 'R2', 'L3')
 TRIPOD_B: tuple[str, ...] = ('R1', 'L2', 'R3')
-TRIPOD_LEGS = len(TRIPOD_A)  # legs in stance together; the model's torque is shared among them
+TRIPOD_LEGS = len(TRIPOD_A)  # legs in stance together: the model's single leg is a tripod
+HIP_JOINTS: tuple[str, ...] = tuple(f'{leg}_hip' for leg in LEG_NAMES)  # the motors, command order
+KNEE_JOINTS: tuple[str, ...] = tuple(f'{leg}_knee' for leg in LEG_NAMES)  # the passive spring joints

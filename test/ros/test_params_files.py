@@ -116,3 +116,11 @@ def test_robot_yaml_holds_table_i_and_ii() -> None:
     assert math.isclose(cfg.l0, params.TABLE_I_L0_M, abs_tol=5e-4)  # leg_l + leg_r (1 - cos phi0)
     assert cfg.k_t == TABLE_II_K_T
     assert dict(zip(cfg.damper_settings, cfg.damper_c_t, strict=True)) == DAMPER_PRESETS
+
+
+def test_sim_yaml_gravity_is_the_one_the_planning_assumes() -> None:
+    from tdrslip_core.model.params import SIM_GRAVITY
+    from tdrslip_ros.graph import SIM_NODE
+    from tdrslip_ros.io.params_files import load_yaml
+
+    assert load_yaml(SIM, ParamsFileError)[SIM_NODE]['ros__parameters']['gravity'] == SIM_GRAVITY
