@@ -6,14 +6,14 @@ from here (the launch file too); nothing spells them itself.
 
 from __future__ import annotations
 
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from typing import TYPE_CHECKING, Any
 
-from tdrslip_core.planning.gait import StridePrediction
 from tdrslip_core.planning.tripods import HIP_JOINTS as HIP_JOINTS
 from tdrslip_core.planning.tripods import KNEE_JOINTS as KNEE_JOINTS
 
 # The legs, tripods and joint names are the gait's (tdrslip_core); the ROS side takes them from here.
 from tdrslip_core.planning.tripods import LEG_NAMES as LEG_NAMES
+from tdrslip_core.planning.tripods import PREDICTION_CHANNELS
 from tdrslip_core.planning.tripods import TRIPOD_A as TRIPOD_A
 from tdrslip_core.planning.tripods import TRIPOD_B as TRIPOD_B
 
@@ -76,20 +76,36 @@ PLAN_JOINTS: tuple[str, ...] = ('theta', 'phi')  # /plan/trajectory's joint_name
 SUMMARY_NAME = 'tdrslip_plan'  # /plan/summary's status name
 SIM_STATUS = SIM_NODE  # the simulator's status name in /diagnostics (its final one has end_reason)
 #: /plan/prediction's layout.dim[0].label: the rows of the 5 x N array.
-PREDICTION_LABEL = 'channel:' + ','.join(StridePrediction.CHANNELS)
+PREDICTION_LABEL = 'channel:' + ','.join(PREDICTION_CHANNELS)
 
 # --------------------------------------------------------------------------- QoS
-#: /hip_trajectory: reliable and transient local, so a simulator that joins after the gait node
-#: published its first windows (any start order) still gets them. The depth covers the windows in
-#: flight: at a plan's arrival the gait node sends every window through the gait start (3 with the
-#: defaults), then one a window_s; older ones are stale and the simulator drops them.
-COMMAND_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
-#: Latched data (the plan topics, /gait/status, /robot_description, /force_plates): the last
+# All reliable, transient local, keep last; built on first use (module __getattr__), so that the
+# names above load without rclpy (the orchestrator and the bag tools use only those).
+#: /hip_trajectory (depth 10): a simulator that joins after the gait node published its first
+#: windows (any start order) still gets them. The depth covers the windows in flight: at a plan's
+#: arrival the gait node sends every window through the gait start (3 with the defaults), then one
+#: a window_s; older ones are stale and the simulator drops them.
+#: LATCHED_QOS (depth 1): the plan topics, /gait/status, /robot_description, /force_plates: the last
 #: message reaches every subscriber, whenever it joins.
-LATCHED_QOS = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
-#: /diagnostics: latched with room for the periodic statuses before the final one.
-DIAGNOSTICS_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
-                             reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: DIAGNOSTICS_QOS (depth 10): /diagnostics, room for the periodic statuses before the final one.
+_QOS_DEPTHS = {'COMMAND_QOS': 10, 'LATCHED_QOS': 1, 'DIAGNOSTICS_QOS': 10}
+
+if TYPE_CHECKING:
+    from rclpy.qos import QoSProfile
+
+    COMMAND_QOS: QoSProfile
+    LATCHED_QOS: QoSProfile
+    DIAGNOSTICS_QOS: QoSProfile
+
+
+def __getattr__(name: str) -> Any:
+    depth = _QOS_DEPTHS.get(name)
+    if depth is None:
+        msg = f'module {__name__!r} has no attribute {name!r}'
+        raise AttributeError(msg)
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    globals()[name] = qos
+    return qos

@@ -61,7 +61,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tdrslip_core.planning.tripods import HIP_JOINTS, TRIPOD_A, TRIPOD_B, TRIPOD_LEGS
+from tdrslip_core.planning.tripods import HIP_JOINTS, PREDICTION_CHANNELS, TRIPOD_A, TRIPOD_B, TRIPOD_LEGS
 
 if TYPE_CHECKING:
     from tdrslip_core.maps.return_map import FixedPoint
@@ -249,7 +249,7 @@ class StridePrediction:
     fx: FloatArray
     fz: FloatArray
 
-    CHANNELS = ('t_s', 'vx_mps', 'vz_mps', 'fx_n', 'fz_n')
+    CHANNELS = PREDICTION_CHANNELS
 
     def __post_init__(self) -> None:
         _set_sample_arrays(self, ('t', 'vx', 'vz', 'fx', 'fz'))

@@ -69,9 +69,7 @@ from typing import IO, Any
 
 from tdrslip_ros.graph import (
     CLOCK_SOURCE,
-    DIAGNOSTICS_QOS,
     DIAGNOSTICS_TOPIC,
-    LATCHED_QOS,
     NODE_NAMES,
     PACKAGE,
     SIM_STATUS,
@@ -467,6 +465,8 @@ class _Observer:
         from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
+
+        from tdrslip_ros.graph import DIAGNOSTICS_QOS, LATCHED_QOS  # rclpy's: only with an observer
 
         self._rclpy = rclpy
         self.context = Context()

@@ -163,7 +163,8 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     try:
         deadline = time.monotonic() + 120
         log = out / 'campaign.log'
-        while 'all 4 nodes up' not in log.read_text().split('(force=True)')[-1]:
+        # This campaign's own lines only: the log holds the earlier campaigns' 'all 4 nodes up' too.
+        while 'all 4 nodes up' not in log.read_text().partition('(force=True)')[2]:
             assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
             time.sleep(0.2)
         time.sleep(1.0)
