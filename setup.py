@@ -16,6 +16,8 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml') + glob('config/*.xml')),
         ('share/' + package_name + '/config/experiments', glob('config/experiments/*.yaml')),
+        ('share/' + package_name + '/config/experiments/disturbances',
+         glob('config/experiments/disturbances/*.yaml')),
         ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
         # The rim mesh of config/robot.yaml's legs, for package:// URIs in /robot_description
         # (RViz / Foxglove on any machine with the package); test_tf checks it is up to date.

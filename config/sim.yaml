@@ -54,3 +54,13 @@ hexapod_sim:
     command_horizon_s: 2.0          # s: windows starting further ahead of sim time are refused (a far-future
                                     # window would count as covering the time until then)
     spin_period_steps: 5            # process incoming messages every this many physics steps
+    # Set disturbances (issue 15; the disturbance experiments in config/experiments/ set them). None
+    # by default. Reported on /diagnostics (disturbance_* keys) when set.
+    step_down_x: 0.0                # m: the runway and plates beyond this x lie step_down_depth lower
+    step_down_depth: 0.0            # m, >= 0; 0: no step
+    friction_patch_x: 0.0           # m, start of a runway patch (not the plates) of different friction
+    friction_patch_length: 0.0      # m along x; 0: no patch
+    friction_patch_factor: 1.0      # the patch's friction over the ground's (0.5: half as grippy)
+    push_time_s: 0.0                # s of sim time the push starts
+    push_impulse_ns: 0.0            # N s along world x on the body (+ forward, - backward); 0: no push
+    push_duration_s: 0.02           # s the push's constant force lasts (force = impulse / duration)

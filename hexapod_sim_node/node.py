@@ -68,7 +68,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   Other values: sim_time_s, steps, real_time_factor, process_cpu_s, commands_received / _rejected,
   uncovered_s, command_waits and command_wait_wall_s (how often and how long, in wall time, the
   loop waited for the gait node's next window: time the real-time factor does not count against
-  the simulator), seed, damper.
+  the simulator), seed, damper; with a set disturbance (config/sim.yaml, issue 15) also
+  disturbance_step_down / _friction_patch / _push (what and where) and push_steps_applied.
 Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf over DDS (no tf2_msgs type support is installable); the recorder writes /tf and /tf_static
 into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.tf_frames).
@@ -405,6 +406,10 @@ class HexapodSimNode(Node):
                   'command_waits': str(self.command_waits),
                   'command_wait_wall_s': f'{self.command_wait_s:.3f}',
                   'seed': str(self.sim_cfg.seed), 'damper': self.robot_cfg.damper}
+        disturbances = self.sim_cfg.disturbances()  # keys only when set: undisturbed runs stay as before
+        values.update(disturbances)
+        if 'disturbance_push' in disturbances:
+            values['push_steps_applied'] = str(self.world.push_steps)
         if end_reason:
             values['end_reason'] = end_reason
         status.values = [KeyValue(key=k, value=v) for k, v in values.items()]

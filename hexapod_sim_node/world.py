@@ -24,6 +24,10 @@ No ROS here; `World` is driven step by step (by the node, the tests or the bench
 - Seeded disturbances (one seed, independent streams): initial x, y and roll, pitch, yaw
   offsets; a factor (1 + N(0, ground_friction_noise)) on the ground's friction; per-tile ground
   height offsets N(0, ground_height_noise); plate sensor noise.
+- Set disturbances (issue 15, none by default; `SimConfig.disturbances` names them): a step down
+  (the runway and the plates beyond step_down_x lie step_down_depth lower), a patch of the runway
+  with its friction times friction_patch_factor, and a push (push_impulse_ns along world x on the
+  body from push_time_s over push_duration_s).
 """
 
 from __future__ import annotations
@@ -56,7 +60,9 @@ SIM_NODE_NAME = 'hexapod_sim'
 SIM_NON_NEGATIVE = ('ground_friction_noise', 'ground_height_noise', 'plate_force_noise', 'plate_moment_noise',
                     'initial_position_noise', 'initial_angle_noise_deg', 'duration_s', 'real_time_factor',
                     'ground_friction', 'command_timeout_s', 'hold_torque_limit', 'wait_for_first_command_s',
-                    'command_wait_wall_s')
+                    'command_wait_wall_s', 'step_down_depth', 'friction_patch_length',
+                    'friction_patch_factor',
+                    'push_time_s', 'push_duration_s')
 
 
 @dataclass(frozen=True)
@@ -103,6 +109,14 @@ class SimConfig:
     command_wait_wall_s: float
     command_horizon_s: float
     spin_period_steps: int
+    step_down_x: float
+    step_down_depth: float
+    friction_patch_x: float
+    friction_patch_length: float
+    friction_patch_factor: float
+    push_time_s: float
+    push_impulse_ns: float
+    push_duration_s: float
 
     def __post_init__(self) -> None:
         if not 0.0 < self.physics_step_s <= 0.01:
@@ -129,17 +143,35 @@ class SimConfig:
             raise ConfigError(msg)
         if self.spin_period_steps < 1:
             raise ConfigError(f'spin_period_steps must be >= 1, got {self.spin_period_steps}')
+        for name in ('step_down_x', 'friction_patch_x', 'push_impulse_ns'):
+            if not math.isfinite(getattr(self, name)):
+                raise ConfigError(f'{name} must be finite, got {getattr(self, name)!r}')
+        if self.push_impulse_ns != 0.0 and self.push_duration_s <= 0.0:
+            raise ConfigError(f'push_duration_s must be > 0 with a push, got {self.push_duration_s!r}')
 
-    def decimation(self, rate_name: str) -> int:
-        """Physics steps per publication of the named rate; the rate must divide the physics rate."""
-        rate = getattr(self, rate_name)
-        physics_rate = 1.0 / self.physics_step_s
-        if not rate > 0.0:
-            raise ConfigError(f'{rate_name} must be > 0, got {rate}')
-        n = round(physics_rate / rate)
-        if n < 1 or abs(n * rate - physics_rate) > 1e-6 * physics_rate:
-            raise ConfigError(f'{rate_name} ({rate} Hz) must divide the physics rate ({physics_rate:g} Hz)')
-        return n
+    def disturbances(self) -> dict[str, str]:
+        """The configured disturbances by name (empty when there are none): a sentence each, and
+        the numbers an analysis needs (where, when, how much) under their own keys."""
+        out = {}
+        if self.step_down_depth > 0.0:
+            out['disturbance_step_down'] = (f'{self.step_down_depth:.4f} m down at x = '
+                                            f'{self.step_down_x:.3f} m (runway and plates beyond it)')
+            out['disturbance_step_down_x_m'] = repr(self.step_down_x)
+            out['disturbance_step_down_depth_m'] = repr(self.step_down_depth)
+        if self.friction_patch_length > 0.0 and self.friction_patch_factor != 1.0:
+            end = self.friction_patch_x + self.friction_patch_length
+            out['disturbance_friction_patch'] = (
+                f'friction x {self.friction_patch_factor:g} from x = {self.friction_patch_x:.3f} m to '
+                f'{end:.3f} m (runway only)')
+            out['disturbance_friction_patch_x_m'] = repr(self.friction_patch_x)
+            out['disturbance_friction_patch_end_x_m'] = repr(end)
+            out['disturbance_friction_patch_factor'] = repr(self.friction_patch_factor)
+        if self.push_impulse_ns != 0.0:
+            out['disturbance_push'] = (f'{self.push_impulse_ns:+.3f} N s along world x at t = '
+                                       f'{self.push_time_s:.3f} s over {self.push_duration_s:.3f} s')
+            out['disturbance_push_time_s'] = repr(self.push_time_s)
+            out['disturbance_push_impulse_ns'] = repr(self.push_impulse_ns)
+        return out
 
 
 def sim_config_from_params(params: dict[str, Any], source: str = 'parameters') -> SimConfig:
@@ -221,6 +253,7 @@ class World:
         self._hip_target = (np.array(sim.initial_hip_positions, dtype=float), np.zeros(6), np.zeros(6))
         self._hip_torque_limit: float | None = None
         self._locked_hips = False
+        self.push_steps = 0  # physics steps the push has acted so far
         if with_robot:
             self._load_robot(fixed_base, base_height)
 
@@ -237,25 +270,39 @@ class World:
         tile_dz = s.ground_height_noise * self._rng_ground.standard_normal(n_tiles)
         rects = [(px - pl / 2, px + pl / 2, py - pw / 2, py + pw / 2)
                  for px, py, pl, pw in zip(s.plate_x, s.plate_y, s.plate_length, s.plate_width, strict=True)]
+        drop = s.step_down_depth
+        patch = ((s.friction_patch_x, s.friction_patch_x + s.friction_patch_length)
+                 if s.friction_patch_length > 0.0 and s.friction_patch_factor != 1.0 else None)
+        # The disturbances' edges split cells only when they are configured (else the mesh is unchanged).
+        edges = [*([s.step_down_x] if drop > 0.0 else []), *(patch or ())]
         xs = sorted({x0, x1, *(x0 + i * s.tile_length for i in range(1, n_tiles)),
-                     *(v for r in rects for v in r[:2] if x0 < v < x1)})
+                     *(v for r in rects for v in r[:2] if x0 < v < x1), *(v for v in edges if x0 < v < x1)})
         ys = sorted({y0, y1, *(v for r in rects for v in r[2:] if y0 < v < y1)})
         cells = []
+        slippery = []
         for xa, xb in itertools.pairwise(xs):
             tile = min(int(((xa + xb) / 2 - x0) // s.tile_length), n_tiles - 1)
             for ya, yb in itertools.pairwise(ys):
                 xm, ym = (xa + xb) / 2, (ya + yb) / 2
                 if not any(r[0] <= xm <= r[1] and r[2] <= ym <= r[3] for r in rects):
-                    cells.append((xa, xb, ya, yb, float(tile_dz[tile])))
+                    z = float(tile_dz[tile]) - (drop if drop > 0.0 and xm > s.step_down_x else 0.0)
+                    on_patch = patch is not None and patch[0] <= xm <= patch[1]
+                    (slippery if on_patch else cells).append((xa, xb, ya, yb, z))
         self.ground = self._static_mesh(cells)
+        if slippery:
+            self.friction_patch = self._static_mesh(slippery,
+                                                    friction=self.ground_friction * s.friction_patch_factor)
         self.plates: list[Plate] = []
         for name, (xa, xb, ya, yb) in zip(s.plate_names, rects, strict=True):
-            body = self._static_mesh([(xa, xb, ya, yb, 0.0)])
-            self.plates.append(Plate(name, body, np.array([(xa + xb) / 2, (ya + yb) / 2, 0.0])))
+            z = -drop if drop > 0.0 and (xa + xb) / 2 > s.step_down_x else 0.0
+            body = self._static_mesh([(xa, xb, ya, yb, z)])
+            self.plates.append(Plate(name, body, np.array([(xa + xb) / 2, (ya + yb) / 2, z])))
         self._plate_index = {p.body: i for i, p in enumerate(self.plates)}
 
-    def _static_mesh(self, cells: list[tuple[float, float, float, float, float]]) -> int:
-        """A static body of flat rectangles (x0, x1, y0, y1, z), two upward-facing triangles each."""
+    def _static_mesh(self, cells: list[tuple[float, float, float, float, float]],
+                     friction: float | None = None) -> int:
+        """A static body of flat rectangles (x0, x1, y0, y1, z), two upward-facing triangles each,
+        with the ground's friction unless ``friction`` is given."""
         vertices: list[list[float]] = []
         indices: list[int] = []
         for xa, xb, ya, yb, z in cells:
@@ -265,8 +312,8 @@ class World:
         shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=vertices, indices=indices,
                                         physicsClientId=self.client)
         body = pb.createMultiBody(0.0, shape, physicsClientId=self.client)
-        pb.changeDynamics(body, -1, lateralFriction=self.ground_friction, restitution=0.0,
-                          physicsClientId=self.client)
+        pb.changeDynamics(body, -1, lateralFriction=self.ground_friction if friction is None else friction,
+                          restitution=0.0, physicsClientId=self.client)
         return body
 
     def _load_robot(self, fixed_base: bool, base_height: float | None) -> None:
@@ -399,12 +446,28 @@ class World:
                                              forces=hip + knee, physicsClientId=c)
             self.hip_effort = np.array(hip)
             self.knee_effort = np.array(knee)
+            self._push()
         pb.stepSimulation(physicsClientId=c)
         self.steps += 1
         self.time = self.steps * self.h
         self._contacts = pb.getContactPoints(physicsClientId=c)
         if self.robot >= 0:
             self._read_state()
+
+    def _push(self) -> None:
+        """The configured push: a constant world-x force on the body's CoM (its origin) for the
+        physics steps that start in [push_time_s, push_time_s + push_duration_s), impulse / duration
+        each, so the impulse is exact when the duration is whole steps (pybullet clears external
+        forces after every step)."""
+        s = self.sim_cfg
+        if s.push_impulse_ns == 0.0:
+            return
+        n = max(1, round(s.push_duration_s / self.h))
+        first = round(s.push_time_s / self.h)
+        if first <= self.steps < first + n:
+            self.push_steps += 1
+            pb.applyExternalForce(self.robot, -1, [s.push_impulse_ns / (n * self.h), 0.0, 0.0],
+                                  list(self.base_position), pb.WORLD_FRAME, physicsClientId=self.client)
 
     def _read_state(self) -> None:
         c = self.client

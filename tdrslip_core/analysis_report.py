@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from tdrslip_core import analysis as an
+from tdrslip_core import course as co
 from tdrslip_core.bag_reader import BagReadError, RunData, read_run, rotation_matrices
 
 FloatArray = an.FloatArray
@@ -86,6 +87,45 @@ class RunResult:
     mass: float
     messages: int
     warnings: list[str]
+    course: dict[str, Any] = field(default_factory=dict)  # issue 15: heading, drift, stride speeds, recovery
+
+
+def control_mode(run: RunData) -> str:
+    """The gait node's control mode from /gait/status ('open_loop' when it does not say)."""
+    for values in run.gait_status:
+        if 'control' in values:
+            return values['control']
+    return 'open_loop'
+
+
+def analyse_course(run: RunData) -> dict[str, Any]:
+    """Heading error and lateral drift from the gait start, model-stride speeds from the ramp end, and
+    strides to recover after the run's disturbance (tdrslip_core.course)."""
+    start = end = math.nan
+    for values in run.gait_status:
+        try:
+            start, end = float(values['gait_start_s']), float(values['ramp_end_s'])
+        except (KeyError, ValueError):
+            continue
+    period = run.plan.number('period_s')
+    target = run.plan.number('speed_mps')
+    out: dict[str, Any] = {'control': control_mode(run), 'heading_error_deg': None, 'lateral_drift_m': None,
+                           'stride_t_s': [], 'stride_speed_mps': [], 'disturbance_t_s': None,
+                           'strides_to_recover': None, 'target_speed_mps': _f(target),
+                           'disturbances': {k: v for k, v in run.sim_values.items()
+                                            if k.startswith('disturbance_')}}
+    if not (math.isfinite(start) and math.isfinite(period)) or run.odom_t.size < 2:
+        return out
+    t, x, y = run.odom_t, run.position[:, 0], run.position[:, 1]
+    heading, drift = co.heading_and_drift(t, x, y, run.yaw, t_start=start)
+    strides = co.stride_speeds(t, x, y, t0=end, period_s=period)
+    td = co.disturbance_time(t, x, run.sim_values)
+    out.update(heading_error_deg=_f(math.degrees(heading)), lateral_drift_m=_f(drift),
+               stride_t_s=[float(v) for v in strides.t], stride_speed_mps=[float(v) for v in strides.speed],
+               disturbance_t_s=td, _t=t, _yaw_deg=np.degrees(run.yaw))
+    if td is not None and math.isfinite(target):
+        out['strides_to_recover'] = co.strides_to_recover(strides, t_disturbance=td, target_mps=target)
+    return out
 
 
 @dataclass
@@ -218,7 +258,7 @@ def analyse_run(run: RunData, info: dict[str, Any], opts: AnalysisOptions) -> Ru
     return RunResult(path=run.path, ok=not failed, reason=failed or end, strides=valid, detected=len(strides),
                      traces=traces,
                      pitch_deg=pitch, speed=speed, force_over_weight=fow, slip=slip, plan=run.plan, mass=mass,
-                     messages=run.message_count, warnings=warnings)
+                     messages=run.message_count, warnings=warnings, course=analyse_course(run))
 
 
 def _body_at_joint_times(run: RunData) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -291,7 +331,11 @@ def load_experiments(folders: Sequence[Path | str], opts: AnalysisOptions | None
         exp = experiments.setdefault(name, Experiment(name))
         info = _run_json(run_dir)
         try:
-            result = analyse_run(read_run(bag), info, opts)
+            data = read_run(bag)
+            mode = control_mode(data)
+            if mode != 'open_loop':  # the same experiment file run closed loop is another experiment
+                exp = experiments.setdefault(f'{name} [{mode}]', Experiment(f'{name} [{mode}]'))
+            result = analyse_run(data, info, opts)
         except BagReadError as exc:
             reason = _json_failed(info)
             if not reason:
@@ -384,7 +428,26 @@ def summarise(exp: Experiment, opts: AnalysisOptions | None = None) -> dict[str,
         'failures': [f'{r.path}: {r.reason}' for r in runs if not r.ok] + exp.failed_unreadable,
         'messages': sum(r.messages for r in runs),
         'planned_ics': planned_ics(plan.values if plan else {}),
+        'course': _course_summary(runs),
         '_traces': {'s': s, 'stats': stats, 'model': model, 'pitch': pitch},
+    }
+
+
+def _course_summary(runs: Sequence[RunResult]) -> dict[str, Any]:
+    """Issue 15's figures over an experiment's runs: the worst heading error and drift, and per run the
+    strides to recover (within co.RECOVERY_BAND of the requested speed) and its stride speeds."""
+    def worst(key: str) -> float | None:
+        vals = [r.course[key] for r in runs if r.course.get(key) is not None]
+        return max(vals) if vals else None
+
+    return {
+        'control': runs[0].course.get('control', 'open_loop') if runs else None,
+        'heading_error_deg': worst('heading_error_deg'),
+        'lateral_drift_m': worst('lateral_drift_m'),
+        'recovery_band': co.RECOVERY_BAND,
+        'runs': [{k: v for k, v in r.course.items() if not k.startswith('_')} for r in runs],
+        '_series': [(r.course.get('_t'), r.course.get('_yaw_deg'), r.course.get('stride_t_s', []),
+                     r.course.get('stride_speed_mps', []), r.course.get('disturbance_t_s')) for r in runs],
     }
 
 
@@ -621,7 +684,46 @@ def figures(summary: dict[str, dict[str, Any]], out: Path) -> list[Path]:
     p9 = out / 'fig9_pitch.png'
     fig.savefig(p9, dpi=100)
     plt.close(fig)
-    return [p8, p9]
+    return [p8, p9, course_figure(summary, out)]
+
+
+def course_figure(summary: dict[str, dict[str, Any]], out: Path) -> Path:
+    """Issue 15: stride speed against stride number and heading against time, every experiment (open
+    and closed loop of one file are separate experiments) in one pair of axes, the disturbance marked."""
+    import matplotlib
+
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    fig, (ax_v, ax_h) = plt.subplots(1, 2, figsize=(12, 4))
+    for i, (name, entry) in enumerate(summary.items()):
+        c = entry.get('course') or {}
+        style = '-' if c.get('control') == 'stride_feedback' else '--'
+        for j, (t, yaw, st, sv, td) in enumerate(c.get('_series', [])):
+            label = name if j == 0 else None
+            if st:
+                k = np.arange(len(st))
+                ax_v.plot(k, sv, style, color=f'C{i}', marker='.', lw=1, label=label)
+                if td is not None:
+                    ax_v.axvline(float(np.searchsorted(np.asarray(st), td)) - 0.5, color=f'C{i}', lw=0.5,
+                                 ls=':')
+            if t is not None:
+                ax_h.plot(t, yaw - yaw[0], style, color=f'C{i}', lw=1, label=label)
+                if td is not None:
+                    ax_h.axvline(td, color=f'C{i}', lw=0.5, ls=':')
+        req = entry.get('requested_speed_mps')
+        if req:
+            ax_v.axhspan(req * (1 - co.RECOVERY_BAND), req * (1 + co.RECOVERY_BAND), color='0.9', zorder=0)
+    ax_v.set_xlabel('model stride since the ramp end')
+    ax_v.set_ylabel('stride speed (m/s); band: requested +- 5 %')
+    ax_h.set_xlabel('sim time (s)')
+    ax_h.set_ylabel('heading - heading at t = 0 (deg)')
+    ax_h.legend(fontsize=7)
+    fig.tight_layout()
+    path = out / 'course.png'
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
 
 
 def write_report(folders: Sequence[Path | str], out: Path | str, opts: AnalysisOptions | None = None,
@@ -635,7 +737,8 @@ def write_report(folders: Sequence[Path | str], out: Path | str, opts: AnalysisO
     out.mkdir(parents=True, exist_ok=True)
     if plots:
         figures(summary, out)
-    public = {k: {kk: vv for kk, vv in v.items() if not kk.startswith('_')} for k, v in summary.items()}
+    public = {k: {kk: ({c: cv for c, cv in vv.items() if not c.startswith('_')} if kk == 'course' else vv)
+                  for kk, vv in v.items() if not kk.startswith('_')} for k, v in summary.items()}
     doc = {'experiments': public, 'comparison': rows, 'warnings': list(warnings)}
     (out / 'summary.json').write_text(json.dumps(doc, indent=2) + '\n')
     (out / 'summary.md').write_text(markdown(summary, rows, warnings))

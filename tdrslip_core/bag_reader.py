@@ -50,6 +50,7 @@ PREDICTION_TOPIC: Final = '/plan/prediction'
 TRAJECTORY_TOPIC: Final = '/plan/trajectory'
 DESCRIPTION_TOPIC: Final = '/robot_description'
 DIAGNOSTICS_TOPIC: Final = '/diagnostics'
+GAIT_STATUS_TOPIC: Final = '/gait/status'
 WRENCH_TYPE: Final = 'geometry_msgs/msg/WrenchStamped'
 PREDICTION_LABEL: Final = 'channel:t_s,vx_mps,vz_mps,fx_n,fz_n'
 SIM_STATUS: Final = 'hexapod_sim'
@@ -113,6 +114,10 @@ class RunData:
     end_reason: str
     message_count: int
     warnings: tuple[str, ...] = field(default=())
+    #: The simulator's last /diagnostics values (e.g. its disturbance_* keys, issue 15).
+    sim_values: dict[str, str] = field(default_factory=dict)
+    #: Every /gait/status message's values, in order (gait start, ramp end, the stride feedback's decisions).
+    gait_status: tuple[dict[str, str], ...] = field(default=())
 
     @property
     def pitch(self) -> FloatArray:
@@ -398,12 +403,16 @@ def read_run(bag: Path | str) -> RunData:
     else:
         warnings.append(f'{bag}: no {DESCRIPTION_TOPIC}; mass from the plan, no slip estimate')
     end_reason = ''
+    sim_values: dict[str, str] = {}
     for raw in by_topic.get(DIAGNOSTICS_TOPIC, []):
         for status in deser(raw, types[DIAGNOSTICS_TOPIC]).status:
             if status.name == SIM_STATUS:
+                sim_values = {kv.key: kv.value for kv in status.values}
                 for kv in status.values:
                     if kv.key == 'end_reason':
                         end_reason = kv.value
+    gait_status = tuple({kv.key: kv.value for kv in deser(raw, types[GAIT_STATUS_TOPIC]).values}
+                        for raw in by_topic.get(GAIT_STATUS_TOPIC, []))
     ot, pos, quat, vel, omega = _decode_odom(by_topic[ODOM_TOPIC], deser)
     jt, names, q, qd = _decode_joints(by_topic[JOINT_TOPIC], deser)
     plate_t, force = _sum_plates([_decode_wrench(by_topic[p], deser) for p in plates])
@@ -411,7 +420,8 @@ def read_run(bag: Path | str) -> RunData:
                    joint_t=jt, joint_names=names, joint_position=q, joint_velocity=qd,
                    plate_names=tuple(p.strip('/').removesuffix('/wrench') for p in plates),
                    plate_t=plate_t, plate_force=force, plan=plan, robot=robot, end_reason=end_reason,
-                   message_count=count, warnings=tuple(warnings))
+                   message_count=count, warnings=tuple(warnings), sim_values=sim_values,
+                   gait_status=gait_status)
 
 
 def _sum_plates(series: Sequence[tuple[FloatArray, FloatArray]]) -> tuple[FloatArray, FloatArray]:

@@ -12,3 +12,10 @@ COMMAND_TOPIC = '/hip_trajectory'
 #: defaults), then one a window_s; older ones are stale and the simulator drops them.
 COMMAND_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+ODOM_TOPIC = '/odom'
+
+#: A controller's /odom subscription (the gait node's stride_feedback): reliable like the simulator's
+#: sensor publishers, so no sample a touchdown is measured from is lost; 1 s of 250 Hz samples queued.
+FEEDBACK_ODOM_QOS = QoSProfile(depth=250, history=HistoryPolicy.KEEP_LAST,
+                               reliability=ReliabilityPolicy.RELIABLE)

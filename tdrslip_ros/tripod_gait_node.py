@@ -41,6 +41,17 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   recirculating legs; 0.5 s ramps failed even as a walk: hexapod_sim_node/run_offline.py); 0 = off;
   start_delay_s (0.5): sim time of the gait start (later if the first plan arrives later:
   then the first grid time >= arrival + lead_s).
+Control (``control``, read-only string; issue 15): ``open_loop`` (default, the paper's method: the
+plan's trajectories as they are; no /odom subscription, every message as before) or ``stride_feedback``:
+the node also subscribes to ``/odom`` (reliable: the simulator's default sensors), measures each model
+touchdown (stride speed, heading, lateral offset from the start line) and sets the next stances' landing
+angle and torque from `tdrslip_core.control.StrideController` (speed, after the ramp) and a per-side
+landing-angle offset (heading, from the gait start): `tdrslip_core.stride_feedback` and
+`tdrslip_ros.stride_feedback` (its parameters: heading_gain, heading_limit_deg, lateral_gain_deg_per_m,
+stride_gain, ...). A window is then published only once /odom has reached every touchdown at or before
+its start - lead_s (so the run is deterministic); use short windows (e.g. window_s 0.02, lead_s 0.02) so
+the decision reaches the next stride. /gait/status then also carries control, feedback_strides and the
+last decision (feedback_beta_deg, feedback_tau, feedback_heading_offset_deg, ...), one message per stride.
 While it waits (for a plan, or for sim time to move once it has published) it says so every few
 seconds of wall time, with the publisher and subscriber counts. SIGINT and SIGTERM stop it with
 exit code 0 at any moment (`tdrslip_ros.spinning`).
@@ -62,7 +73,7 @@ import rclpy
 import rclpy.exceptions
 from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
@@ -71,6 +82,8 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
+from tdrslip_core.stride_feedback import CONTROL_MODES
+from tdrslip_ros import stride_feedback
 from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
@@ -111,6 +124,29 @@ class TripodGaitNode(Node):
                 description=text, read_only=True,
                 floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
         p = {name: float(self.get_parameter(name).value) for name in PARAMETERS}
+        # -- control mode (issue 15): open_loop is the paper's and leaves every message as before.
+        self.declare_parameter('control', 'open_loop', ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING, read_only=True,
+            description='open_loop (the paper: the plan as it is) or stride_feedback (heading and speed '
+                        'held stride to stride from /odom; tdrslip_ros.stride_feedback)',
+            additional_constraints=' | '.join(CONTROL_MODES)))
+        for name, (default, low, high, text) in stride_feedback.FEEDBACK_PARAMETERS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=text, read_only=True,
+                floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        self._control = str(self.get_parameter('control').value)
+        if self._control not in CONTROL_MODES:
+            msg = f"parameter 'control' = {self._control!r}: must be one of {', '.join(CONTROL_MODES)}"
+            raise ValueError(msg)
+        self._feedback_settings = stride_feedback.settings_from(
+            {name: float(self.get_parameter(name).value) for name in stride_feedback.FEEDBACK_PARAMETERS})
+        self._feedback: stride_feedback.FeedbackRuntime | None = None
+        if self._control == 'stride_feedback':
+            from nav_msgs.msg import Odometry
+
+            from tdrslip_ros.graph import FEEDBACK_ODOM_QOS, ODOM_TOPIC
+            self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, FEEDBACK_ODOM_QOS)
+        # -- end of the control mode block
         self._dt_ns = round(p['command_dt_s'] * 1e9)
         self._steps = round(p['window_s'] / p['command_dt_s'])
         if self._steps < 2:
@@ -167,9 +203,9 @@ class TripodGaitNode(Node):
 
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
         for param in params:
-            if param.name not in PARAMETERS:
+            if param.name not in PARAMETERS and param.name not in stride_feedback.FEEDBACK_PARAMETERS:
                 continue
-            _, low, high, _ = PARAMETERS[param.name]
+            _, low, high, _ = PARAMETERS.get(param.name) or stride_feedback.FEEDBACK_PARAMETERS[param.name]
             value = param.value
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 return SetParametersResult(successful=False,
@@ -219,6 +255,13 @@ class TripodGaitNode(Node):
             self.get_logger().warning(f'plan {plan.plan_id}: the recirculation turns backwards '
                                       f'(lowest rate {lo:.2f} rad/s)')
         if self._gait is None:
+            if self._control == 'stride_feedback':
+                try:
+                    self._feedback = stride_feedback.FeedbackRuntime(
+                        {kv.key: kv.value for kv in self._summary.values}, self._feedback_settings)
+                except ValueError as exc:
+                    self.get_logger().error(f'ignoring the plan: {exc}')
+                    return
             start = max(self._start_delay_ns, self._ceil_grid(now + self._lead_ns))
             self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s,
                                     start_duty=self._start_duty)
@@ -248,6 +291,9 @@ class TripodGaitNode(Node):
     def _publish_due(self, horizon_ns: int) -> None:
         """Publish every window that starts at or before horizon_ns."""
         while self._next_window * self._window_ns <= horizon_ns:
+            if self._feedback is not None and self._gait is not None and not self._feedback.ready(
+                    self._next_window * self._window_ns - self._lead_ns, self._gait):
+                return  # /odom has not reached a touchdown this window depends on; the timer retries
             self._pub.publish(self._window(self._next_window))
             self._next_window += 1
             self._windows += 1
@@ -257,6 +303,8 @@ class TripodGaitNode(Node):
         n0 = i * self._steps
         ns = [(n0 + j) * self._dt_ns for j in range(self._steps + 1)]
         cmd = self._gait.command([t * 1e-9 for t in ns])
+        if self._feedback is not None:
+            cmd = self._feedback.shape(cmd, self._gait)
         msg = JointTrajectory(joint_names=list(HIP_JOINTS))
         msg.header.stamp = Time(sec=ns[0] // 1_000_000_000, nanosec=ns[0] % 1_000_000_000)
         for j in range(self._steps + 1):
@@ -265,6 +313,11 @@ class TripodGaitNode(Node):
                 positions=cmd.q[j].tolist(), velocities=cmd.qdot[j].tolist(), effort=cmd.effort[j].tolist(),
                 time_from_start=Duration(sec=rel // 1_000_000_000, nanosec=rel % 1_000_000_000)))
         return msg
+
+    def _on_odom(self, msg: Any) -> None:
+        if self._feedback is not None:
+            self._feedback.on_odom(msg)
+            self._on_timer()  # a window may have waited for this sample
 
     # ------------------------------------------------------------------ status
 
@@ -294,6 +347,9 @@ class TripodGaitNode(Node):
                 'recirculation_max_rate_rad_s': repr(hi),
             }
             text = f'{phase}, plan {in_use.plan_id}'
+            if self._feedback is not None:
+                values.update(self._feedback.status_values())
+                key = (*key, len(self._feedback.feedback.decisions))
         if key == self._status_key:
             return
         self._status_key = key
