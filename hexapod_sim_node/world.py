@@ -173,6 +173,17 @@ class SimConfig:
             out['disturbance_push_impulse_ns'] = repr(self.push_impulse_ns)
         return out
 
+    def decimation(self, rate_name: str) -> int:
+        """Physics steps per publication of the named rate; the rate must divide the physics rate."""
+        rate = getattr(self, rate_name)
+        physics_rate = 1.0 / self.physics_step_s
+        if not rate > 0.0:
+            raise ConfigError(f'{rate_name} must be > 0, got {rate}')
+        n = round(physics_rate / rate)
+        if n < 1 or abs(n * rate - physics_rate) > 1e-6 * physics_rate:
+            raise ConfigError(f'{rate_name} ({rate} Hz) must divide the physics rate ({physics_rate:g} Hz)')
+        return n
+
 
 def sim_config_from_params(params: dict[str, Any], source: str = 'parameters') -> SimConfig:
     """Build a SimConfig from flat parameter values (names as in config/sim.yaml)."""

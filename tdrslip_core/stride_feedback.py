@@ -21,9 +21,8 @@ vertical speed at touchdown, the heading (yaw) and the lateral offset from the s
 - Heading: the reference is the heading at the gait start, turned back towards the start line by
   ``lateral_gain`` rad per m of lateral offset (at most ``lateral_limit``). The error e (rad) sets a
   per-side landing-angle offset d = clip(heading_gain e + heading_rate_gain de, +-heading_limit): the
-  left legs land d further back (their hip angle q - d), the right legs d further forward, which
-  turns the robot towards the right when d > 0 (the way RHex-style robots steer with per-side leg
-  offsets).
+  left legs' hip angle q + d, the right legs' q - d (``STEER_SIGN``), which turns the robot towards
+  the right when d > 0 (the way RHex-style robots steer with per-side leg offsets).
 
 ``LegShaper`` applies the result to the gait's commands: a per-leg offset of the hip angle that
 slews (at most ``offset_rate`` rad/s) only while the leg recirculates, so a stance always runs at
@@ -46,6 +45,10 @@ from tdrslip_core.control import StrideController
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
+#: The side that gets +d for a heading offset d > 0 (robot turned left of its reference): -1 puts q + d on
+#: the left legs and q - d on the right ones, which turns this robot right (the sign is measured:
+#: docs/decisions.md, issue 15).
+STEER_SIGN = -1.0
 #: The control modes of the gait node (``control`` parameter): the paper's, and this module's.
 CONTROL_MODES: tuple[str, ...] = ('open_loop', 'stride_feedback')
 
@@ -191,9 +194,9 @@ class LegShaper:
         self._t: float | None = None
 
     def set_targets(self, beta_change: float, heading_offset: float, tau_factor: float) -> None:
-        """Targets for the next stances: q offset -beta_change - side * heading_offset (left legs
-        land further back for a positive heading offset), effort factor tau_factor."""
-        self.target = -beta_change - self.sides * heading_offset
+        """Targets for the next stances: q offset -beta_change - STEER_SIGN * side * heading_offset
+        (side +1 left, -1 right), effort factor tau_factor."""
+        self.target = -beta_change - STEER_SIGN * self.sides * heading_offset
         self.factor_target = float(tau_factor)
 
     def shape(self, t: FloatArray, stance: BoolArray, q: FloatArray, qdot: FloatArray, effort: FloatArray

@@ -87,8 +87,8 @@ def test_leg_offsets_change_only_in_recirculation_and_effort_is_latched_per_stan
     z = np.zeros((t.size, 2))
     q, qd, e = sh.shape(t, stance, z, z, np.ones((t.size, 2)))
     assert np.all(q[:30, 1] == 0.0)  # held through the stance
-    assert q[-1, 1] == pytest.approx(0.05)  # then slewed to +0.05 (right leg: lands further forward)
-    assert q[49, 0] == pytest.approx(-0.05) and np.all(q[50:, 0] == q[50, 0])
+    assert q[-1, 1] == pytest.approx(-0.05)  # then slewed to -0.05: the right legs get q - d (STEER_SIGN)
+    assert q[49, 0] == pytest.approx(0.05) and np.all(q[50:, 0] == q[50, 0])
     assert np.max(np.abs(qd)) == pytest.approx(1.0)
     assert np.all(e[50:, 0] == 1.2) and np.all(e[:50, 0] == 1.0)
     assert np.all(e[:30, 1] == 1.0)  # a stance started before the target keeps its effort
