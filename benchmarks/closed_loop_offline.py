@@ -87,7 +87,8 @@ def run(plan: Any, values: dict[str, str], robot: Any, sim: Any, *, control: str
     gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
     p = {k: v[0] for k, v in sf.FEEDBACK_PARAMETERS.items()}
     p.update(feedback or {})
-    fb = sf.FeedbackRuntime(values, sf.settings_from(p)) if control == 'stride_feedback' else None
+    fb = (sf.FeedbackRuntime(values, sf.settings_from(p), heading_stride_mean=p['heading_stride_mean'] > 0.5)
+          if control == 'stride_feedback' else None)
     commander = HipCommander(np.array(sim.initial_hip_positions), timeout_s=sim.command_timeout_s,
                              hold_torque_limit=sim.hold_torque_limit, require_commands=True)
     n_steps = round(sim.duration_s / h)
@@ -128,11 +129,13 @@ def run(plan: Any, values: dict[str, str], robot: Any, sim: Any, *, control: str
                     break
     a = {k: np.array(v) for k, v in rec.items()}
     heading, drift = co.heading_and_drift(a['t'], a['x'], a['y'], a['yaw'], t_start=gait.start_s)
+    heading_run, drift_run = co.heading_and_drift(a['t'], a['x'], a['y'], a['yaw'], t_start=gait.ramp_end_s)
     strides = co.stride_speeds(a['t'], a['x'], a['y'], t0=gait.ramp_end_s, period_s=plan.period_s)
     dist = sim.disturbances()
     td = co.disturbance_time(a['t'], a['x'], dist)
     target = float(values['speed_mps'])
     out = {'control': control, 'fault': fault, 'heading_error_deg': math.degrees(heading), 'lateral_drift_m': drift,
+           'after_ramp_heading_deg': math.degrees(heading_run), 'after_ramp_drift_m': drift_run,
            'end_x_m': float(a['x'][-1]), 'end_y_m': float(a['y'][-1]),
            'stride_speed_mps': [round(float(v), 3) for v in strides.speed],
            'mean_speed_mps': float(np.mean(strides.speed)) if strides.speed.size else math.nan,
@@ -144,6 +147,8 @@ def run(plan: Any, values: dict[str, str], robot: Any, sim: Any, *, control: str
     if fb is not None:
         d = fb.feedback.decisions
         out['decisions'] = len(d)
+        out['trace'] = ' '.join(f'{x.t:.2f}:{math.degrees(x.heading_error):+.1f}/{math.degrees(x.heading_offset):+.1f}'
+                                f'/{x.speed_mps:.2f}' for x in d)
         out['beta_deg_range'] = (round(min(math.degrees(x.beta) for x in d), 2),
                                  round(max(math.degrees(x.beta) for x in d), 2)) if d else None
         out['tau_range'] = (round(min(x.tau for x in d), 3), round(max(x.tau for x in d), 3)) if d else None

@@ -1,7 +1,7 @@
 """Write config/experiments/disturbances/*.yaml from config/experiments/tdr_1m_2p0mps.yaml (issue 15).
 
 Each file is the 1M 2 m/s experiment (the paper's most repeatable running) with one set disturbance
-in the simulator's section, the force plates moved past it, and short gait windows (so that
+in the simulator's section ahead of the force plates (x = 1.7 to 3.31 m), and short gait windows (so that
 stride_feedback's decision reaches the next stride; open loop the motion does not depend on them).
 Run: .venv/bin/python benchmarks/make_disturbance_experiments.py  (rewrites the files)
 """
@@ -14,8 +14,9 @@ REPO = Path(__file__).resolve().parent.parent
 BASE = REPO / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml'
 OUT = REPO / 'config' / 'experiments' / 'disturbances'
 
-#: Where the robot runs at speed: it reaches x ~ DIST_X a few strides after the ramp ends (2.5 s).
-DIST_X = 3.0
+#: Where the robot runs at speed: open loop and closed loop it passes x = 1.5 m at t ~ 2.9-3.1 s, a few
+#: strides after the ramp ends (2.5 s); open loop it turns away before x = 3 m.
+DIST_X = 1.5
 PUSH_T = 3.0
 
 CASES = {
@@ -40,10 +41,6 @@ def main() -> None:
         text = text.replace(
             '    runway_width: 6.0 ',
             f'    # The disturbance (config/sim.yaml explains each parameter):\n{lines}\n    runway_width: 6.0 ', 1)
-        # Plates past the disturbance, where the strides after it land.
-        text = text.replace('    plate_x: [2.1, 2.91]                   # m, plate centres (x = 1.7 to 3.31)',
-                            '    plate_x: [4.1, 4.91]                   # m, plate centres (x = 3.7 to 5.31): '
-                            'after the disturbance', 1)
         text = text.replace('tripod_gait:\n  ros__parameters:\n    use_sim_time: true',
                             'tripod_gait:\n  ros__parameters:\n    use_sim_time: true\n'
                             '    window_s: 0.02                         # short windows: stride_feedback\'s '

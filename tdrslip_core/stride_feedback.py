@@ -66,8 +66,8 @@ class FeedbackSettings:
     heading_limit: float = math.radians(10.0)
     lateral_gain: float = 0.5
     lateral_limit: float = math.radians(10.0)
-    stride_gain: float = 0.5
-    speed_integral_gain: float = 0.3
+    stride_gain: float = 0.2
+    speed_integral_gain: float = 0.1
     speed_integral_limit: float = 0.3
     offset_rate: float = 2.0
     alpha_weight: float = 0.0

@@ -47,14 +47,17 @@ FEEDBACK_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
                                'stride_feedback: heading reference towards the start line per m of lateral '
                                'offset [deg/m]'),
     'lateral_limit_deg': (10.0, 0.0, 45.0, 'stride_feedback: limit of that heading reference [deg]'),
-    'stride_gain': (0.5, 0.0, 1.0,
+    'stride_gain': (0.2, 0.0, 1.0,
                     'stride_feedback: fraction of the deadbeat gain on (v, alpha) for beta, tau'),
-    'speed_integral_gain': (0.3, 0.0, 2.0,
+    'speed_integral_gain': (0.1, 0.0, 2.0,
                             'stride_feedback: integral of the relative speed error per stride (removes the '
                             "robot's steady offset from the plan)"),
     'speed_integral_limit': (0.3, 0.0, 2.0, 'stride_feedback: limit of that integral (relative speed)'),
     'alpha_weight': (0.0, 0.0, 1.0, 'stride_feedback: weight of the measured touchdown angle alpha in the '
                      'controller (0: speed only)'),
+    'heading_stride_mean': (0.0, 0.0, 1.0,
+                            'stride_feedback: 1 = the heading error is the mean over the stride that ended '
+                            '(filters the within-stride yaw swing), 0 = the heading at touchdown'),
     'offset_rate': (2.0, 0.01, 100.0, 'stride_feedback: slew rate of a leg offset in recirculation [rad/s]'),
 }
 
@@ -112,7 +115,9 @@ class _Pose:
 class FeedbackRuntime:
     """One run's feedback: the controller of the first plan, /odom, touchdowns and the shaper."""
 
-    def __init__(self, summary_values: Mapping[str, str], settings: FeedbackSettings) -> None:
+    def __init__(self, summary_values: Mapping[str, str], settings: FeedbackSettings, *,
+                 heading_stride_mean: bool = False) -> None:
+        self._stride_mean = heading_stride_mean
         point, avg = operating_point(summary_values)
         lin = linearize(point)
         bounds = InputBounds()
@@ -187,8 +192,15 @@ class FeedbackRuntime:
         dx, dy = pose.x - s0.x, pose.y - s0.y
         lateral = -dx * math.sin(s0.yaw) + dy * math.cos(s0.yaw)
         t = td_ns * 1e-9
+        heading = pose.yaw - s0.yaw
+        if self._stride_mean:
+            i0 = bisect.bisect_right(self._odom_t, prev.t_ns)
+            i1 = bisect.bisect_right(self._odom_t, pose.t_ns)
+            yaws = np.array([p.yaw for p in self._odom[i0:i1]]) - s0.yaw
+            if yaws.size:
+                heading = float(np.arctan2(np.mean(np.sin(yaws)), np.mean(np.cos(yaws))))
         decision = self.feedback.touchdown(t, speed_mps=speed, vz_mps=pose.vz,
-                                           heading_error=pose.yaw - s0.yaw,
+                                           heading_error=heading,
                                            lateral_offset_m=lateral, speed_control=t >= gait.ramp_end_s)
         self.last = decision
         fb = self.feedback

@@ -258,7 +258,8 @@ class TripodGaitNode(Node):
             if self._control == 'stride_feedback':
                 try:
                     self._feedback = stride_feedback.FeedbackRuntime(
-                        {kv.key: kv.value for kv in self._summary.values}, self._feedback_settings)
+                        {kv.key: kv.value for kv in self._summary.values}, self._feedback_settings,
+                        heading_stride_mean=float(self.get_parameter('heading_stride_mean').value) > 0.5)
                 except ValueError as exc:
                     self.get_logger().error(f'ignoring the plan: {exc}')
                     return

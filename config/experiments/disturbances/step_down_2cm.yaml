@@ -60,12 +60,12 @@ hexapod_sim:
     # land on them. Nothing steers the robot; after the 2 s start-up its heading drifts and at the
     # plates it is up to ~0.6 m off the centre line (campaign runs), so the plates span |y| <= 0.8 m;
     # 2 x 0.8 m along x hold ~5-7 model strides at 1.5-2 m/s (stride ~0.2-0.27 m).
-    plate_x: [4.1, 4.91]                   # m, plate centres (x = 3.7 to 5.31): after the disturbance
+    plate_x: [2.1, 2.91]                   # m, plate centres (x = 1.7 to 3.31)
     plate_length: [0.8, 0.8]               # m along x
     plate_width: [1.6, 1.6]                # m along y
     runway_length: 12.0                    # m from x = -1: the robot runs up to ~2.8 m/s and must not
     # The disturbance (config/sim.yaml explains each parameter):
-    step_down_x: 3.0
+    step_down_x: 1.5
     step_down_depth: 0.02
     runway_width: 6.0                      # leave the runway (x = 7, |y| = 2 with sim.yaml's) before the end
 
