@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from hexapod_sim_node.robot_model import load_robot_config, read_params_section, robot_config_from_params
+from hexapod_sim_node.robot_model import read_params_section, robot_config_from_params
 from hexapod_sim_node.trajectory import HipCommander
 from hexapod_sim_node.world import World, load_sim_config, sim_config_from_params
 from tdrslip_core import course as co
@@ -55,7 +55,7 @@ def configs(experiment: Path, seed: int, duration: float) -> tuple[Any, Any]:
     robot_params = read_params_section(REPO / 'config' / 'robot.yaml', 'robot')
     try:
         robot_params.update(read_params_section(experiment, 'robot'))
-    except Exception:  # noqa: BLE001 - the experiment file need not set the robot
+    except Exception:
         pass
     robot = robot_config_from_params(robot_params)
     base = dataclasses.asdict(load_sim_config())
@@ -70,9 +70,11 @@ def _odom(world: World, t_ns: int) -> Any:
     rot = world.rotation_matrix()
     v = rot.T @ np.asarray(world.base_linear_velocity)
     return SimpleNamespace(
-        header=SimpleNamespace(stamp=SimpleNamespace(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000)),
+        header=SimpleNamespace(stamp=SimpleNamespace(sec=t_ns // 1_000_000_000,
+                                                     nanosec=t_ns % 1_000_000_000)),
         pose=SimpleNamespace(pose=SimpleNamespace(position=SimpleNamespace(x=p[0], y=p[1], z=p[2]),
-                                                  orientation=SimpleNamespace(x=o[0], y=o[1], z=o[2], w=o[3]))),
+                                                  orientation=SimpleNamespace(x=o[0], y=o[1], z=o[2],
+                                                                              w=o[3]))),
         twist=SimpleNamespace(twist=SimpleNamespace(linear=SimpleNamespace(x=v[0], y=v[1], z=v[2]))))
 
 
@@ -134,7 +136,8 @@ def run(plan: Any, values: dict[str, str], robot: Any, sim: Any, *, control: str
     dist = sim.disturbances()
     td = co.disturbance_time(a['t'], a['x'], dist)
     target = float(values['speed_mps'])
-    out = {'control': control, 'fault': fault, 'heading_error_deg': math.degrees(heading), 'lateral_drift_m': drift,
+    out = {'control': control, 'fault': fault, 'heading_error_deg': math.degrees(heading),
+           'lateral_drift_m': drift,
            'after_ramp_heading_deg': math.degrees(heading_run), 'after_ramp_drift_m': drift_run,
            'end_x_m': float(a['x'][-1]), 'end_y_m': float(a['y'][-1]),
            'stride_speed_mps': [round(float(v), 3) for v in strides.speed],
@@ -143,17 +146,18 @@ def run(plan: Any, values: dict[str, str], robot: Any, sim: Any, *, control: str
     if td is not None:
         out['strides_to_recover'] = co.strides_to_recover(strides, t_disturbance=td, target_mps=target)
         before = strides.speed[strides.t + plan.period_s <= td]
-        out['strides_in_band_before'] = f'{int(np.sum(np.abs(before / target - 1) <= co.RECOVERY_BAND))}/{before.size}'
+        inside = int(np.sum(np.abs(before / target - 1) <= co.RECOVERY_BAND))
+        out['strides_in_band_before'] = f'{inside}/{before.size}'
     if fb is not None:
         d = fb.feedback.decisions
         out['decisions'] = len(d)
-        out['trace'] = ' '.join(f'{x.t:.2f}:{math.degrees(x.heading_error):+.1f}/{math.degrees(x.heading_offset):+.1f}'
-                                f'/{x.speed_mps:.2f}' for x in d)
+        out['trace'] = ' '.join(f'{x.t:.2f}:{math.degrees(x.heading_error):+.1f}/'
+                                f'{math.degrees(x.heading_offset):+.1f}/{x.speed_mps:.2f}' for x in d)
         out['beta_deg_range'] = (round(min(math.degrees(x.beta) for x in d), 2),
                                  round(max(math.degrees(x.beta) for x in d), 2)) if d else None
         out['tau_range'] = (round(min(x.tau for x in d), 3), round(max(x.tau for x in d), 3)) if d else None
-        out['heading_offset_deg_range'] = (round(min(math.degrees(x.heading_offset) for x in d), 2),
-                                           round(max(math.degrees(x.heading_offset) for x in d), 2)) if d else None
+        offsets = [math.degrees(x.heading_offset) for x in d]
+        out['heading_offset_deg_range'] = (round(min(offsets), 2), round(max(offsets), 2)) if d else None
     return out
 
 
@@ -176,7 +180,8 @@ def main(argv: list[str] | None = None) -> int:
     modes = ('open_loop', 'stride_feedback') if args.control == 'both' else (args.control,)
     for mode in modes:
         out = run(plan, values, robot, sim, control=mode, feedback=feedback)
-        print(f'{args.experiment.name} seed {args.seed} ' + ' '.join(f'{k}={v}' for k, v in out.items()), flush=True)
+        print(f'{args.experiment.name} seed {args.seed} ' + ' '.join(f'{k}={v}' for k, v in out.items()),
+              flush=True)
     return 0
 
 
