@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from tdrslip_core.control import StrideController
+from tdrslip_core.control import OperatingPoint, StrideController
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
@@ -109,9 +109,12 @@ def wrap_angle(a: float) -> float:
 
 @dataclass
 class StrideFeedback:
-    """Per-touchdown decisions (stateful: the speed integral, the last heading error)."""
+    """Per-touchdown decisions (stateful: the speed integral, the last heading error). Without a
+    controller (``controller`` None: the map cannot be linearised at the plan, e.g. an R-SLIP point on
+    its feasibility edge) only the heading is held and every stride keeps the plan's beta and tau."""
 
-    controller: StrideController
+    point: OperatingPoint
+    controller: StrideController | None
     average_speed_mps: float
     settings: FeedbackSettings = field(default_factory=FeedbackSettings)
     decisions: list[StrideDecision] = field(default_factory=list)
@@ -122,18 +125,18 @@ class StrideFeedback:
         if not (math.isfinite(self.average_speed_mps) and self.average_speed_mps > 0.0):
             msg = f'average_speed_mps = {self.average_speed_mps!r} must be > 0'
             raise FeedbackError(msg)
-        names = self.controller.inputs
+        names = self.controller.inputs if self.controller is not None else ('beta', 'tau')
         if 'beta' not in names or 'tau' not in names:
             msg = f'the controller must drive beta and tau, it drives {names!r}'
             raise FeedbackError(msg)
 
     @property
     def beta_star(self) -> float:
-        return self.controller.lin.point.beta
+        return self.point.beta
 
     @property
     def tau_star(self) -> float:
-        return float(self.controller.lin.point.params.tau)
+        return float(self.point.params.tau)
 
     def touchdown(self, t: float, *, speed_mps: float, vz_mps: float, heading_error: float,
                   lateral_offset_m: float, speed_control: bool) -> StrideDecision:
@@ -147,12 +150,12 @@ class StrideFeedback:
                 msg = f'{name} = {value!r} must be finite'
                 raise FeedbackError(msg)
         s = self.settings
-        point = self.controller.lin.point
+        point = self.point
         ratio = speed_mps / self.average_speed_mps
         v = point.v * ratio
         alpha = math.atan2(-vz_mps, max(speed_mps, 1e-6))
         beta, tau = point.beta, float(point.params.tau)
-        if speed_control:
+        if speed_control and self.controller is not None:
             err = ratio - 1.0
             self._integral = float(np.clip(self._integral + s.speed_integral_gain * err,
                                            -s.speed_integral_limit, s.speed_integral_limit))

@@ -22,7 +22,14 @@ from typing import Any
 import numpy as np
 from nav_msgs.msg import Odometry
 
-from tdrslip_core.control import InputBounds, OperatingPoint, StrideController, deadbeat_gain, linearize
+from tdrslip_core.control import (
+    ControlError,
+    InputBounds,
+    OperatingPoint,
+    StrideController,
+    deadbeat_gain,
+    linearize,
+)
 from tdrslip_core.gait import HIP_JOINTS, TRIPOD_COLUMNS, GaitCommand, TripodGait
 from tdrslip_core.params import ModelParams
 from tdrslip_core.stride_feedback import (
@@ -119,10 +126,15 @@ class FeedbackRuntime:
                  heading_stride_mean: bool = False) -> None:
         self._stride_mean = heading_stride_mean
         point, avg = operating_point(summary_values)
-        lin = linearize(point)
-        bounds = InputBounds()
-        controller = StrideController(lin, deadbeat_gain(lin, bounds), bounds)
-        self.feedback = StrideFeedback(controller, avg, settings)
+        self.controller_error = ''
+        controller: StrideController | None = None
+        try:
+            lin = linearize(point)
+            bounds = InputBounds()
+            controller = StrideController(lin, deadbeat_gain(lin, bounds), bounds)
+        except ControlError as exc:  # e.g. R-SLIP on its feasibility edge: hold the heading only
+            self.controller_error = str(exc)
+        self.feedback = StrideFeedback(point, controller, avg, settings)
         sides = [1.0 if name.startswith('L') else -1.0 for name in HIP_JOINTS]
         self.shaper = LegShaper(sides, offset_rate=settings.offset_rate)
         self._odom: list[_Pose] = []
@@ -226,7 +238,8 @@ class FeedbackRuntime:
 
     def status_values(self) -> dict[str, Any]:
         d = self.last
-        out = {'control': 'stride_feedback', 'feedback_strides': str(len(self.feedback.decisions))}
+        out = {'control': 'stride_feedback', 'feedback_strides': str(len(self.feedback.decisions)),
+               'feedback_speed_loop': 'off: ' + self.controller_error if self.controller_error else 'on'}
         if d is not None:
             out.update({
                 'feedback_t_s': repr(d.t), 'feedback_speed_mps': repr(d.speed_mps),

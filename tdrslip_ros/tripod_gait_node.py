@@ -263,6 +263,9 @@ class TripodGaitNode(Node):
                 except ValueError as exc:
                     self.get_logger().error(f'ignoring the plan: {exc}')
                     return
+                if self._feedback.controller_error:
+                    self.get_logger().warning(f'stride_feedback: heading only, no speed loop: '
+                                              f'{self._feedback.controller_error}')
             start = max(self._start_delay_ns, self._ceil_grid(now + self._lead_ns))
             self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s,
                                     start_duty=self._start_duty)

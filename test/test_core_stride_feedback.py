@@ -24,7 +24,7 @@ def controller() -> StrideController:
 
 
 def test_on_plan_the_feedback_keeps_the_plan_and_steers_against_the_heading_error(controller):
-    fb = StrideFeedback(controller, 1.5, FeedbackSettings(lateral_gain=0.0, speed_integral_gain=0.0))
+    fb = StrideFeedback(POINT, controller, 1.5, FeedbackSettings(lateral_gain=0.0, speed_integral_gain=0.0))
     d = fb.touchdown(3.0, speed_mps=1.5, vz_mps=-0.3, heading_error=0.0, lateral_offset_m=0.0,
                      speed_control=True)
     assert d.beta == pytest.approx(POINT.beta, abs=1e-12) and d.tau == pytest.approx(0.3, abs=1e-12)
@@ -39,7 +39,7 @@ def test_on_plan_the_feedback_keeps_the_plan_and_steers_against_the_heading_erro
 
 def test_slow_stride_asks_for_the_deadbeat_input_change_scaled_and_clamped(controller):
     g = 0.5
-    fb = StrideFeedback(controller, 1.5, FeedbackSettings(stride_gain=g, speed_integral_gain=0.0))
+    fb = StrideFeedback(POINT, controller, 1.5, FeedbackSettings(stride_gain=g, speed_integral_gain=0.0))
     d = fb.touchdown(3.0, speed_mps=1.5 * 0.97, vz_mps=0.0, heading_error=0.0, lateral_offset_m=0.0,
                      speed_control=True)
     du = -g * controller.K[:, 0] * (-0.03 * POINT.v)
@@ -63,7 +63,7 @@ def test_the_integral_removes_a_steady_speed_offset_in_the_linear_map(controller
     lin = controller.lin
 
     def run(ki: float) -> float:
-        fb = StrideFeedback(controller, 1.5, FeedbackSettings(speed_integral_gain=ki, stride_gain=0.5))
+        fb = StrideFeedback(POINT, controller, 1.5, FeedbackSettings(speed_integral_gain=ki, stride_gain=0.5))
         x = np.zeros(2)
         for k in range(60):
             speed = 1.5 * (1.0 + x[0] / POINT.v) * 0.92
@@ -95,6 +95,14 @@ def test_leg_offsets_change_only_in_recirculation_and_effort_is_latched_per_stan
     # The next window starts at the last sample: it repeats it exactly.
     q2, _, _ = sh.shape(t[-1:], stance[-1:], z[-1:], z[-1:], np.ones((1, 2)))
     assert np.array_equal(q2[0], q[-1])
+
+
+def test_without_a_controller_only_the_heading_is_held():
+    fb = StrideFeedback(POINT, None, 1.5)
+    d = fb.touchdown(3.0, speed_mps=1.0, vz_mps=0.0, heading_error=0.05, lateral_offset_m=0.0,
+                     speed_control=True)
+    assert (d.beta, d.tau) == (POINT.beta, 0.3)
+    assert d.heading_offset == pytest.approx(0.05)
 
 
 def test_bad_settings_name_the_value():

@@ -35,10 +35,12 @@ def test_a_push_changes_the_next_strides_beta_and_tau(tmp_path: Path, small_1m_a
     run = read_run(out / 'run_1' / 'bag')
     assert run.sim_values['disturbance_push_time_s'] == '3.0'
     assert run.sim_values['push_steps_applied'] == '20'
-    decisions = [v for v in run.gait_status if 'feedback_t_s' in v]
     assert all(v['control'] == 'stride_feedback' for v in run.gait_status if 'control' in v)
-    times = [float(v['feedback_t_s']) for v in decisions]
-    assert times == sorted(times) and len(set(times)) == len(times)
+    # One status per decision, and again (the same last decision) when the gait's phase changes.
+    by_time = {v['feedback_t_s']: v for v in run.gait_status if 'feedback_t_s' in v}
+    decisions = list(by_time.values())
+    times = [float(t) for t in by_time]
+    assert times == sorted(times) and len(times) >= 10
     before = [v for v in decisions if 2.6 < float(v['feedback_t_s']) <= 3.0]
     after = [v for v in decisions if 3.0 < float(v['feedback_t_s']) <= 3.4]
     assert before and after
