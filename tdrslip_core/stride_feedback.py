@@ -20,7 +20,8 @@ vertical speed at touchdown, the heading (yaw) and the lateral offset from the s
   (``speed_integral_gain`` per stride) shifts the measured v before the controller sees it.
 - Heading: the reference is the heading at the gait start, turned back towards the start line by
   ``lateral_gain`` rad per m of lateral offset (at most ``lateral_limit``). The error e (rad) sets a
-  per-side landing-angle offset d = clip(heading_gain e + heading_rate_gain de, +-heading_limit): the
+  per-side landing-angle offset d = clip(heading_gain e + heading_rate_gain de + I, +-heading_limit),
+  I the sum of heading_integral_gain e over the strides (clipped to the same limit): the
   left legs' hip angle q + d, the right legs' q - d (``STEER_SIGN``), which turns the robot towards
   the right when d > 0 (the way RHex-style robots steer with per-side leg offsets).
 
@@ -71,11 +72,12 @@ class FeedbackSettings:
     speed_integral_limit: float = 0.3
     offset_rate: float = 2.0
     alpha_weight: float = 0.0
+    heading_integral_gain: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ('heading_gain', 'heading_rate_gain', 'heading_limit', 'lateral_gain', 'lateral_limit',
                      'stride_gain', 'speed_integral_gain', 'speed_integral_limit', 'offset_rate',
-                     'alpha_weight'):
+                     'alpha_weight', 'heading_integral_gain'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 msg = f'{name} = {value!r} must be a finite number >= 0'
@@ -120,6 +122,7 @@ class StrideFeedback:
     decisions: list[StrideDecision] = field(default_factory=list)
     _integral: float = 0.0
     _last_error: float | None = None
+    _heading_integral: float = 0.0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.average_speed_mps) and self.average_speed_mps > 0.0):
@@ -171,7 +174,10 @@ class StrideFeedback:
         e = wrap_angle(heading_error - ref)
         rate = 0.0 if self._last_error is None else e - self._last_error
         self._last_error = e
-        d = float(np.clip(s.heading_gain * e + s.heading_rate_gain * rate, -s.heading_limit, s.heading_limit))
+        self._heading_integral = float(np.clip(self._heading_integral + s.heading_integral_gain * e,
+                                               -s.heading_limit, s.heading_limit))
+        d = float(np.clip(s.heading_gain * e + s.heading_rate_gain * rate + self._heading_integral,
+                          -s.heading_limit, s.heading_limit))
         decision = StrideDecision(t=t, stride=len(self.decisions), speed_mps=speed_mps, v=v, alpha=alpha,
                                   heading_error=e, lateral_offset_m=lateral_offset_m, beta=beta, tau=tau,
                                   heading_offset=d, speed_control=speed_control)

@@ -48,6 +48,8 @@ FEEDBACK_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
                      'stride_feedback: per-side landing-angle offset per rad of heading error'),
     'heading_rate_gain': (0.0, 0.0, 20.0,
                           'stride_feedback: per-side offset per rad of heading-error change over one stride'),
+    'heading_integral_gain': (0.0, 0.0, 5.0,
+                              'stride_feedback: per-side offset added per stride per rad of heading error'),
     'heading_limit_deg': (10.0, 0.0, 30.0,
                           'stride_feedback: limit of the per-side landing-angle offset [deg]'),
     'lateral_gain_deg_per_m': (30.0, 0.0, 300.0,
@@ -103,7 +105,7 @@ def settings_from(p: Mapping[str, float]) -> FeedbackSettings:
         lateral_limit=math.radians(p['lateral_limit_deg']),
         stride_gain=p['stride_gain'], speed_integral_gain=p['speed_integral_gain'],
         speed_integral_limit=p['speed_integral_limit'], offset_rate=p['offset_rate'],
-        alpha_weight=p['alpha_weight'])
+        alpha_weight=p['alpha_weight'], heading_integral_gain=p['heading_integral_gain'])
 
 
 def _yaw(qx: float, qy: float, qz: float, qw: float) -> float:

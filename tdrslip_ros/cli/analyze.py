@@ -47,7 +47,7 @@ def cmd_analyze(args: argparse.Namespace) -> int:
               f'{cells[5]:>9} {cells[6]:>6}')
     for r in rows:
         print(f"{r['verdict']:>8}: {r['observation']}")
-    figs = '' if args.no_plots else ', fig8_strides.png, fig9_pitch.png'
+    figs = '' if args.no_plots else ', fig8_strides.png, fig9_pitch.png, course.png'
     print(f'wrote {out}/summary.json, summary.md{figs}')
     return 0
 
