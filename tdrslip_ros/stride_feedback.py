@@ -145,6 +145,7 @@ class FeedbackRuntime:
         self._pending: list[int] = []  # touchdown times (ns) from shaped windows, not yet decided
         self._last_td: _Pose | None = None
         self._decided_ns = -1  # the latest touchdown decided
+        self.waiting_for_ns: int | None = None  # the /odom time a held-back window waits for
         self.last: StrideDecision | None = None
 
     # ------------------------------------------------------------------ inputs
@@ -166,6 +167,10 @@ class FeedbackRuntime:
             del self._odom[:cut]
             del self._odom_t[:cut]
 
+    @property
+    def odom_until_ns(self) -> int | None:
+        return self._odom_t[-1] if self._odom_t else None
+
     def _at(self, t_ns: int) -> _Pose | None:
         """The last /odom sample at or before t_ns once a later one (or one at t_ns) is in."""
         if not self._odom_t or self._odom_t[-1] < t_ns:
@@ -178,16 +183,19 @@ class FeedbackRuntime:
     def ready(self, cutoff_ns: int, gait: TripodGait) -> bool:
         """Decide every pending touchdown at or before cutoff_ns; False while /odom lags behind one."""
         start_ns = round(gait.start_s * 1e9)
+        self.waiting_for_ns = None
         if self._start is None:
             if cutoff_ns < start_ns:
                 return True
             self._start = self._at(start_ns)
             if self._start is None:
+                self.waiting_for_ns = start_ns
                 return False
         while self._pending and self._pending[0] <= cutoff_ns:
             td = self._pending[0]
             pose = self._at(td)
             if pose is None:
+                self.waiting_for_ns = td
                 return False
             self._decide(td, pose, gait)
             self._decided_ns = td

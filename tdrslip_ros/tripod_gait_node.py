@@ -50,7 +50,8 @@ landing-angle offset (heading, from the gait start): `tdrslip_core.stride_feedba
 `tdrslip_ros.stride_feedback` (its parameters: heading_gain, heading_limit_deg, lateral_gain_deg_per_m,
 stride_gain, ...). A window is then published only once /odom has reached every touchdown at or before
 its start - lead_s (so the run is deterministic); use short windows (e.g. window_s 0.02, lead_s 0.02) so
-the decision reaches the next stride. /gait/status then also carries control, feedback_strides and the
+the decision reaches the next stride. The controller is the first plan's (a later plan switches the
+trajectories, not the controller). /gait/status then also carries control, feedback_strides and the
 last decision (feedback_beta_deg, feedback_tau, feedback_heading_offset_deg, ...), one message per stride.
 While it waits (for a plan, or for sim time to move once it has published) it says so every few
 seconds of wall time, with the publisher and subscriber counts. SIGINT and SIGTERM stop it with
@@ -84,7 +85,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from tdrslip_core.gait import HIP_JOINTS, WALK_START_DUTY, ModelPlan, TripodGait, recirculation_speed_range
 from tdrslip_core.stride_feedback import CONTROL_MODES
 from tdrslip_ros import stride_feedback
-from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC
+from tdrslip_ros.graph import COMMAND_QOS, COMMAND_TOPIC, FEEDBACK_ODOM_QOS, ODOM_TOPIC
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     SUMMARY_TOPIC,
@@ -144,7 +145,6 @@ class TripodGaitNode(Node):
         if self._control == 'stride_feedback':
             from nav_msgs.msg import Odometry
 
-            from tdrslip_ros.graph import FEEDBACK_ODOM_QOS, ODOM_TOPIC
             self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, FEEDBACK_ODOM_QOS)
         # -- end of the control mode block
         self._dt_ns = round(p['command_dt_s'] * 1e9)
@@ -191,6 +191,14 @@ class TripodGaitNode(Node):
                 f'publishers), {SUMMARY_TOPIC} ({self.count_publishers(SUMMARY_TOPIC)} publishers)')
             return
         now = self._now_ns()
+        fb = self._feedback
+        if fb is not None and fb.waiting_for_ns is not None:
+            got = fb.odom_until_ns
+            self.get_logger().info(
+                f'stride_feedback: holding the next window until /odom reaches t = '
+                f'{fb.waiting_for_ns * 1e-9:.3f} s '
+                f'(received until {"nothing" if got is None else f"{got * 1e-9:.3f} s"}; '
+                f'{self.count_publishers(ODOM_TOPIC)} publishers: the simulator must offer it reliable)')
         if now == self._waited_at_ns:
             self.get_logger().info(
                 f'waiting for sim time to move: /clock ({self.count_publishers("/clock")} publishers) at '

@@ -287,7 +287,9 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
 
 @pytest.mark.parametrize(('arg', 'key'), [('command_dt_s:=-1', 'command_dt_s'),
                                           ('ramp_s:=-0.5', 'ramp_s'),
-                                          ('window_s:=0.002', 'window_s')])
+                                          ('window_s:=0.002', 'window_s'),
+                                          ('control:=closed', 'control'),
+                                          ('heading_limit_deg:=-1.0', 'heading_limit_deg')])
 def test_bad_parameter_stops_the_node_naming_it(arg, key):
     proc = subprocess.run([str(EXE), '--ros-args', '-p', arg], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2, proc.stderr
