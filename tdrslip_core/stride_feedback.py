@@ -73,11 +73,12 @@ class FeedbackSettings:
     offset_rate: float = 2.0
     alpha_weight: float = 0.0
     heading_integral_gain: float = 0.0
+    sweep_gain: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ('heading_gain', 'heading_rate_gain', 'heading_limit', 'lateral_gain', 'lateral_limit',
                      'stride_gain', 'speed_integral_gain', 'speed_integral_limit', 'offset_rate',
-                     'alpha_weight', 'heading_integral_gain'):
+                     'alpha_weight', 'heading_integral_gain', 'sweep_gain'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 msg = f'{name} = {value!r} must be a finite number >= 0'
@@ -189,9 +190,12 @@ class LegShaper:
     """Per-leg hip-angle offsets and per-stance effort factors applied to gait commands, in time
     order (stateful: windows must be shaped in order, each starting where the last ended)."""
 
-    def __init__(self, sides: Sequence[float], *, offset_rate: float) -> None:
-        """sides: +1 for a left leg, -1 for a right leg, per command column."""
+    def __init__(self, sides: Sequence[float], *, offset_rate: float, sweep_gain: float = 0.0) -> None:
+        """sides: +1 for a left leg, -1 for a right leg, per command column; sweep_gain: the heading
+        offset also scales each side's stance sweep by 1 + side sweep_gain d (from its touchdown angle;
+        what the sweep adds is kept as offset at liftoff and slewed back in recirculation)."""
         self.sides = np.asarray(sides, dtype=np.float64)
+        self.sweep_gain = float(sweep_gain)
         self.rate = float(offset_rate)
         n = self.sides.size
         self.offset = np.zeros(n)
@@ -201,36 +205,51 @@ class LegShaper:
         self._was_stance = np.zeros(n, dtype=np.bool_)
         self._rate = np.zeros(n)
         self._t: float | None = None
+        self.sweep = np.zeros(n)
+        self.sweep_target = np.zeros(n)
+        self._q0 = np.zeros(n)
+        self._extra = np.zeros(n)
 
     def set_targets(self, beta_change: float, heading_offset: float, tau_factor: float) -> None:
         """Targets for the next stances: q offset -beta_change - STEER_SIGN * side * heading_offset
         (side +1 left, -1 right), effort factor tau_factor."""
         self.target = -beta_change - STEER_SIGN * self.sides * heading_offset
         self.factor_target = float(tau_factor)
+        self.sweep_target = self.sweep_gain * self.sides * heading_offset
 
     def shape(self, t: FloatArray, stance: BoolArray, q: FloatArray, qdot: FloatArray, effort: FloatArray
               ) -> tuple[FloatArray, FloatArray, FloatArray]:
         """Commands (n, legs) at times t with the offsets and factors; stance (n, legs) True where a
         leg is in a model stance. A sample at the time of the previous call's last sample is the
         same sample (windows share their end points) and gets the same values."""
+        raw_q, raw_v = q, qdot
         q, qdot, effort = q.copy(), qdot.copy(), effort.copy()
         for i in range(t.size):
             ti = float(t[i])
             st = stance[i]
             if self._t is not None and ti > self._t:
                 dt = ti - self._t
+                down = st & ~self._was_stance
+                up = ~st & self._was_stance
+                self.offset = self.offset + np.where(up, self._extra, 0.0)  # keep the sweep's last value
+                self._extra = np.where(up, 0.0, self._extra)
                 free = ~st & ~self._was_stance
                 step = np.clip(self.target - self.offset, -self.rate * dt, self.rate * dt)
                 rate = np.where(free, step / dt, 0.0)
                 self.offset = self.offset + np.where(free, step, 0.0)
-                self.factor = np.where(st & ~self._was_stance, self.factor_target, self.factor)
+                self.factor = np.where(down, self.factor_target, self.factor)
+                self.sweep = np.where(down, self.sweep_target, self.sweep)
+                self._q0 = np.where(down, raw_q[i], self._q0)
                 self._was_stance = st.copy()
                 self._rate = rate
                 self._t = ti
             elif self._t is None:
                 self._was_stance = st.copy()
+                self._q0 = raw_q[i].copy()
                 self._t = ti
-            q[i] += self.offset
-            qdot[i] += self._rate
+            extra = np.where(st, self.sweep * (raw_q[i] - self._q0), 0.0)
+            self._extra = np.where(st, extra, self._extra)
+            q[i] += self.offset + extra
+            qdot[i] += self._rate + np.where(st, self.sweep * raw_v[i], 0.0)
             effort[i] *= np.where(st, self.factor, 1.0)
         return q, qdot, effort

@@ -50,6 +50,9 @@ FEEDBACK_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
                           'stride_feedback: per-side offset per rad of heading-error change over one stride'),
     'heading_integral_gain': (0.0, 0.0, 5.0,
                               'stride_feedback: per-side offset added per stride per rad of heading error'),
+    'sweep_gain': (0.0, 0.0, 20.0,
+                   "stride_feedback: each side's stance sweep scaled by 1 + side x this x the heading "
+                   'offset [1/rad] (0: landing-angle offset only)'),
     'heading_limit_deg': (10.0, 0.0, 30.0,
                           'stride_feedback: limit of the per-side landing-angle offset [deg]'),
     'lateral_gain_deg_per_m': (30.0, 0.0, 300.0,
@@ -105,7 +108,8 @@ def settings_from(p: Mapping[str, float]) -> FeedbackSettings:
         lateral_limit=math.radians(p['lateral_limit_deg']),
         stride_gain=p['stride_gain'], speed_integral_gain=p['speed_integral_gain'],
         speed_integral_limit=p['speed_integral_limit'], offset_rate=p['offset_rate'],
-        alpha_weight=p['alpha_weight'], heading_integral_gain=p['heading_integral_gain'])
+        alpha_weight=p['alpha_weight'], heading_integral_gain=p['heading_integral_gain'],
+        sweep_gain=p['sweep_gain'])
 
 
 def _yaw(qx: float, qy: float, qz: float, qw: float) -> float:
@@ -138,7 +142,7 @@ class FeedbackRuntime:
             self.controller_error = str(exc)
         self.feedback = StrideFeedback(point, controller, avg, settings)
         sides = [1.0 if name.startswith('L') else -1.0 for name in HIP_JOINTS]
-        self.shaper = LegShaper(sides, offset_rate=settings.offset_rate)
+        self.shaper = LegShaper(sides, offset_rate=settings.offset_rate, sweep_gain=settings.sweep_gain)
         self._odom: list[_Pose] = []
         self._odom_t: list[int] = []
         self._start: _Pose | None = None

@@ -105,6 +105,22 @@ def test_without_a_controller_only_the_heading_is_held():
     assert d.heading_offset == pytest.approx(0.05)
 
 
+def test_sweep_scales_the_stance_from_touchdown_and_is_continuous_at_liftoff():
+    sh = LegShaper([1.0], offset_rate=1.0, sweep_gain=2.0)
+    t = np.arange(0.0, 0.1001, 0.002)
+    stance = np.zeros((t.size, 1), dtype=bool)
+    stance[10:30, 0] = True  # touchdown at 0.02 s, liftoff after 0.058 s
+    raw = 10.0 * t[:, None]  # the gait's hip angle, 10 rad/s
+    sh.set_targets(0.0, 0.05, 1.0)  # left leg: offset -STEER_SIGN d, sweep 1 + 2 x 0.05
+    q, qd, _ = sh.shape(t, stance, raw, np.full_like(raw, 10.0), np.ones_like(raw))
+    d = q - raw
+    assert qd[20, 0] == pytest.approx(10.0 * 1.1)  # the sweep's rate in stance
+    sweep_at_lo = 0.1 * (raw[29, 0] - raw[10, 0])
+    assert d[29, 0] - d[10, 0] == pytest.approx(sweep_at_lo)
+    assert d[30, 0] == pytest.approx(d[29, 0], abs=1e-12)  # kept at liftoff, then slewed back
+    assert abs(d[-1, 0] - 0.05) < abs(d[30, 0] - 0.05)
+
+
 def test_bad_settings_name_the_value():
     with pytest.raises(FeedbackError, match='heading_gain'):
         FeedbackSettings(heading_gain=-1.0)
