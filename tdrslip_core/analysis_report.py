@@ -19,6 +19,11 @@ R-SLIP or TDR-SLIP: the plan's 'c_t_per_leg_nms' (> 0: TDR-SLIP), else its hip t
 Velocities: the body's (/odom, what the paper's cameras saw) and the whole robot's CoM (URDF link
 masses, /odom, /joint_states: tdrslip_core.analysis.whole_robot_com), the model's point mass; both
 are compared with the model, the verdicts use the CoM when the bag has the URDF.
+Course keeping (issue 15, ``analyse_course``, summary.json 'course', course.png): heading error and
+lateral drift from the gait start (/gait/status), the model strides' speeds after the ramp, the
+disturbance the simulator reports (/diagnostics disturbance_*) and the strides to recover within 5 % of
+the requested speed (tdrslip_core.course). A run whose /gait/status says control 'stride_feedback' is
+the experiment 'NAME [stride_feedback]', so open and closed loop of one file stay apart.
 """
 
 from __future__ import annotations
