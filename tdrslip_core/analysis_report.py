@@ -333,15 +333,17 @@ def load_experiments(folders: Sequence[Path | str], opts: AnalysisOptions | None
     experiments: dict[str, Experiment] = {}
     warnings: list[str] = []
     for name, run_dir, bag in find_runs(folders):
-        exp = experiments.setdefault(name, Experiment(name))
         info = _run_json(run_dir)
+        exp = None
         try:
             data = read_run(bag)
             mode = control_mode(data)
             if mode != 'open_loop':  # the same experiment file run closed loop is another experiment
-                exp = experiments.setdefault(f'{name} [{mode}]', Experiment(f'{name} [{mode}]'))
+                name = f'{name} [{mode}]'
+            exp = experiments.setdefault(name, Experiment(name))
             result = analyse_run(data, info, opts)
         except BagReadError as exc:
+            exp = exp or experiments.setdefault(name, Experiment(name))
             reason = _json_failed(info)
             if not reason:
                 raise

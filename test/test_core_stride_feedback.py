@@ -145,3 +145,32 @@ def test_course_numbers():
     assert co.disturbance_time(t, x, {'disturbance_step_down_x_m': '4.0'}) == pytest.approx(2.0, abs=0.01)
     assert co.disturbance_time(t, x, {'disturbance_push_time_s': '3.0'}) == 3.0
     assert co.disturbance_time(t, x, {}) is None
+
+
+def test_analyse_course_reads_the_gait_status_and_the_disturbance():
+    from pathlib import Path
+
+    from tdrslip_core.analysis_report import analyse_course, control_mode
+    from tdrslip_core.bag_reader import PlanInfo, RunData
+
+    t = np.linspace(0.0, 4.0, 1001)
+    v = np.where((t > 3.0) & (t < 3.25), 2.6, 2.0)  # pushed at 3.0 s, back after one 0.25 s stride
+    x = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
+    pos = np.stack([x, np.zeros_like(t), np.full_like(t, 0.1)], axis=1)
+    quat = np.tile([0.0, 0.0, 0.0, 1.0], (t.size, 1))
+    zeros3 = np.zeros((t.size, 3))
+    run = RunData(path=Path('x'), odom_t=t, position=pos, quaternion=quat, velocity=zeros3,
+                  angular_velocity=zeros3, joint_t=t, joint_names=(), joint_position=np.zeros((t.size, 0)),
+                  joint_velocity=np.zeros((t.size, 0)), plate_names=(), plate_t=t, plate_force=zeros3,
+                  plan=PlanInfo({'period_s': '0.25', 'speed_mps': '2.0'}, np.zeros((5, 2))), robot=None,
+                  end_reason='duration reached', message_count=0,
+                  sim_values={'disturbance_push_time_s': '3.0', 'end_reason': 'duration reached'},
+                  gait_status=({'phase': 'standing', 'gait_start_s': '0.5', 'ramp_end_s': '2.5',
+                                'control': 'stride_feedback'},))
+    assert control_mode(run) == 'stride_feedback'
+    c = analyse_course(run)
+    assert c['heading_error_deg'] == 0.0 and c['lateral_drift_m'] == 0.0
+    assert c['disturbance_t_s'] == 3.0
+    assert len(c['stride_speed_mps']) == 6 and c['stride_speed_mps'][2] == pytest.approx(2.6, rel=0.02)
+    assert c['strides_to_recover'] == 1
+    assert c['disturbances'] == {'disturbance_push_time_s': '3.0'}
