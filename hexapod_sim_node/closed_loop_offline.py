@@ -8,7 +8,7 @@ their start - lead_s, shaped by `tdrslip_ros.stride_feedback.FeedbackRuntime` (t
 class) from /odom-like samples at 250 Hz, fed to the simulator's HipCommander. What differs from the
 node graph: no message latency (the node's result does not depend on it: ``FeedbackRuntime.ready``).
 
-Run: .venv/bin/python benchmarks/closed_loop_offline.py BAG EXPERIMENT.yaml [--seed 1] [--duration 4.5]
+Run: .venv/bin/python hexapod_sim_node/closed_loop_offline.py BAG EXPERIMENT.yaml [--seed 1] [--duration 4.5]
      [--control open_loop|stride_feedback|both] [-p name=value ...]  (feedback parameters, e.g.
      -p heading_gain=2.0)
 Prints per control mode: heading error, lateral drift (from the gait start), stride speeds after the
