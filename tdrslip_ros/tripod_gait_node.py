@@ -125,6 +125,17 @@ class TripodGaitNode(Node):
                 description=text, read_only=True,
                 floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
         p = {name: float(self.get_parameter(name).value) for name in PARAMETERS}
+        self._dt_ns = round(p['command_dt_s'] * 1e9)
+        self._steps = round(p['window_s'] / p['command_dt_s'])
+        if self._steps < 2:
+            msg = (f"parameter 'window_s' = {p['window_s']!r}: must be at least 2 x command_dt_s "
+                   f"({p['command_dt_s']!r})")
+            raise ValueError(msg)
+        self._window_ns = self._steps * self._dt_ns
+        self._lead_ns = round(p['lead_s'] * 1e9)
+        self._ramp_s = p['ramp_s']
+        self._start_duty = p['start_duty'] if p['start_duty'] > 0.0 else None
+        self._start_delay_ns = self._ceil_grid(round(p['start_delay_s'] * 1e9))
         # -- control mode (issue 15): open_loop is the paper's and leaves every message as before.
         self.declare_parameter('control', 'open_loop', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
@@ -147,17 +158,6 @@ class TripodGaitNode(Node):
 
             self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, FEEDBACK_ODOM_QOS)
         # -- end of the control mode block
-        self._dt_ns = round(p['command_dt_s'] * 1e9)
-        self._steps = round(p['window_s'] / p['command_dt_s'])
-        if self._steps < 2:
-            msg = (f"parameter 'window_s' = {p['window_s']!r}: must be at least 2 x command_dt_s "
-                   f"({p['command_dt_s']!r})")
-            raise ValueError(msg)
-        self._window_ns = self._steps * self._dt_ns
-        self._lead_ns = round(p['lead_s'] * 1e9)
-        self._ramp_s = p['ramp_s']
-        self._start_duty = p['start_duty'] if p['start_duty'] > 0.0 else None
-        self._start_delay_ns = self._ceil_grid(round(p['start_delay_s'] * 1e9))
 
         self._traj: JointTrajectory | None = None
         self._summary: DiagnosticStatus | None = None

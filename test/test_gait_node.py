@@ -212,6 +212,8 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
         traj2, sum2 = harness.publish_plan(p2, pred2, extra)
         harness.run_lockstep(round(2.4e9), 5_000_000, proc, timeout=30.0)
         harness.spin(0.3)
+        # open_loop (the default) does not listen to /odom: nothing the robot does changes the commands.
+        odom_subscribers = harness.node.count_subscribers('/odom')
     finally:
         proc.terminate()
         try:
@@ -232,6 +234,7 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans):
 
     # The same gait, evaluated here from the messages as received over DDS.
     assert status['phase'] == 'running' and status['plan_id'] == '2', status
+    assert odom_subscribers == 0 and 'control' not in status  # the status of before issue 15
     switches = [float(s) for s in status['switch_times_s'].split(',')]
     assert len(switches) == 1 and 1.2 < switches[0] < 1.2 + 2 * p1.period_s + 0.2
     gait = TripodGait(parse_plan(traj1, sum1), start_s=START, ramp_s=RAMP)
