@@ -79,16 +79,25 @@ SIM_STATUS = SIM_NODE  # the simulator's status name in /diagnostics (its final 
 PREDICTION_LABEL = 'channel:' + ','.join(PREDICTION_CHANNELS)
 
 # --------------------------------------------------------------------------- QoS
-# All reliable, transient local, keep last; built on first use (module __getattr__), so that the
-# names above load without rclpy (the orchestrator and the bag tools use only those).
-#: /hip_trajectory (depth 10): a simulator that joins after the gait node published its first
-#: windows (any start order) still gets them. The depth covers the windows in flight: at a plan's
-#: arrival the gait node sends every window through the gait start (3 with the defaults), then one
-#: a window_s; older ones are stale and the simulator drops them.
-#: LATCHED_QOS (depth 1): the plan topics, /gait/status, /robot_description, /force_plates: the last
-#: message reaches every subscriber, whenever it joins.
-#: DIAGNOSTICS_QOS (depth 10): /diagnostics, room for the periodic statuses before the final one.
-_QOS_DEPTHS = {'COMMAND_QOS': 10, 'LATCHED_QOS': 1, 'DIAGNOSTICS_QOS': 10}
+# All reliable and keep last; built on first use (module __getattr__), so that the names above load
+# without rclpy (the orchestrator and the bag tools use only those).
+#: COMMAND_QOS, /hip_trajectory (transient local, depth 10): a simulator that joins after the gait
+#: node published its first windows (any start order) still gets them. The depth covers the
+#: windows in flight: at a plan's arrival the gait node sends every window through the gait start
+#: (3 with the defaults), then one a window_s; older ones are stale and the simulator drops them.
+#: LATCHED_QOS (transient local, depth 1): the plan topics, /gait/status, /robot_description,
+#: /force_plates: the last message reaches every subscriber, whenever it joins.
+#: DIAGNOSTICS_QOS (transient local, depth 10): /diagnostics, room for the periodic statuses
+#: before the final one.
+#: FEEDBACK_ODOM_QOS (volatile, depth 250): a controller's /odom subscription (the gait node's
+#: stride feedback): reliable like the simulator's sensor publishers, so no sample a touchdown is
+#: measured from is lost; 1 s of 250 Hz samples queued.
+_QOS: dict[str, tuple[int, bool]] = {  # name: (depth, transient local)
+    'COMMAND_QOS': (10, True),
+    'LATCHED_QOS': (1, True),
+    'DIAGNOSTICS_QOS': (10, True),
+    'FEEDBACK_ODOM_QOS': (250, False),
+}
 
 if TYPE_CHECKING:
     from rclpy.qos import QoSProfile
@@ -96,16 +105,18 @@ if TYPE_CHECKING:
     COMMAND_QOS: QoSProfile
     LATCHED_QOS: QoSProfile
     DIAGNOSTICS_QOS: QoSProfile
+    FEEDBACK_ODOM_QOS: QoSProfile
 
 
 def __getattr__(name: str) -> Any:
-    depth = _QOS_DEPTHS.get(name)
-    if depth is None:
+    if name not in _QOS:
         msg = f'module {__name__!r} has no attribute {name!r}'
         raise AttributeError(msg)
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+    depth, latched = _QOS[name]
+    extra = {'durability': DurabilityPolicy.TRANSIENT_LOCAL} if latched else {}
     qos = QoSProfile(depth=depth, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+                     **extra)
     globals()[name] = qos
     return qos

@@ -48,6 +48,18 @@ Parameters (read-only; a bad value stops the node at start-up naming the paramet
   touchdown with effort 0 (the gait before issue 11's anchor mapping).
 - robot.* (read-only, config/robot.yaml; the planner node's ROBOT_PARAMETERS): the leg's mass,
   geometry and the hip motor's limits, for the phased recirculation.
+Control (``control``, read-only string; issue 15): ``open_loop`` (default, the paper's method: the
+plan's trajectories as they are; no /odom subscription, every message as before) or ``stride_feedback``:
+the node also subscribes to ``/odom`` (reliable: the simulator's default sensors), measures each model
+touchdown (stride speed, heading, lateral offset from the start line) and sets the next stances' landing
+angle and torque from `tdrslip_core.planning.control.StrideController` (speed, after the ramp) and a per-side
+landing-angle offset (heading, from the gait start): `tdrslip_core.planning.stride_feedback` and
+`tdrslip_ros.nodes.stride_feedback` (its parameters: heading_gain, heading_limit_deg, lateral_gain_deg_per_m,
+stride_gain, ...). A window is then published only once /odom has reached every touchdown at or before
+its start - lead_s (so the run is deterministic); use short windows (e.g. window_s 0.02, lead_s 0.02) so
+the decision reaches the next stride. The controller is the first plan's (a later plan switches the
+trajectories, not the controller). /gait/status then also carries control, feedback_strides and the
+last decision (feedback_beta_deg, feedback_tau, feedback_heading_offset_deg, ...), one message per stride.
 While it waits (for a plan, or for sim time to move once it has published) it says so every few
 seconds of wall time, with the publisher and subscriber counts. SIGINT and SIGTERM stop it with
 exit code 0 at any moment (`tdrslip_ros.nodes.spinning`).
@@ -69,7 +81,7 @@ import rclpy
 import rclpy.exceptions
 from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
@@ -83,16 +95,20 @@ from tdrslip_core.planning.gait import (
     recirculation_speed_range,
 )
 from tdrslip_core.planning.recirc_phasing import RecirculationTiming, describe
+from tdrslip_core.planning.stride_feedback import CONTROL_MODES
 from tdrslip_ros.graph import (
     COMMAND_QOS,
     COMMAND_TOPIC,
+    FEEDBACK_ODOM_QOS,
     GAIT_NODE,
     GAIT_STATUS_TOPIC,
     HIP_JOINTS,
     LATCHED_QOS,
+    ODOM_TOPIC,
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
 )
+from tdrslip_ros.nodes import stride_feedback
 from tdrslip_ros.nodes.plan_msgs import (
     PlanMessageError,
     PlanMismatchError,
@@ -145,6 +161,28 @@ class TripodGaitNode(Node):
         self._ramp_s = p['ramp_s']
         self._start_duty = p['start_duty'] if p['start_duty'] > 0.0 else None
         self._start_delay_ns = self._ceil_grid(round(p['start_delay_s'] * 1e9))
+        # -- control mode (issue 15): open_loop is the paper's and leaves every message as before.
+        self.declare_parameter('control', 'open_loop', ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING, read_only=True,
+            description='open_loop (the paper: the plan as it is) or stride_feedback (heading and speed '
+                        'held stride to stride from /odom; tdrslip_ros.nodes.stride_feedback)',
+            additional_constraints=' | '.join(CONTROL_MODES)))
+        for name, (default, low, high, text) in stride_feedback.FEEDBACK_PARAMETERS.items():
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=text, read_only=True,
+                floating_point_range=[FloatingPointRange(from_value=low, to_value=high)]))
+        self._control = str(self.get_parameter('control').value)
+        if self._control not in CONTROL_MODES:
+            msg = f"parameter 'control' = {self._control!r}: must be one of {', '.join(CONTROL_MODES)}"
+            raise ValueError(msg)
+        self._feedback_settings = stride_feedback.settings_from(
+            {name: float(self.get_parameter(name).value) for name in stride_feedback.FEEDBACK_PARAMETERS})
+        self._feedback: stride_feedback.FeedbackRuntime | None = None
+        if self._control == 'stride_feedback':
+            from nav_msgs.msg import Odometry
+
+            self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, FEEDBACK_ODOM_QOS)
+        # -- end of the control mode block
 
         self._traj: JointTrajectory | None = None
         self._summary: DiagnosticStatus | None = None
@@ -178,6 +216,14 @@ class TripodGaitNode(Node):
                 f'publishers), {SUMMARY_TOPIC} ({self.count_publishers(SUMMARY_TOPIC)} publishers)')
             return
         now = self._now_ns()
+        fb = self._feedback
+        if fb is not None and fb.waiting_for_ns is not None:
+            got = fb.odom_until_ns
+            self.get_logger().info(
+                f'stride_feedback: holding the next window until /odom reaches t = '
+                f'{fb.waiting_for_ns * 1e-9:.3f} s '
+                f'(received until {"nothing" if got is None else f"{got * 1e-9:.3f} s"}; '
+                f'{self.count_publishers(ODOM_TOPIC)} publishers: the simulator must offer it reliable)')
         if now == self._waited_at_ns:
             self.get_logger().info(
                 f'waiting for sim time to move: /clock ({self.count_publishers("/clock")} publishers) at '
@@ -190,9 +236,9 @@ class TripodGaitNode(Node):
 
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
         for param in params:
-            if param.name not in PARAMETERS:
+            if param.name not in PARAMETERS and param.name not in stride_feedback.FEEDBACK_PARAMETERS:
                 continue
-            _, low, high, _ = PARAMETERS[param.name]
+            _, low, high, _ = PARAMETERS.get(param.name) or stride_feedback.FEEDBACK_PARAMETERS[param.name]
             value = param.value
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 return SetParametersResult(successful=False,
@@ -273,6 +319,17 @@ class TripodGaitNode(Node):
             self.get_logger().warning(f'plan {plan.plan_id}: the recirculation turns backwards '
                                       f'(lowest rate {lo:.2f} rad/s)')
         if self._gait is None:
+            if self._control == 'stride_feedback':
+                try:
+                    self._feedback = stride_feedback.FeedbackRuntime(
+                        {kv.key: kv.value for kv in self._summary.values}, self._feedback_settings,
+                        heading_stride_mean=float(self.get_parameter('heading_stride_mean').value) > 0.5)
+                except ValueError as exc:
+                    self.get_logger().error(f'ignoring the plan: {exc}')
+                    return
+                if self._feedback.controller_error:
+                    self.get_logger().warning(f'stride_feedback: heading only, no speed loop: '
+                                              f'{self._feedback.controller_error}')
             start = max(self._start_delay_ns, self._ceil_grid(now + self._lead_ns))
             self._gait = TripodGait(plan, start_s=start * 1e-9, ramp_s=self._ramp_s,
                                     start_duty=self._start_duty, timing=self._timing)
@@ -304,6 +361,9 @@ class TripodGaitNode(Node):
     def _publish_due(self, horizon_ns: int) -> None:
         """Publish every window that starts at or before horizon_ns."""
         while self._next_window * self._window_ns <= horizon_ns:
+            if self._feedback is not None and self._gait is not None and not self._feedback.ready(
+                    self._next_window * self._window_ns - self._lead_ns, self._gait):
+                return  # /odom has not reached a touchdown this window depends on; the timer retries
             self._pub.publish(self._window(self._next_window))
             self._next_window += 1
             self._windows += 1
@@ -313,6 +373,8 @@ class TripodGaitNode(Node):
         n0 = i * self._steps
         ns = [(n0 + j) * self._dt_ns for j in range(self._steps + 1)]
         cmd = self._gait.command([t * 1e-9 for t in ns])
+        if self._feedback is not None:
+            cmd = self._feedback.shape(cmd, self._gait)
         msg = JointTrajectory(joint_names=list(HIP_JOINTS))
         msg.header.stamp = Time(sec=ns[0] // 1_000_000_000, nanosec=ns[0] % 1_000_000_000)
         for j in range(self._steps + 1):
@@ -321,6 +383,11 @@ class TripodGaitNode(Node):
                 positions=cmd.q[j].tolist(), velocities=cmd.qdot[j].tolist(), effort=cmd.effort[j].tolist(),
                 time_from_start=Duration(sec=rel // 1_000_000_000, nanosec=rel % 1_000_000_000)))
         return msg
+
+    def _on_odom(self, msg: Any) -> None:
+        if self._feedback is not None:
+            self._feedback.on_odom(msg)
+            self._on_timer()  # a window may have waited for this sample
 
     # ------------------------------------------------------------------ status
 
@@ -350,6 +417,9 @@ class TripodGaitNode(Node):
                 'recirculation_max_rate_rad_s': repr(hi),
             }
             text = f'{phase}, plan {in_use.plan_id}'
+            if self._feedback is not None:
+                values.update(self._feedback.status_values())
+                key = (*key, len(self._feedback.feedback.decisions))
         if key == self._status_key:
             return
         self._status_key = key

@@ -218,6 +218,8 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans, recirculation
         traj2, sum2 = harness.publish_plan(p2, pred2, extra)
         harness.run_lockstep(round(2.4e9), 5_000_000, proc, timeout=30.0)
         harness.spin(0.3)
+        # open_loop (the default) does not listen to /odom: nothing the robot does changes the commands.
+        odom_subscribers = harness.node.count_subscribers('/odom')
     finally:
         proc.terminate()
         try:
@@ -238,6 +240,7 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans, recirculation
 
     # The same gait, evaluated here from the messages as received over DDS.
     assert status['phase'] == 'running' and status['plan_id'] == '2', status
+    assert odom_subscribers == 0 and 'control' not in status  # the status of before issue 15
     switches = [float(s) for s in status['switch_times_s'].split(',')]
     assert len(switches) == 1 and 1.2 < switches[0] < 1.2 + 2 * p1.period_s + 0.2
     # The node's default is the single recirculation; phased_ff within config/robot.yaml's limits
@@ -299,7 +302,9 @@ def test_gait_node_follows_the_plan_over_dds(rclpy_context, plans, recirculation
                                           ('ramp_s:=-0.5', 'ramp_s'),
                                           ('window_s:=0.002', 'window_s'),
                                           ('recirculation:=twice', 'recirculation'),
-                                          ('robot.rim_mass:=0.3', 'robot.rim_mass')])
+                                          ('robot.rim_mass:=0.3', 'robot.rim_mass'),
+                                          ('control:=closed', 'control'),
+                                          ('heading_limit_deg:=-1.0', 'heading_limit_deg')])
 def test_bad_parameter_stops_the_node_naming_it(arg, key):
     proc = subprocess.run([str(EXE), '--ros-args', '-p', arg], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2, proc.stderr
