@@ -163,7 +163,12 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     try:
         deadline = time.monotonic() + 120
         log = out / 'campaign.log'
-        while 'all 4 nodes up' not in log.read_text().split('(force=True)')[-1]:
+        # Until the forced campaign's own header is in the log, the split holds the first campaign's lines.
+        def forced_run_up() -> bool:
+            text = log.read_text()
+            return '(force=True)' in text and 'all 4 nodes up' in text.split('(force=True)')[-1]
+
+        while not forced_run_up():
             assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
             time.sleep(0.2)
         time.sleep(1.0)
