@@ -1,17 +1,18 @@
-"""Request-to-plan latency of planner_node: from a warm atlas and from none (it searches).
+"""Request-to-plan latency of planner_node over DDS from the full default atlas, against the search.
 
-Starts planner_node (its console script) as a separate process, once with an atlas and once
-without, and from this process sends speed requests through /planner/set_parameters. Latency
-is measured from the SetParameters call to the arrival of the new /plan/summary (plan_id
-advanced). Prints p50 / p99 for both and the ratio no-atlas / atlas (same machine, same run).
+Starts planner_node (its console script) with the full default atlas (results/atlas.json, made
+here with ``tdrslip atlas`` when missing, ~45 s on 2 cores), once per criterion, and from this
+process sends speed requests through /planner/set_parameters. Latency is measured from the
+SetParameters call to the arrival of the new /plan/summary (plan_id advanced). The node answers
+from its index (tdrslip_core.planner_index). Baseline, in this process: the same requests through
+the old per-request search (``plan_running``), timed without DDS, and the index's own time; every
+answer of the index is checked to equal the search's. With ``--cold`` it also starts a node with an
+empty atlas cache: time until its parameters answer and "planning" is on /plan/summary, until
+its first plan (the atlas build), and a second start from the cache.
 
-Usage: .venv/bin/python benchmarks/planner_latency.py [--requests 20] [--cold-requests 3]
-       [--atlas ATLAS.json]   (default: a small atlas swept here, c = 1, tau 0.6/0.8, beta 85-89 deg)
-
-Without an atlas the node searches its default grid (10 torques x 30 landing angles) afresh
-for every request; with one it continues the atlas row of the nearest damping. Measured on the
-2-core shared machine (small atlas, 20 + 3 requests at 1M): atlas p50 0.031 s, p99 0.072 s;
-no atlas p50 26.5 s, p99 29.8 s (start-up with its first plan 61 s); ratio ~870x (p50).
+Usage: .venv/bin/python benchmarks/planner_latency.py [--requests 20] [--atlas results/atlas.json]
+       [--criteria robust similar_ics] [--cold]
+Figures: docs/decisions.md, "Issue 16: planning in milliseconds".
 """
 
 from __future__ import annotations
@@ -34,17 +35,11 @@ EXE = Path(sys.executable).parent / 'planner_node'
 ROBOT_YAML = REPO / 'config' / 'robot.yaml'
 START_TIMEOUT = 600.0
 REQUEST_TIMEOUT = 600.0
+DEFAULT_ATLAS = REPO / 'results' / 'atlas.json'
 
 
-def _small_atlas(path: Path) -> float:
-    from tdrslip_core.atlas import AtlasSpec
-    from tdrslip_core.sweep import run_sweep
-
-    spec = AtlasSpec(c_values=(1.0,), tau_values=(0.6, 0.8),
-                     beta_values=tuple(math.radians(b) for b in range(85, 90)), rslip_v_values=(1.6,))
-    t0 = time.perf_counter()
-    run_sweep(spec, path, workers=1)
-    return time.perf_counter() - t0
+def _default_atlas(path: Path) -> None:
+    subprocess.run([str(Path(sys.executable).parent / 'tdrslip'), 'atlas', '--out', str(path)], check=True)
 
 
 def _speeds(atlas: Path, n: int) -> list[float]:
@@ -63,7 +58,7 @@ def _speeds(atlas: Path, n: int) -> list[float]:
 class Bench:
     def __init__(self, context: Any, proc: subprocess.Popen[bytes]) -> None:
         from diagnostic_msgs.msg import DiagnosticStatus
-        from rcl_interfaces.srv import SetParameters
+        from rcl_interfaces.srv import GetParameters, SetParameters
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.node import Node
 
@@ -75,15 +70,29 @@ class Bench:
         self.executor.add_node(self.node)
         self.plan_id = 0
         self.arrived = 0.0
+        self.state = ''  # 'planning' while the node builds its atlas
 
         def on_summary(msg: DiagnosticStatus) -> None:
-            pid = int(summary_values(msg)['plan_id'])
+            values = summary_values(msg)
+            self.state = values.get('state', 'plan')
+            pid = int(values['plan_id'])
             if pid > self.plan_id:
                 self.plan_id, self.arrived = pid, time.perf_counter()
 
         self.node.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, on_summary, PLAN_QOS)
         self.client = self.node.create_client(SetParameters, '/planner/set_parameters')
+        self.get = self.node.create_client(GetParameters, '/planner/get_parameters')
+
+    def started(self) -> None:
         self._until(lambda: self.client.service_is_ready() and self.plan_id > 0, START_TIMEOUT, 'start-up')
+
+    def serving(self) -> None:
+        """Until the node answers get_parameters and says 'planning' (or has a plan)."""
+        from rcl_interfaces.srv import GetParameters
+
+        self._until(lambda: self.get.service_is_ready() and self.state != '', START_TIMEOUT, 'start-up')
+        future = self.get.call_async(GetParameters.Request(names=['speed']))
+        self._until(future.done, REQUEST_TIMEOUT, 'get_parameters')
 
     def _until(self, done: Any, timeout: float, what: str) -> None:
         deadline = time.monotonic() + timeout
@@ -115,39 +124,109 @@ class Bench:
         self.node.destroy_node()
 
 
-def run(context: Any, atlas: Path | None, speeds: list[float], tmp: Path) -> tuple[list[float], float]:
-    lines = ['planner:', '  ros__parameters:', f'    speed: {speeds[0]!r}', "    damper: '1M'",
-             f"    atlas: '{atlas or ''}'"]
-    params = tmp / ('planner_atlas.yaml' if atlas else 'planner_none.yaml')
+def _start(atlas: Path | None, speed: float, criterion: str, tmp: Path, name: str,
+           env: dict[str, str] | None = None) -> tuple[subprocess.Popen[bytes], Path]:
+    lines = ['planner:', '  ros__parameters:', f'    speed: {speed!r}', "    damper: '1M'",
+             f"    atlas: '{atlas or ''}'", f"    criterion: '{criterion}'"]
+    params = tmp / f'{name}.yaml'
     params.write_text('\n'.join(lines) + '\n')
-    log = tmp / (params.stem + '.log')
+    log = tmp / f'{name}.log'
     with log.open('wb') as out:
-        t0 = time.perf_counter()
         proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
-                                 str(params), '--log-level', 'warn'], stdout=out, stderr=subprocess.STDOUT)
+                                 str(params), '--log-level', 'warn'], stdout=out, stderr=subprocess.STDOUT,
+                                env=env)
+    return proc, log
+
+
+def _stop(proc: subprocess.Popen[bytes]) -> None:
+    proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(timeout=120)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: str
+        ) -> tuple[list[float], float]:
+    """Latencies over DDS of speeds[1:] (speeds[0] is the start-up request) and the start-up time."""
+    t0 = time.perf_counter()
+    proc, log = _start(atlas, speeds[0], criterion, tmp, f'planner_{criterion}')
+    bench: Bench | None = None
+    try:
+        bench = Bench(context, proc)
+        bench.started()
+        startup = time.perf_counter() - t0
+        latencies = []
+        for speed in speeds[1:]:
+            lat, reason = bench.request(speed)
+            if lat is None:
+                print(f'  refused {speed:.4f} m/s: {reason}')
+            else:
+                latencies.append(lat)
+        return latencies, startup
+    except RuntimeError:
+        print(log.read_text(), file=sys.stderr)
+        raise
+    finally:
+        if bench is not None:
+            bench.close()
+        _stop(proc)
+
+
+def cold(context: Any, speed: float, tmp: Path) -> tuple[float, float, float]:
+    """No atlas, empty cache: (s until parameters answer with "planning" on /plan/summary, s until
+    the first plan, s until the first plan of a second start from the cache)."""
+    env = dict(os.environ, TDRSLIP_ATLAS_CACHE=str(tmp / 'cache'))
+    out = []
+    for k in range(2):
+        t0 = time.perf_counter()
+        proc, log = _start(None, speed, 'robust', tmp, f'planner_cold_{k}', env)
         bench: Bench | None = None
         try:
             bench = Bench(context, proc)
-            startup = time.perf_counter() - t0
-            latencies = []
-            for speed in speeds[1:]:
-                lat, reason = bench.request(speed)
-                if lat is None:
-                    print(f'  refused {speed:.4f} m/s: {reason}')
-                else:
-                    latencies.append(lat)
-            return latencies, startup
+            if k == 0:
+                bench.serving()
+                out.append(time.perf_counter() - t0)
+            bench.started()
+            out.append(time.perf_counter() - t0)
         except RuntimeError:
             print(log.read_text(), file=sys.stderr)
             raise
         finally:
             if bench is not None:
                 bench.close()
-            proc.send_signal(signal.SIGINT)
-            try:
-                proc.wait(timeout=120)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+            _stop(proc)
+    return out[0], out[1], out[2]
+
+
+def in_process(atlas_path: Path, speeds: list[float], criterion: str) -> tuple[list[float], list[float], int]:
+    """(seconds per request by the search, by the index, answers that differ) for speeds[1:]."""
+    from tdrslip_core.atlas import Atlas
+    from tdrslip_core.planner import plan_running
+    from tdrslip_core.planner_index import PlannerIndex
+    from tdrslip_ros.cli.plan import load_limits, load_robot
+
+    atlas = Atlas.load(atlas_path)
+    robot, limits = load_robot(ROBOT_YAML), load_limits(ROBOT_YAML, 1.0)
+    index = PlannerIndex(robot, atlas, limits=limits)
+    index.plan(speeds[0], '1M', criterion)
+    search, indexed, differ = [], [], 0
+    for speed in speeds[1:]:
+        t0 = time.perf_counter()
+        want = plan_running(robot, speed, '1M', atlas=atlas, limits=limits, criterion=criterion)
+        t1 = time.perf_counter()
+        got = index.plan(speed, '1M', criterion)
+        t2 = time.perf_counter()
+        search.append(t1 - t0)
+        indexed.append(t2 - t1)
+        same = (got.ok, got.message, got.limits, got.feasible_intervals_mps) == \
+            (want.ok, want.message, want.limits, want.feasible_intervals_mps) and \
+            (got.fixed_point is None) == (want.fixed_point is None) and \
+            (got.fixed_point is None or want.fixed_point is None
+             or (got.fixed_point.v, got.fixed_point.alpha, got.fixed_point.beta, got.fixed_point.params)
+             == (want.fixed_point.v, want.fixed_point.alpha, want.fixed_point.beta, want.fixed_point.params))
+        differ += not same
+    return search, indexed, differ
 
 
 def _stats(xs: list[float]) -> tuple[float, float]:
@@ -157,9 +236,11 @@ def _stats(xs: list[float]) -> tuple[float, float]:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--requests', type=int, default=20, help='requests with the atlas')
-    ap.add_argument('--cold-requests', type=int, default=3, help='requests without an atlas')
-    ap.add_argument('--atlas', type=Path, default=None)
+    ap.add_argument('--requests', type=int, default=20, help='requests per criterion')
+    ap.add_argument('--atlas', type=Path, default=DEFAULT_ATLAS,
+                    help='the full default atlas (made with tdrslip atlas when missing)')
+    ap.add_argument('--criteria', nargs='+', default=['robust', 'similar_ics'])
+    ap.add_argument('--cold', action='store_true', help='also start without an atlas (builds one, ~1 min)')
     args = ap.parse_args()
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
@@ -169,32 +250,39 @@ def main() -> int:
     import rclpy
     from rclpy.context import Context
 
+    if not args.atlas.exists():
+        _default_atlas(args.atlas)
+    speeds = _speeds(args.atlas, args.requests + 1)
+    failed = False
     with tempfile.TemporaryDirectory(prefix='planner_latency_') as d:
         tmp = Path(d)
-        atlas = args.atlas
-        if atlas is None:
-            atlas = tmp / 'atlas.json'
-            print(f'small atlas swept in {_small_atlas(atlas):.1f} s')
-        speeds = _speeds(atlas, args.requests + 1)
         context = Context()
         rclpy.init(context=context, domain_id=int(os.environ['ROS_DOMAIN_ID']))
         try:
-            warm, warm_start = run(context, atlas, speeds, tmp)
-            cold_speeds = speeds[:args.cold_requests + 1]
-            cold, cold_start = run(context, None, cold_speeds, tmp)
+            for criterion in args.criteria:
+                dds, start = run(context, args.atlas, speeds, tmp, criterion)
+                search, indexed, differ = in_process(args.atlas, speeds, criterion)
+                if not dds:
+                    print(f'{criterion}: no successful requests', file=sys.stderr)
+                    failed = True
+                    continue
+                d50, d99 = _stats(dds)
+                s50, s99 = _stats(search)
+                i50, i99 = _stats(indexed)
+                print(f'{criterion:11s} over DDS ({len(dds):2d} requests, 1M): p50 {d50 * 1e3:7.1f} ms, '
+                      f'p99 {d99 * 1e3:7.1f} ms (start-up with first plan {start:.1f} s)')
+                print(f'{"":11s} in process: search p50 {s50 * 1e3:7.1f} ms, p99 {s99 * 1e3:7.1f} ms; index '
+                      f'p50 {i50 * 1e3:6.1f} ms, p99 {i99 * 1e3:6.1f} ms; ratio search / DDS p99 '
+                      f'{s99 / d99:.1f}x; answers differing {differ} of {len(search)}')
+                failed |= differ > 0
+            if args.cold:
+                serve, first, second = cold(context, speeds[0], tmp)
+                print(f'no atlas, empty cache: parameters and "planning" after {serve:.2f} s, first plan '
+                      f'(atlas built) after {first:.1f} s; second start (cached) first plan after '
+                      f'{second:.2f} s')
         finally:
             rclpy.try_shutdown(context=context)
-    if not warm or not cold:
-        print('no successful requests to compare', file=sys.stderr)
-        return 1
-    w50, w99 = _stats(warm)
-    c50, c99 = _stats(cold)
-    print(f'atlas    ({len(warm):2d} requests): p50 {w50:7.3f} s, p99 {w99:7.3f} s (start-up with first plan '
-          f'{warm_start:.1f} s)')
-    print(f'no atlas ({len(cold):2d} requests): p50 {c50:7.3f} s, p99 {c99:7.3f} s (start-up with first plan '
-          f'{cold_start:.1f} s)')
-    print(f'ratio no-atlas / atlas: p50 {c50 / w50:.1f}x  p99 {c99 / w99:.1f}x')
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == '__main__':

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -536,15 +536,31 @@ class _Search:
     refusal: Plan | None = None
 
 
-def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas: Atlas | None,
-            taus: Sequence[float] | None, betas: Sequence[float] | None,
-            limits: RobotLimits | None, shapes: Sequence[float] = RECIRCULATION_SHAPES,
-            tau_rise: float = 0.0) -> _Search:
-    if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
-        msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
-        raise ValueError(msg)
+@dataclass(frozen=True)
+class Branches:
+    """What a search needs that depends on the damper but not on the requested speed: the
+    candidate fixed points of the damper's model (with the branch ends refined), their
+    neighbouring pairs and the feasible speed intervals (m/s). ``plan_running`` makes them per
+    request; ``tdrslip_core.planner_index.PlannerIndex`` keeps them per damper."""
+
+    label: str
+    base: RobotParams
+    model_c: ModelParams
+    cands: tuple[_Candidate, ...]
+    pairs: tuple[tuple[_Candidate, _Candidate, str], ...]
+    intervals: tuple[tuple[float, float], ...]
+
+    @property
+    def conservative(self) -> bool:
+        return self.model_c.c == 0.0
+
+
+def damper_branches(robot: RobotParams, damper: str | float, *, atlas: Atlas | None,
+                    taus: Sequence[float] | None = None, betas: Sequence[float] | None = None,
+                    tau_rise: float = 0.0) -> Branches:
+    """The speed-independent part of a search for ``damper`` (``Branches``)."""
     c_t = resolve_damper(damper)
-    label = damper if isinstance(damper, str) else f'{float(damper):g}'
+    label = damper_label(damper)
     base = RobotParams(mass=robot.mass, l0=robot.l0, r=robot.r, phi0=robot.phi0, k_t=robot.k_t,
                        c_t=c_t, tau=0.0, legs_in_stance=robot.legs_in_stance, g=robot.g,
                        tau_rise_s=tau_rise)
@@ -560,20 +576,44 @@ def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas:
         v_list = DEFAULT_RSLIP_V
     if conservative:
         tau_list = (0.0,)
-    target = speed_mps / base.speed_scale
     cands = _candidates(model_c, tau_list, beta_list, atlas, v_list)
     cands = _refine_branch_ends(cands, conservative, beta_list, v_list)
-    stable = [c for c in cands if c.stable]
-    intervals = [(lo * base.speed_scale, hi * base.speed_scale)
-                 for lo, hi in feasible_intervals(cands, conservative)]
+    intervals = tuple((lo * base.speed_scale, hi * base.speed_scale)
+                      for lo, hi in feasible_intervals(cands, conservative))
+    return Branches(label, base, model_c, tuple(cands), tuple(_pairs_with_free(cands, conservative)),
+                    intervals)
+
+
+def check_speed(speed_mps: float) -> None:
+    if not isinstance(speed_mps, (int, float)) or not math.isfinite(speed_mps) or speed_mps <= 0.0:
+        msg = f'speed = {speed_mps!r} m/s must be a finite number > 0'
+        raise ValueError(msg)
+
+
+def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas: Atlas | None,
+            taus: Sequence[float] | None, betas: Sequence[float] | None,
+            limits: RobotLimits | None, shapes: Sequence[float] = RECIRCULATION_SHAPES,
+            tau_rise: float = 0.0) -> _Search:
+    check_speed(speed_mps)
+    branches = damper_branches(robot, damper, atlas=atlas, taus=taus, betas=betas, tau_rise=tau_rise)
+    return search_at_speed(branches, speed_mps, limits=limits, shapes=shapes)
+
+
+def search_at_speed(branches: Branches, speed_mps: float, *, limits: RobotLimits | None,
+                    shapes: Sequence[float] = RECIRCULATION_SHAPES) -> _Search:
+    """The stable fixed points of ``branches`` running at ``speed_mps`` (or the refusal)."""
+    label, base, model_c = branches.label, branches.base, branches.model_c
+    conservative = branches.conservative
+    target = speed_mps / base.speed_scale
+    intervals = list(branches.intervals)
     feasible = (intervals[0][0], intervals[-1][1]) if intervals else None
     out = _Search(label, base, intervals, [])
-    if not stable:
+    if not any(c.stable for c in branches.cands):
         out.refusal = Plan(False, 'no_stable_fixed_point',
                            f'no stable fixed point for damper {label} (c~ = {model_c.c:.4g}) over the '
                            f'searched torques and landing angles', speed_mps, label, base, None)
         return out
-    for a, b, free in _pairs_with_free(cands, conservative):
+    for a, b, free in branches.pairs:
         if not (a.stable or b.stable):
             continue
         if (a.speed - target) * (b.speed - target) > 0.0:
@@ -666,6 +706,24 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
                 limits=report, criterion=criterion)
 
 
+def damper_label(damper: str | float) -> str:
+    """A damper's name in plans and messages: the preset, or c_t as %g."""
+    return damper if isinstance(damper, str) else f'{float(damper):g}'
+
+
+def similar_ics_dampers(damper: str | float) -> tuple[str | float, ...]:
+    """The leg settings the similar-ICs criterion plans together for a request with ``damper``."""
+    if damper_label(damper) in SIMILAR_ICS_DAMPERS:
+        return tuple(SIMILAR_ICS_DAMPERS)
+    return (*SIMILAR_ICS_DAMPERS, damper)
+
+
+def check_criterion(criterion: str) -> None:
+    if criterion not in CRITERIA:
+        msg = f'criterion = {criterion!r} is not one of {", ".join(CRITERIA)}'
+        raise ValueError(msg)
+
+
 def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
                  atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                  betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
@@ -682,22 +740,22 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
     infeasible request returns ``ok=False`` with a reason.
     """
-    if criterion not in CRITERIA:
-        msg = f'criterion = {criterion!r} is not one of {", ".join(CRITERIA)}'
-        raise ValueError(msg)
+    check_criterion(criterion)
     if criterion == 'similar_ics':
-        label = damper if isinstance(damper, str) else f'{float(damper):g}'
-        dampers: tuple[str | float, ...] = tuple(SIMILAR_ICS_DAMPERS)
-        if label not in SIMILAR_ICS_DAMPERS:
-            dampers = (*dampers, damper)
-        return plan_similar_ics(robot, speed_mps, dampers, atlas=atlas, taus=taus, betas=betas,
-                                limits=limits, shapes=shapes, tau_rise=tau_rise)[label]
+        return plan_similar_ics(robot, speed_mps, similar_ics_dampers(damper), atlas=atlas, taus=taus,
+                                betas=betas, limits=limits, shapes=shapes,
+                                tau_rise=tau_rise)[damper_label(damper)]
     search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
                      shapes=shapes, tau_rise=tau_rise)
+    return plan_robust(search, speed_mps)
+
+
+def plan_robust(search: _Search, speed_mps: float) -> Plan:
+    """The 'robust' criterion's answer from a search: its refusal or its most robust point."""
     if search.refusal is not None:
         return search.refusal
     fp, report = _most_robust(_feasible(search))
-    return _finish(search, speed_mps, fp, report, criterion)
+    return _finish(search, speed_mps, fp, report, 'robust')
 
 
 def ic_distance(a: FixedPoint, b: FixedPoint) -> float:
@@ -724,6 +782,11 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
         srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits,
                        shapes=shapes, tau_rise=tau_rise)
         searches[srch.label] = srch
+    return similar_ics_plans(searches, speed_mps)
+
+
+def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float) -> dict[str, Plan]:
+    """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels)."""
     options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
     out: dict[str, Plan] = {k: replace(srch.refusal, criterion='similar_ics')
                             for k, srch in searches.items() if srch.refusal is not None}

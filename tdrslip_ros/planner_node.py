@@ -70,6 +70,7 @@ from __future__ import annotations
 import math
 import os
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -79,7 +80,7 @@ from typing import Any
 
 import rclpy
 import rclpy.exceptions
-from diagnostic_msgs.msg import DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
@@ -90,16 +91,20 @@ from std_msgs.msg import Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
 from hexapod_sim_node.robot_model import LegGeometry
+from tdrslip_core import atlas_cache
 from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
-from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
+from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, robustness
+from tdrslip_core.planner_index import PlannerIndex
 from tdrslip_ros import params_files, spinning
 from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
+from tdrslip_ros.experiment import _die_with
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
     PREDICTION_TOPIC,
+    SUMMARY_NAME,
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
     limits_values,
@@ -111,6 +116,8 @@ EXIT_BAD_PARAMS = params_files.EXIT_BAD_PARAMS
 DEFAULT_SPEED = 1.5
 DEFAULT_DAMPER = '1M'
 EXECUTOR_THREADS = 4
+#: How often the node looks whether its atlas build has ended (s).
+BUILD_POLL_S = 0.5
 
 #: robot.<name>: (default, low, high, description); doubles, read-only, ranges closed.
 ROBOT_PARAMETERS: dict[str, tuple[float, float, float, str]] = {
@@ -205,33 +212,27 @@ class PlannerNode(Node):
             raise StartupError(msg)
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
-        self._atlas = self._load_atlas(path) if path else None
+        self._index: PlannerIndex | None = None
+        self._builder: subprocess.Popen[bytes] | None = None
+        self._build_error = ''
+        if path:
+            atlas: Atlas | None = self._load_atlas(path)
+        else:
+            atlas = self._cached_atlas()
 
-        speed = float(self.get_parameter('speed').value)
+        self._speed = float(self.get_parameter('speed').value)
         damper = self.get_parameter('damper').value
         bound = self._bound(damper)
         if bound:
             raise StartupError(f"parameter 'damper': {bound}")
         self._warn_damper(damper)
-        t0 = time.perf_counter()
-        try:
-            plan = self._plan_for(speed, damper)
-        except (ValueError, ArithmeticError) as exc:
-            msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
-            raise StartupError(msg) from None
-        self._remember(plan, damper)
-        if not plan.ok:
-            msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
-            raise StartupError(msg)
-        # Advertised only once there is a plan: a node that fails to start publishes nothing.
         self._pub_traj = self.create_publisher(JointTrajectory, TRAJECTORY_TOPIC, PLAN_QOS)
         self._pub_summary = self.create_publisher(DiagnosticStatus, SUMMARY_TOPIC, PLAN_QOS)
         self._pub_pred = self.create_publisher(Float64MultiArray, PREDICTION_TOPIC, PLAN_QOS)
-        try:
-            self._publish(plan, damper, time.perf_counter() - t0)
-        except GaitError as exc:
-            msg = f"parameter 'speed' = {speed!r} m/s: {exc}"
-            raise StartupError(msg) from None
+        if atlas is not None:
+            self._serve_first(atlas, damper)
+        else:
+            self._start_build()
 
         # The parameter services in a reentrant group, so reads answer during a long plan.
         group = ReentrantCallbackGroup()
@@ -241,6 +242,105 @@ class PlannerNode(Node):
         finally:
             self._default_callback_group = default_group
         self._serving = True
+
+    def _serve_first(self, atlas: Atlas, damper: Any) -> None:
+        """Index the atlas, plan the start-up request and publish it; StartupError naming the
+        parameter when there is no plan."""
+        t0 = time.perf_counter()
+        self._index = self._make_index(atlas)
+        speed = self._speed
+        try:
+            plan = self._plan_for(speed, damper)
+        except (ValueError, ArithmeticError) as exc:
+            msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
+            raise StartupError(msg) from None
+        self._remember(plan, damper)
+        if not plan.ok:
+            msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
+            raise StartupError(msg)
+        try:
+            self._publish(plan, damper, time.perf_counter() - t0)
+        except GaitError as exc:
+            msg = f"parameter 'speed' = {speed!r} m/s: {exc}"
+            raise StartupError(msg) from None
+
+    # ------------------------------------------------------------------ no atlas: build one
+
+    def _cached_atlas(self) -> Atlas | None:
+        """This robot's atlas from the cache (tdrslip_core.atlas_cache), or None to build it."""
+        try:
+            atlas, cache = atlas_cache.load_cached(self._robot.to_model())
+        except AtlasError as exc:
+            msg = f"parameter 'atlas' = '': {exc}"
+            raise StartupError(msg) from None
+        self._atlas_path = str(cache)
+        if atlas is not None:
+            self.get_logger().info(f'atlas {cache} (cached for this robot): {len(atlas.points)} fixed points')
+        return atlas
+
+    def _start_build(self) -> None:
+        """Serve at once and build this robot's atlas in a child process (resumable; it ends with
+        the node: parent-death signal); requests are refused until the first plan is published."""
+        model = self._robot.to_model()
+        cmd = [sys.executable, '-m', 'tdrslip_core.atlas_cache', self._atlas_path,
+               *(repr(float(getattr(model, k))) for k in atlas_cache.MODEL_KEYS)]
+        self._build_t0 = time.monotonic()
+        self._builder = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, preexec_fn=_die_with(os.getpid()))
+        self.get_logger().warning(
+            f'no atlas for this robot yet: building {self._atlas_path} (about a minute on 2 cores); '
+            'requests are refused until the first plan is published on ' + SUMMARY_TOPIC)
+        self._publish_status(DiagnosticStatus.WARN, f'planning: building the atlas {self._atlas_path}')
+        self._build_timer = self.create_timer(BUILD_POLL_S, self._poll_build)
+
+    def _publish_status(self, level: bytes, message: str) -> None:
+        """A summary without a plan (plan_id 0): what the planner is doing instead."""
+        values = {'plan_id': '0', 'state': 'planning' if level == DiagnosticStatus.WARN else 'failed',
+                  'atlas': self._atlas_path}
+        self._pub_summary.publish(DiagnosticStatus(
+            level=level, name=SUMMARY_NAME, message=message,
+            values=[KeyValue(key=k, value=v) for k, v in values.items()]))
+
+    def _poll_build(self) -> None:
+        assert self._builder is not None
+        code = self._builder.poll()
+        if code is None or not self._lock.acquire(blocking=False):
+            return
+        try:
+            self._build_timer.cancel()
+            self._planning = 'the first plan from the new atlas'
+            self._finish_build(code)
+        finally:
+            self._planning = None
+            self._lock.release()
+
+    def _finish_build(self, code: int) -> None:
+        took = time.monotonic() - self._build_t0
+        if code != 0:
+            self._build_error = f'building the atlas {self._atlas_path} failed (exit {code}, see the log)'
+            self.get_logger().error(self._build_error)
+            self._publish_status(DiagnosticStatus.ERROR, self._build_error)
+            return
+        try:
+            atlas = self._cached_atlas()
+            if atlas is None:
+                raise AtlasError(f'{self._atlas_path}: not written by the build')
+            self._serve_first(atlas, self.get_parameter('damper').value)
+        except (StartupError, AtlasError) as exc:
+            self._build_error = f'after building the atlas: {exc}'
+            self.get_logger().error(self._build_error)
+            self._publish_status(DiagnosticStatus.ERROR, self._build_error)
+            return
+        self.get_logger().info(f'atlas {self._atlas_path} built in {took:.1f} s')
+
+    def _waiting(self) -> str:
+        """Why there is no plan to serve yet ('' when there is one)."""
+        if self._plan is not None:
+            return ''
+        if self._build_error:
+            return f'the planner has no plan: {self._build_error}'
+        return (f'the planner is building the atlas for this robot ({self._atlas_path}, '
+                f'{time.monotonic() - self._build_t0:.0f} s so far); send it again once {SUMMARY_TOPIC} '
+                'shows plan_id 1')
 
     # ------------------------------------------------------------------ start-up
 
@@ -267,9 +367,19 @@ class PlannerNode(Node):
             friction=p['friction'], ground_friction=float(self.get_parameter('ground_friction').value))
         return limits
 
+    def _make_index(self, atlas: Atlas) -> PlannerIndex:
+        """The atlas indexed by damper for this robot, limits and tau_rise (the presets at once)."""
+        t0 = time.perf_counter()
+        # An atlas of another robot is not used (each damper is searched afresh): nothing to make ahead.
+        ahead = () if atlas_cache.matches(atlas, self._robot.to_model()) else tuple(DAMPER_PRESETS)
+        index = PlannerIndex(self._robot, atlas, limits=self._limits, tau_rise=self._tau_rise,
+                             dampers=ahead)
+        self.get_logger().info(f'atlas indexed by damper in {time.perf_counter() - t0:.2f} s')
+        return index
+
     def _plan_for(self, speed: float, damper: Any) -> Plan:
-        return plan_running(self._robot, speed, damper, atlas=self._atlas, limits=self._limits,
-                            criterion=self._criterion, tau_rise=self._tau_rise)
+        assert self._index is not None
+        return self._index.plan(speed, damper, self._criterion)
 
     def _load_atlas(self, path: str) -> Atlas:
         try:
@@ -277,9 +387,7 @@ class PlannerNode(Node):
         except AtlasError as exc:
             msg = f"parameter 'atlas': {exc}"
             raise StartupError(msg) from None
-        model = self._robot.to_model()
-        mismatch = [name for name in ('l', 'r', 'phi0', 'k')
-                    if not math.isclose(getattr(atlas.spec, name), getattr(model, name), rel_tol=1e-9)]
+        mismatch = atlas_cache.matches(atlas, self._robot.to_model())
         if mismatch:
             self.get_logger().warning(
                 f'atlas {path} was made for another robot ({", ".join(mismatch)} differ from robot.*): '
@@ -316,6 +424,12 @@ class PlannerNode(Node):
         check = self._check_request(values)  # cheap checks first, whether busy or not
         if not check.successful:
             reason = f'{check.reason}{self._known_ranges(values.get("damper", self._damper))}; {self._keep()}'
+            self.get_logger().warning(f'refused: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
+        waiting = self._waiting()
+        if waiting:
+            asked = ', '.join(f'{k!r} = {values[k]!r}' for k in REQUEST_PARAMETERS if k in values)
+            reason = f'parameter {asked}: refused, {waiting}'
             self.get_logger().warning(f'refused: {reason}')
             return SetParametersResult(successful=False, reason=reason)
         # Never wait for another request: a waiting set request would hold an executor thread,
@@ -411,13 +525,16 @@ class PlannerNode(Node):
         return SetParametersResult(successful=True)
 
     def _keep(self) -> str:
-        assert self._plan is not None
+        if self._plan is None:
+            return 'no plan is in use yet'
         return f'plan {self._plan_id} ({self._plan.speed_mps:g} m/s, damper {self._plan.damper}) stays in use'
 
     def _remember(self, plan: Plan, damper: Any) -> None:
         self._feasible[resolve_damper(damper)] = plan.feasible_intervals_mps
 
     def _known_ranges(self, damper: Any) -> str:
+        if damper is None:
+            return ''
         try:
             intervals = self._feasible.get(resolve_damper(damper))
         except DamperError:

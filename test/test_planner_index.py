@@ -1,0 +1,114 @@
+"""The indexed planner (tdrslip_core.planner_index) gives plan_running's answers, and the
+per-robot atlas cache (tdrslip_core.atlas_cache)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from planner_process import ROBOT_YAML
+
+from tdrslip_core import atlas_cache
+from tdrslip_core.atlas import Atlas, AtlasError, AtlasSpec
+from tdrslip_core.params import RobotParams
+from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running
+from tdrslip_core.planner_index import PlannerIndex
+from tdrslip_core.sweep import run_sweep
+from tdrslip_ros.cli.plan import load_limits
+
+DAMPERS = ('none', '500k', '1M', 0.14)
+
+
+@pytest.fixture(scope='module')
+def atlas(tmp_path_factory: pytest.TempPathFactory) -> Atlas:
+    """A small atlas around the 500k (c~ 0.61) and 1M (c~ 1.0) dampings and R-SLIP."""
+    spec = AtlasSpec(c_values=(0.6, 1.0), tau_values=(0.4, 0.6, 0.8),
+                     beta_values=tuple(math.radians(b) for b in range(84, 90)),
+                     rslip_v_values=(1.6, 1.7, 1.8))
+    out = tmp_path_factory.mktemp('index') / 'atlas.json'
+    return run_sweep(spec, out, workers=1)
+
+
+@pytest.fixture(scope='module')
+def limits() -> RobotLimits:
+    return load_limits(ROBOT_YAML, 1.0)
+
+
+def _answer(plan: Plan) -> tuple[Any, ...]:
+    """Everything a plan says (Plan's own == would compare the stride's arrays elementwise)."""
+    fp = plan.fixed_point
+    point = None if fp is None else (fp.params, fp.beta, fp.v, fp.alpha, fp.eigenvalues, fp.stability,
+                                     fp.residual, fp.stride.stance_time, fp.stride.flight_time,
+                                     fp.stride.peak_friction)
+    return (plan.ok, plan.reason, plan.message, plan.speed_mps, plan.damper, plan.robot,
+            plan.feasible_speed_mps, plan.feasible_intervals_mps, plan.limits, plan.criterion, point)
+
+
+def _speeds(atlas: Atlas) -> list[float]:
+    """Inside, at the edges of and beyond each damper's feasible intervals."""
+    out = {0.3, 100.0}
+    for d in ('500k', '1M'):
+        probe = plan_running(RobotParams(), 100.0, d, atlas=atlas)
+        for lo, hi in probe.feasible_intervals_mps:
+            out.update(float(x) for x in np.linspace(lo, hi, 5))
+    return sorted(out)
+
+
+@pytest.mark.parametrize('with_limits', [False, True])
+def test_index_answers_as_the_search(atlas: Atlas, limits: RobotLimits, with_limits: bool) -> None:
+    robot = RobotParams()
+    applied = limits if with_limits else None
+    index = PlannerIndex(robot, atlas, limits=applied)
+    speeds = _speeds(atlas)
+    assert len(speeds) >= 8
+    answered = {'ok': 0, 'refused': 0}
+    for criterion in CRITERIA:
+        for damper in DAMPERS:
+            for speed in speeds:
+                want = plan_running(robot, speed, damper, atlas=atlas, limits=applied, criterion=criterion)
+                got = index.plan(speed, damper, criterion)
+                assert _answer(got) == _answer(want), (criterion, damper, speed)
+                answered['ok' if want.ok else 'refused'] += 1
+    # The grid must exercise both answers, or the comparison says little.
+    assert answered['ok'] >= 10 and answered['refused'] >= 10, answered
+
+
+def test_index_refuses_bad_requests_as_the_search(atlas: Atlas) -> None:
+    index = PlannerIndex(RobotParams(), atlas)
+    for speed, damper, criterion in ((math.nan, '1M', 'robust'), (-1.0, '1M', 'robust'),
+                                     (2.0, 'oil9', 'robust'), (2.0, '1M', 'closest'),
+                                     (2.0, 'oil9', 'similar_ics')):
+        with pytest.raises(ValueError) as want:
+            plan_running(RobotParams(), speed, damper, atlas=atlas, criterion=criterion)
+        with pytest.raises(ValueError) as got:
+            index.plan(speed, damper, criterion)
+        assert str(got.value) == str(want.value)
+
+
+def test_atlas_cache_is_keyed_by_the_robot(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                           atlas: Atlas) -> None:
+    monkeypatch.setenv(atlas_cache.CACHE_ENV, str(tmp_path / 'cache'))
+    model = RobotParams().to_model()
+    got, path = atlas_cache.load_cached(model)
+    assert got is None and path.parent == tmp_path / 'cache'
+    # Another robot (stiffer spring), another file; the same robot with another damper, the same.
+    other = atlas_cache.cache_path(atlas_cache.robot_spec(model.replace(k=2.0 * model.k)))
+    assert other != path
+    assert atlas_cache.cache_path(atlas_cache.robot_spec(model.replace(c=0.3, tau=0.5))) == path
+    # A file there made for another robot is an error naming it, not silently used.
+    path.parent.mkdir(parents=True)
+    Atlas(spec=AtlasSpec(k=2.0 * model.k), points=()).save(path)
+    with pytest.raises(AtlasError, match=str(path)):
+        atlas_cache.load_cached(model)
+    atlas.save(path)
+    loaded, _ = atlas_cache.load_cached(model)
+    assert loaded == atlas
+
+
+def test_cache_location_follows_xdg(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.delenv(atlas_cache.CACHE_ENV, raising=False)
+    monkeypatch.setenv('XDG_CACHE_HOME', str(tmp_path))
+    assert atlas_cache.cache_dir() == tmp_path / 'tdrslip_hexapod'
