@@ -5,7 +5,8 @@ Run: ``planner_node --ros-args --params-file config/robot.yaml -p speed:=2.0 -p 
 
 A request is a parameter change of ``speed`` and/or ``damper`` (``ros2 param set /planner speed
 2.0``, or /planner/set_parameters[_atomically] from any client). The on-set-parameters callback
-plans it with `tdrslip_core.planner.plan_running` and, if feasible, publishes the new plan (new
+plans it as `tdrslip_core.planner.plan_running` would, from the atlas indexed by damper
+(`tdrslip_core.planner_index.PlannerIndex`: the same answers), and, if feasible, publishes the new plan (new
 plan_id) before it accepts the change; otherwise it refuses with SetParametersResult(successful=
 False, reason=...) naming the feasible speed range(s) for the damper, and the plan in use stays
 published. The SetParameters service sets one parameter at a time (each is a request of its
@@ -42,7 +43,16 @@ bad params file stops the node at start-up with a one-line error naming the key,
   robot.damper, the legs the simulator runs; a warning when a plan is made for another damper).
   c_t is bounded by `RobotParams.max_c_t` (c_t / k_t <= sqrt(l0 / g): a slower damper keeps the
   spring from compressing within a stance, see tdrslip_core.params.MAX_DAMPER_RELAXATION).
-- atlas (path, read-only, '' = none): loaded once at start-up; a bad file stops the node.
+- atlas (path, read-only): loaded once at start-up; a bad file stops the node. '' (default): the
+  robot's atlas from the per-robot cache (`tdrslip_core.atlas_cache`: $TDRSLIP_ATLAS_CACHE, else
+  $XDG_CACHE_HOME/tdrslip_hexapod, else ~/.cache/tdrslip_hexapod; keyed by the model's l, r, phi0, k).
+  Not cached yet: the node serves its parameters at once, publishes a summary with plan_id 0,
+  state 'planning' (level WARN) and builds it in a child process (`python -m
+  tdrslip_core.atlas_cache`, resumable, ended with the node); requests are refused meanwhile
+  (reason: 'building the atlas ...'), not queued: a queued set request would hold an executor
+  thread for a minute. Then the start-up request is planned and published (plan_id 1); if it or
+  the build fails, the summary says so (state 'failed', level ERROR) and requests are refused
+  naming why. The next start finds the atlas cached and plans at once.
 - tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
   (the model's torque profile); an atlas of another tau_rise is continued to it.
 - robot.hip_speed_limit, robot.hip_torque_limit, robot.friction, robot.leg_mass, robot.rim_mass,
@@ -54,7 +64,7 @@ bad params file stops the node at start-up with a one-line error naming the key,
   state closest to the other leg settings' at the speed, the paper's choice).
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
-Latency and responsiveness (figures: README): planning runs inside the set-parameters callback,
+Latency and responsiveness (figures: docs/decisions.md, Issue 16): planning runs inside the set-parameters callback,
 so a change is atomic: the parameter takes its new value only once its plan is published. One
 request is planned at a time (a lock held through the on-set callback); a request
 that arrives meanwhile is refused at once with a reason ("busy planning ...") instead of waiting,
@@ -96,7 +106,7 @@ from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
-from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, robustness
+from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, robustness, similar_ics_dampers
 from tdrslip_core.planner_index import PlannerIndex
 from tdrslip_ros import params_files, spinning
 from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
@@ -196,7 +206,8 @@ class PlannerNode(Node):
             description=f'which feasible stable fixed point: {" | ".join(CRITERIA)}'))
         self.declare_parameter('atlas', '', ParameterDescriptor(
             type=ParameterType.PARAMETER_STRING, read_only=True,
-            description="fixed-point atlas file (tdrslip atlas); '' searches afresh (~30-60 s a request)"))
+            description="fixed-point atlas file (tdrslip atlas); '' = this robot's cached atlas, built on "
+                        'first use (about a minute)'))
         self.declare_parameter('tau_rise', 0.0, ParameterDescriptor(
             type=ParameterType.PARAMETER_DOUBLE, read_only=True,
             description='hip torque rise time after touchdown [s], C1 smoothstep from 0 to the planned '
@@ -370,8 +381,13 @@ class PlannerNode(Node):
     def _make_index(self, atlas: Atlas) -> PlannerIndex:
         """The atlas indexed by damper for this robot, limits and tau_rise (the presets at once)."""
         t0 = time.perf_counter()
-        # An atlas of another robot is not used (each damper is searched afresh): nothing to make ahead.
-        ahead = () if atlas_cache.matches(atlas, self._robot.to_model()) else tuple(DAMPER_PRESETS)
+        # Ahead: the start-up damper (and the similar-ICs leg settings); any other damper at its first
+        # request, so start-up costs one damper's part (each is seconds on a loaded machine). An
+        # atlas of another robot is not used (each damper is searched afresh): nothing ahead.
+        damper = self.get_parameter('damper').value
+        ahead = similar_ics_dampers(damper) if self._criterion == 'similar_ics' else (damper,)
+        if atlas_cache.matches(atlas, self._robot.to_model()):
+            ahead = ()
         index = PlannerIndex(self._robot, atlas, limits=self._limits, tau_rise=self._tau_rise,
                              dampers=ahead)
         self.get_logger().info(f'atlas indexed by damper in {time.perf_counter() - t0:.2f} s')
