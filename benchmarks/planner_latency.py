@@ -11,7 +11,7 @@ empty atlas cache: time until its parameters answer and "planning" is on /plan/s
 its first plan (the atlas build), and a second start from the cache.
 
 Usage: .venv/bin/python benchmarks/planner_latency.py [--requests 20] [--atlas results/atlas.json]
-       [--criteria robust similar_ics] [--cold]
+       [--criteria robust similar_ics] [--cold] [--profile]
 Figures: docs/decisions.md, "Issue 16: planning in milliseconds".
 """
 
@@ -229,6 +229,23 @@ def in_process(atlas_path: Path, speeds: list[float], criterion: str) -> tuple[l
     return search, indexed, differ
 
 
+def profile(atlas_path: Path, requests: int, criteria: list[str]) -> int:
+    """Where a request's time goes: cProfile of the search's and of the index's requests."""
+    import cProfile
+    import pstats
+
+    speeds = _speeds(atlas_path, requests + 1)
+    for criterion in criteria:
+        prof = cProfile.Profile()
+        prof.enable()
+        search, indexed, differ = in_process(atlas_path, speeds, criterion)
+        prof.disable()
+        print(f'{criterion}: search p50 {np.median(search) * 1e3:.1f} ms, index p50 '
+              f'{np.median(indexed) * 1e3:.1f} ms, answers differing {differ}')
+        pstats.Stats(prof).sort_stats('cumulative').print_stats(25)
+    return 0
+
+
 def _stats(xs: list[float]) -> tuple[float, float]:
     a = np.asarray(xs)
     return float(np.percentile(a, 50)), float(np.percentile(a, 99))
@@ -241,7 +258,11 @@ def main() -> int:
                     help='the full default atlas (made with tdrslip atlas when missing)')
     ap.add_argument('--criteria', nargs='+', default=['robust', 'similar_ics'])
     ap.add_argument('--cold', action='store_true', help='also start without an atlas (builds one, ~1 min)')
+    ap.add_argument('--profile', action='store_true',
+                    help='only profile (cProfile) the search and the index in process, no DDS')
     args = ap.parse_args()
+    if args.profile:
+        return profile(args.atlas, args.requests, args.criteria)
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 101))
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
