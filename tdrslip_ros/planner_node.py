@@ -62,11 +62,12 @@ bad params file stops the node at start-up with a one-line error naming the key,
   the binding limit); friction demand is reported.
 - criterion (read-only): 'robust' (largest stability margin) or 'similar_ics' (the touchdown
   state closest to the other leg settings' at the speed, the paper's choice).
-The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
+The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed`` (after an
+atlas build: the summary's state 'failed' with that reason).
 
-Latency and responsiveness (figures: docs/decisions.md, Issue 16): planning runs inside the set-parameters callback,
-so a change is atomic: the parameter takes its new value only once its plan is published. One
-request is planned at a time (a lock held through the on-set callback); a request
+Latency and responsiveness (figures: docs/decisions.md, Issue 16): planning runs inside the
+set-parameters callback, so a change is atomic: the parameter takes its new value only once its
+plan is published. One request is planned at a time (a lock held through the on-set callback); a request
 that arrives meanwhile is refused at once with a reason ("busy planning ...") instead of waiting,
 so no executor thread waits on the lock. The parameter services sit in a reentrant callback group
 of a MultiThreadedExecutor, so get/list/describe_parameters answer while a plan is being computed,
@@ -464,6 +465,16 @@ class PlannerNode(Node):
         finally:
             self._planning = None
             self._lock.release()
+
+    def destroy_node(self) -> None:
+        """Also end an atlas build still running (its journal keeps the finished cells)."""
+        if self._builder is not None and self._builder.poll() is None:
+            self._builder.terminate()
+            try:
+                self._builder.wait(timeout=10.0)
+            except subprocess.TimeoutExpired:
+                self._builder.kill()
+        super().destroy_node()
 
     @property
     def busy(self) -> bool:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -41,6 +42,8 @@ def pytest_configure(config: pytest.Config) -> None:
     if prefix not in ament.split(os.pathsep):
         os.environ['AMENT_PREFIX_PATH'] = os.pathsep.join(p for p in (prefix, ament) if p)
     os.environ.setdefault('MPLBACKEND', 'Agg')
+    # planner_node without an atlas builds one into this cache: never the user's own (~/.cache).
+    os.environ['TDRSLIP_ATLAS_CACHE'] = tempfile.mkdtemp(prefix='tdrslip_atlas_cache_')
 
 
 @pytest.fixture(scope='session')

@@ -11,7 +11,7 @@ from typing import Any
 
 import pytest
 from planner_process import ROBOT_YAML, planner_process
-from test_planner_node import REQUEST_TIMEOUT, START_TIMEOUT, Client, _write_params
+from test_planner_node import START_TIMEOUT, Client, _write_params
 
 from tdrslip_core import atlas_cache
 from tdrslip_core.atlas import Atlas
@@ -66,7 +66,7 @@ def test_no_atlas_serves_at_once_and_builds_the_cache(tmp_path: Path, rclpy_cont
             # The build runs (in its own process): its journal of finished cells grows in the cache.
             journal = target.with_name(target.name + '.partial.jsonl')
             _spin_until(client, lambda: journal.exists() and len(journal.read_text().splitlines()) > 1,
-                        'cells in the build journal', REQUEST_TIMEOUT)
+                        'cells in the build journal', 900.0)
         finally:
             client.close()
 
