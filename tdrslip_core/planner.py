@@ -600,8 +600,12 @@ def _search(robot: RobotParams, speed_mps: float, damper: str | float, *, atlas:
 
 
 def search_at_speed(branches: Branches, speed_mps: float, *, limits: RobotLimits | None,
-                    shapes: Sequence[float] = RECIRCULATION_SHAPES) -> _Search:
-    """The stable fixed points of ``branches`` running at ``speed_mps`` (or the refusal)."""
+                    shapes: Sequence[float] = RECIRCULATION_SHAPES, robust_only: bool = False) -> _Search:
+    """The stable fixed points of ``branches`` running at ``speed_mps`` (or the refusal).
+
+    ``robust_only``: only what ``plan_robust`` needs - the limits are assessed in decreasing
+    robustness, and no more once below the most robust feasible point minus ROBUSTNESS_TIE (those
+    cannot be chosen); the solutions are then a subset, not for the similar-ICs criterion."""
     label, base, model_c = branches.label, branches.base, branches.model_c
     conservative = branches.conservative
     target = speed_mps / base.speed_scale
@@ -613,6 +617,7 @@ def search_at_speed(branches: Branches, speed_mps: float, *, limits: RobotLimits
                            f'no stable fixed point for damper {label} (c~ = {model_c.c:.4g}) over the '
                            f'searched torques and landing angles', speed_mps, label, base, None)
         return out
+    found: list[FixedPoint] = []
     for a, b, free in branches.pairs:
         if not (a.stable or b.stable):
             continue
@@ -629,13 +634,8 @@ def search_at_speed(branches: Branches, speed_mps: float, *, limits: RobotLimits
             continue
         if abs(fp.average_speed - target) > SPEED_RTOL * target:
             continue
-        report = None
-        if limits is not None:
-            try:
-                report = assess_limits(fp, _robot_of(fp, base), limits, shapes=shapes)
-            except GaitError:
-                continue  # no stance to command
-        out.solutions.append((fp, report))
+        found.append(fp)
+    out.solutions = _assessed(found, base, limits, shapes, robust_only)
     if not out.solutions:
         assert feasible is not None
         spans = ', '.join(f'{lo:.3f}-{hi:.3f}' for lo, hi in intervals)
@@ -647,6 +647,29 @@ def search_at_speed(branches: Branches, speed_mps: float, *, limits: RobotLimits
     if limits is not None and not any(r is not None and r.feasible for _, r in out.solutions):
         out.refusal = _limits_refusal(out, speed_mps, feasible)
     return out
+
+
+def _assessed(found: list[FixedPoint], base: RobotParams, limits: RobotLimits | None,
+              shapes: Sequence[float], robust_only: bool) -> list[tuple[FixedPoint, LimitsReport | None]]:
+    """The solutions with their limits reports, in the order found; a point with no stance to
+    command is dropped. ``robust_only``: see ``search_at_speed``."""
+    if limits is None:
+        return [(fp, None) for fp in found]
+    reports: dict[int, LimitsReport] = {}
+    order = sorted(range(len(found)), key=lambda i: -robustness(found[i])) if robust_only \
+        else range(len(found))
+    best: float | None = None  # robustness of the most robust feasible point so far
+    for i in order:
+        fp = found[i]
+        if best is not None and robustness(fp) < best - ROBUSTNESS_TIE:
+            break  # sorted: no later point can be chosen
+        try:
+            reports[i] = assess_limits(fp, _robot_of(fp, base), limits, shapes=shapes)
+        except GaitError:
+            continue  # no stance to command
+        if robust_only and best is None and reports[i].feasible:
+            best = robustness(fp)
+    return [(found[i], reports[i]) for i in range(len(found)) if i in reports]
 
 
 def _robot_of(fp: FixedPoint, base: RobotParams) -> RobotParams:

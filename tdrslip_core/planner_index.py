@@ -7,8 +7,9 @@ depends on the speed (Newton on the bracketing pairs, stability and the limits a
 solution). ``PlannerIndex`` makes the first part once per damper - for the presets at
 construction, for any other damper at its first request - and keeps the per-speed searches of
 recent requests, so the similar-ICs criterion's three leg settings at one speed are searched
-once. The answers are the same objects' values as ``plan_running``'s for the same arguments: the
-index calls the same functions in the same order, only fewer times.
+once; for the robust criterion the limits are assessed only for the points that can be chosen
+(``search_at_speed(robust_only=True)``). The answers equal ``plan_running``'s for the same
+arguments: the index calls the same functions on the same inputs, only fewer times.
 """
 
 from __future__ import annotations
@@ -58,7 +59,7 @@ class PlannerIndex:
         self._taus, self._betas = taus, betas
         self._branches: OrderedDict[str, Branches] = OrderedDict()
         self._pinned: set[str] = set()
-        self._searches: OrderedDict[tuple[str, float], _Search] = OrderedDict()
+        self._searches: OrderedDict[tuple[str, float, bool], _Search] = OrderedDict()
         for d in dampers:
             self.branches(d)
             self._pinned.add(damper_label(d))
@@ -78,11 +79,12 @@ class PlannerIndex:
         self._branches.move_to_end(key)
         return got
 
-    def _search(self, speed_mps: float, damper: str | float) -> _Search:
-        key = (damper_label(damper), float(speed_mps))
+    def _search(self, speed_mps: float, damper: str | float, robust_only: bool = False) -> _Search:
+        key = (damper_label(damper), float(speed_mps), robust_only)
         got = self._searches.get(key)
         if got is None:
-            got = search_at_speed(self.branches(damper), speed_mps, limits=self.limits, shapes=self.shapes)
+            got = search_at_speed(self.branches(damper), speed_mps, limits=self.limits, shapes=self.shapes,
+                                  robust_only=robust_only)
             self._searches[key] = got
             if len(self._searches) > MAX_SEARCHES:
                 self._searches.popitem(last=False)
@@ -99,7 +101,7 @@ class PlannerIndex:
                 srch = self._search(speed_mps, d)
                 searches[srch.label] = srch
             return similar_ics_plans(searches, speed_mps)[damper_label(damper)]
-        return plan_robust(self._search(speed_mps, damper), speed_mps)
+        return plan_robust(self._search(speed_mps, damper, robust_only=True), speed_mps)
 
     def feasible_intervals_mps(self, damper: str | float) -> tuple[tuple[float, float], ...]:
         """The damper's feasible speed intervals (m/s), robot limits not applied."""

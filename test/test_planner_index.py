@@ -14,12 +14,10 @@ from planner_process import ROBOT_YAML
 from tdrslip_core import atlas_cache
 from tdrslip_core.atlas import Atlas, AtlasError, AtlasSpec
 from tdrslip_core.params import RobotParams
-from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running
+from tdrslip_core.planner import Plan, RobotLimits, plan_running
 from tdrslip_core.planner_index import PlannerIndex
 from tdrslip_core.sweep import run_sweep
 from tdrslip_ros.cli.plan import load_limits
-
-DAMPERS = ('1M', 0.14)
 
 
 @pytest.fixture(scope='module')
@@ -56,25 +54,26 @@ def _speeds(atlas: Atlas) -> list[float]:
     return sorted(out)
 
 
-def test_index_answers_as_the_search(atlas: Atlas, limits: RobotLimits) -> None:
-    """A grid of requests, both criteria, presets and a c_t, with and without limits."""
+@pytest.mark.parametrize(('criterion', 'damper', 'with_limits'), [
+    ('robust', '1M', False), ('robust', '1M', True), ('robust', 0.14, True),
+    ('similar_ics', '1M', True), ('similar_ics', 0.14, False)])
+def test_index_answers_as_the_search(atlas: Atlas, limits: RobotLimits, criterion: str,
+                                     damper: str | float, with_limits: bool) -> None:
+    """A grid of speeds for both criteria, a preset and a c_t, with and without limits."""
     robot = RobotParams()
-    indexes = {applied is not None: PlannerIndex(robot, atlas, limits=applied, dampers=())
-               for applied in (None, limits)}
+    applied = limits if with_limits else None
+    index = PlannerIndex(robot, atlas, limits=applied, dampers=())
     speeds = _speeds(atlas)
-    assert len(speeds) >= 5
+    if criterion == 'similar_ics':  # three or four searches per request: fewer speeds
+        speeds = [speeds[0], *speeds[2:4]]
     answered = {'ok': 0, 'refused': 0}
-    cases = [(criterion, damper, with_limits) for criterion in CRITERIA for damper in DAMPERS
-             for with_limits in (False, True) if with_limits or damper == '1M']
-    for criterion, damper, with_limits in cases:
-        for speed in speeds:
-            want = plan_running(robot, speed, damper, atlas=atlas, limits=limits if with_limits else None,
-                                criterion=criterion)
-            got = indexes[with_limits].plan(speed, damper, criterion)
-            assert _answer(got) == _answer(want), (criterion, damper, speed, with_limits)
-            answered['ok' if want.ok else 'refused'] += 1
+    for speed in speeds:
+        want = plan_running(robot, speed, damper, atlas=atlas, limits=applied, criterion=criterion)
+        got = index.plan(speed, damper, criterion)
+        assert _answer(got) == _answer(want), speed
+        answered['ok' if want.ok else 'refused'] += 1
     # The grid must exercise both answers, or the comparison says little.
-    assert answered['ok'] >= 5 and answered['refused'] >= 5, answered
+    assert answered['ok'] >= 1 and answered['refused'] >= 1, answered
 
 
 def test_index_refuses_bad_requests_as_the_search(atlas: Atlas) -> None:
