@@ -94,6 +94,7 @@ import rclpy.exceptions
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -302,7 +303,9 @@ class PlannerNode(Node):
             f'no atlas for this robot yet: building {self._atlas_path} (about a minute on 2 cores); '
             'requests are refused until the first plan is published on ' + SUMMARY_TOPIC)
         self._publish_status(DiagnosticStatus.WARN, f'planning: building the atlas {self._atlas_path}')
-        self._build_timer = self.create_timer(BUILD_POLL_S, self._poll_build)
+        # Steady time: with use_sim_time nothing may publish /clock before there is a plan.
+        self._build_timer = self.create_timer(BUILD_POLL_S, self._poll_build,
+                                              clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _publish_status(self, level: bytes, message: str) -> None:
         """A summary without a plan (plan_id 0): what the planner is doing instead."""
