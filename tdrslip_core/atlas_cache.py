@@ -18,6 +18,7 @@ import hashlib
 import json
 import math
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -80,6 +81,10 @@ def main(argv: list[str] | None = None) -> int:
         print('usage: python -m tdrslip_core.atlas_cache OUT L R PHI0 K', file=sys.stderr)
         return 2
     l, r, phi0, k = (float(x) for x in args[1:])
+    if os.getpgrp() == os.getpid():
+        # Started in a session of its own (as the planner does): SIGTERM ends the worker processes
+        # too, which would otherwise outlive it. The journal keeps every finished cell.
+        signal.signal(signal.SIGTERM, lambda signum, frame: os.killpg(0, signal.SIGKILL))
     build(Path(args[0]), AtlasSpec(l=l, r=r, phi0=phi0, k=k))
     return 0
 

@@ -298,7 +298,9 @@ class PlannerNode(Node):
         cmd = [sys.executable, '-m', 'tdrslip_core.atlas_cache', self._atlas_path,
                *(repr(float(getattr(model, k))) for k in atlas_cache.MODEL_KEYS)]
         self._build_t0 = time.monotonic()
-        self._builder = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, preexec_fn=_die_with(os.getpid()))
+        # A session of its own: ending it ends its worker processes (tdrslip_core.atlas_cache.main).
+        self._builder = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, start_new_session=True,
+                                         preexec_fn=_die_with(os.getpid()))
         self.get_logger().warning(
             f'no atlas for this robot yet: building {self._atlas_path} (about a minute on 2 cores); '
             'requests are refused until the first plan is published on ' + SUMMARY_TOPIC)
