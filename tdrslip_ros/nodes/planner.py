@@ -9,8 +9,8 @@ plans it as `tdrslip_core.planning.planner.plan_running` would, from the atlas i
 (`tdrslip_core.planning.planner_index.PlannerIndex`: the same answers), and, if feasible, publishes
 the new plan (new plan_id) before it accepts the change; otherwise it refuses with
 SetParametersResult(successful=False, reason=...) naming the feasible speed range(s) for the damper,
-and the plan in use stays published. The SetParameters service sets one parameter at a time (each is a request of its
-own); to change speed and damper together use SetParametersAtomically.
+and the plan in use stays published. The SetParameters service sets one parameter at a time (each
+is a request of its own); to change speed and damper together use SetParametersAtomically.
 
 Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.nodes.plan_msgs`)
 - ``/plan/trajectory`` trajectory_msgs/JointTrajectory: one model stance (theta, phi).
