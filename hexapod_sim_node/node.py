@@ -259,10 +259,8 @@ class HexapodSimNode(Node):
 
         # Deep history: a reliable KEEP_LAST writer overwrites samples a lagging reader has not
         # acknowledged yet, and a sample lost in transport (e.g. a full shared-memory port of a busy
-        # reader) is repaired only after the next heartbeat. With 2000 samples (0.5 s of wall time
-        # for a 1 kHz topic at 4x real time) one unpaced campaign run lost a contiguous 0.5 s (sim
-        # time) of both plates' wrenches while the 500 Hz joint states, with twice the history in
-        # time, were complete: most likely a transport loss that outlived the plates' history.
+        # reader) is repaired only after the next heartbeat, so the history must outlast such a
+        # loss (docs/decisions.md, Issue 14, has the run that needed it).
         sensor_qos = QoSProfile(depth=SENSOR_HISTORY_DEPTH, history=HistoryPolicy.KEEP_LAST,
                                 reliability=ReliabilityPolicy.RELIABLE if s.reliable_sensors
                                 else ReliabilityPolicy.BEST_EFFORT)
