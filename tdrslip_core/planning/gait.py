@@ -56,6 +56,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
@@ -421,6 +422,33 @@ _WALK_OVERLAP = 0.1
 _WALK_TABLE = 4096
 
 
+@dataclass(frozen=True)
+class _EpochTable:
+    """Per-epoch numbers of a gait as arrays (index: epoch), for the vectorised schedule."""
+
+    w0: FloatArray
+    k0: IntArray
+    period: FloatArray
+    stance: FloatArray
+    q_touchdown: FloatArray
+    qdot_touchdown: FloatArray
+    q_liftoff: FloatArray
+    qdot_liftoff: FloatArray
+    shape: FloatArray
+
+    @classmethod
+    def of(cls, epochs: tuple[_Epoch, ...]) -> _EpochTable:
+        return cls(w0=np.array([e.w0 for e in epochs]),
+                   k0=np.array([e.k0 for e in epochs], dtype=np.int64),
+                   period=np.array([e.plan.period_s for e in epochs]),
+                   stance=np.array([e.plan.stance_s for e in epochs]),
+                   q_touchdown=np.array([e.plan.q_touchdown for e in epochs]),
+                   qdot_touchdown=np.array([e.plan.qdot_touchdown for e in epochs]),
+                   q_liftoff=np.array([e.plan.q_liftoff for e in epochs]),
+                   qdot_liftoff=np.array([e.plan.qdot_liftoff for e in epochs]),
+                   shape=np.array([e.plan.recirculation_shape for e in epochs]))
+
+
 class _WalkWarp:
     """The start-up walk: a periodic time warp that stretches each tripod's stance.
 
@@ -590,9 +618,14 @@ class TripodGait:
         gait._epochs = (*self._epochs, _Epoch(plan, k + 1, lo + plan.flight_s))
         return gait
 
+    @cached_property
+    def _table(self) -> _EpochTable:
+        """The epochs' numbers as arrays, built once per gait (a gait's epochs never change:
+        with_plan makes a new gait)."""
+        return _EpochTable.of(self._epochs)
+
     def _epoch_index(self, k: IntArray) -> IntArray:
-        k0 = np.array([e.k0 for e in self._epochs], dtype=np.int64)
-        return np.asarray(np.searchsorted(k0, k, side='right') - 1, dtype=np.int64)
+        return np.asarray(np.searchsorted(self._table.k0, k, side='right') - 1, dtype=np.int64)
 
     def _latest_stride(self, w: FloatArray, x: Tripod) -> IntArray:
         """Index of the last stride of tripod x that touched down at or before w (-1: none)."""
@@ -622,15 +655,9 @@ class TripodGait:
         epochs = self._epochs
         e_of_k = self._epoch_index(k)
         e_next = self._epoch_index(k + 2)
-        W0 = np.array([e.w0 for e in epochs])
-        K0 = np.array([e.k0 for e in epochs], dtype=np.int64)
-        T = np.array([e.plan.period_s for e in epochs])
-        TS = np.array([e.plan.stance_s for e in epochs])
-        QTD = np.array([e.plan.q_touchdown for e in epochs])
-        VTD = np.array([e.plan.qdot_touchdown for e in epochs])
-        QLO = np.array([e.plan.q_liftoff for e in epochs])
-        VLO = np.array([e.plan.qdot_liftoff for e in epochs])
-        P = np.array([e.plan.recirculation_shape for e in epochs])
+        tab = self._table
+        W0, K0, T, TS, P = tab.w0, tab.k0, tab.period, tab.stance, tab.shape
+        QTD, VTD, QLO, VLO = tab.q_touchdown, tab.qdot_touchdown, tab.q_liftoff, tab.qdot_liftoff
 
         turns = TWO_PI * (k // 2)
         td = W0[e_of_k] + (k - K0[e_of_k]) * T[e_of_k]
