@@ -23,7 +23,8 @@ acceleration on the recirculating leg's mass (``body_load_torque``, 'hip_torque_
 friction demand (peak |Fx| / Fy of the stance against the rim's times the ground's coefficient),
 preferred lower among near-equally robust candidates. Criteria: 'robust' (largest stability
 margin) or 'similar_ics' (the paper's choice: across the leg settings of SIMILAR_ICS_DAMPERS at
-one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``).
+one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``) or 'anchor'
+(the identified anchor model's best predicted robot run, ``tdrslip_core.anchor_selection``).
 
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
@@ -40,6 +41,8 @@ from typing import Any
 
 import numpy as np
 
+from tdrslip_core.anchor import AnchorSet
+from tdrslip_core.anchor_selection import AnchorScore, anchor_score, choose_for_anchor
 from tdrslip_core.atlas import Atlas, AtlasPoint
 from tdrslip_core.damper import resolve_damper
 from tdrslip_core.gait import GaitError, leg_cycle, plan_from_fixed_point
@@ -64,7 +67,7 @@ RECIRCULATION_SHAPES = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0)
 #: Candidates whose robustness is within this of the best count as equally robust; among them
 #: the lowest friction demand wins (friction is a soft limit).
 ROBUSTNESS_TIE = 0.02
-CRITERIA = ('robust', 'similar_ics')
+CRITERIA = ('robust', 'similar_ics', 'anchor')
 #: Stance samples of a plan's stride (gait.plan_from_fixed_point's default).
 PLAN_SAMPLES = 201
 #: The paper's three leg settings, planned together by the similar-ICs criterion.
@@ -247,6 +250,7 @@ class Plan:
     feasible_intervals_mps: tuple[tuple[float, float], ...] = ()
     limits: LimitsReport | None = None  # None: planned without robot limits
     criterion: str = 'robust'
+    anchor: AnchorScore | None = None  # criterion 'anchor': the model's prediction for the robot
 
     @property
     def recirculation_shape(self) -> float:
@@ -650,7 +654,7 @@ def _most_robust(options: list[tuple[FixedPoint, LimitsReport | None]]
 
 
 def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsReport | None,
-            criterion: str, note: str = '') -> Plan:
+            criterion: str, note: str = '', anchor: AnchorScore | None = None) -> Plan:
     robot_used = _robot_of(fp, search.base)
     full = fixed_point_at(fp.params, fp.beta, fp.v, fp.alpha)
     from tdrslip_core.stride import simulate_stride
@@ -663,14 +667,28 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
     feasible = (iv[0][0], iv[-1][1]) if iv else None
     return Plan(True, 'ok', f'{full.stability} fixed point at {speed_mps:g} m/s{note}', speed_mps,
                 search.label, robot_used, feasible, full, feasible_intervals_mps=tuple(iv),
-                limits=report, criterion=criterion)
+                limits=report, criterion=criterion, anchor=anchor)
+
+
+def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet
+                ) -> tuple[tuple[FixedPoint, LimitsReport | None], AnchorScore]:
+    model = anchor.for_setting(search.label)
+    ts = search.base.time_scale
+
+    def score(o: tuple[FixedPoint, LimitsReport | None]) -> AnchorScore:
+        st = o[0].stride
+        assert st is not None
+        return anchor_score(model, st.stance_time * ts, st.flight_time * ts,
+                            o[0].average_speed * search.base.speed_scale, speed_mps)
+
+    return choose_for_anchor(_feasible(search), score, lambda o: robustness(o[0]))
 
 
 def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
                  atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                  betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
                  criterion: str = 'robust', shapes: Sequence[float] = RECIRCULATION_SHAPES,
-                 tau_rise: float = 0.0) -> Plan:
+                 tau_rise: float = 0.0, anchor: AnchorSet | None = None) -> Plan:
     """The stable fixed point running at ``speed_mps`` with ``damper`` that ``criterion`` picks.
 
     ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
@@ -678,12 +696,16 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     (``RobotParams.tau_rise_s``; 0: full torque at touchdown). With ``limits`` only points the
     robot can execute qualify (module docstring), each with the best of the recirculation
     ``shapes``. criterion 'robust': the largest stability margin; 'similar_ics': this damper's
-    member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
+    member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``); 'anchor': the least
+    predicted goal ratio of ``anchor``'s model for the damper (required then). Raises
     ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
     infeasible request returns ``ok=False`` with a reason.
     """
     if criterion not in CRITERIA:
         msg = f'criterion = {criterion!r} is not one of {", ".join(CRITERIA)}'
+        raise ValueError(msg)
+    if criterion == 'anchor' and anchor is None:
+        msg = "criterion = 'anchor' needs an anchor model (anchor=)"
         raise ValueError(msg)
     if criterion == 'similar_ics':
         label = damper if isinstance(damper, str) else f'{float(damper):g}'
@@ -695,7 +717,13 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
                      shapes=shapes, tau_rise=tau_rise)
     if search.refusal is not None:
-        return search.refusal
+        return replace(search.refusal, criterion=criterion)
+    if criterion == 'anchor':
+        assert anchor is not None
+        (fp, report), score = _for_anchor(search, speed_mps, anchor)
+        note = (f' (anchor: robot predicted {score.robot_speed_mps:.3g} m/s, flight '
+                f'{score.robot_flight_fraction:.2f} against the plan\'s {score.plan_flight_fraction:.2f})')
+        return _finish(search, speed_mps, fp, report, criterion, note, anchor=score)
     fp, report = _most_robust(_feasible(search))
     return _finish(search, speed_mps, fp, report, criterion)
 

@@ -50,8 +50,15 @@ bad params file stops the node at start-up with a one-line error naming the key,
   (read-only, default 1.0 as config/sim.yaml): the robot's limits; a plan must keep the hip
   speed and torque over the whole leg cycle within them (refusal: 'exceeds_robot_limits', naming
   the binding limit); friction demand is reported.
-- criterion (read-only): 'robust' (largest stability margin) or 'similar_ics' (the touchdown
-  state closest to the other leg settings' at the speed, the paper's choice).
+- criterion (read-only): 'robust' (largest stability margin), 'similar_ics' (the touchdown
+  state closest to the other leg settings' at the speed, the paper's choice) or 'anchor' (the plan
+  whose robot run the anchor model predicts closest to the request and to its own flight
+  fraction, tdrslip_core.anchor_selection; /plan/summary then adds anchor_robot_speed_mps,
+  anchor_robot_flight_fraction, anchor_goal_ratio, anchor_inside).
+- anchor (path; default the installed config/anchor.yaml next to robot.yaml, `tdrslip anchor
+  identify`): the anchor model of criterion 'anchor', loaded at start-up when that is the criterion
+  (a bad file stops the node naming it). Settable: a new file is checked and used from the next
+  request on; a bad one is refused naming it, and the model in use stays.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
 
 Latency and responsiveness (figures: README): planning runs inside the set-parameters callback,
@@ -90,12 +97,16 @@ from std_msgs.msg import Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
 from hexapod_sim_node.robot_model import LegGeometry
+from tdrslip_core.anchor import AnchorError, AnchorSet
 from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
 from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
 from tdrslip_ros import params_files, spinning
+from tdrslip_ros.cli import CliError
+from tdrslip_ros.cli.anchor import default_path as default_anchor_path
+from tdrslip_ros.cli.anchor import load_model as load_anchor_model
 from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
 from tdrslip_ros.plan_msgs import (
     PLAN_QOS,
@@ -196,6 +207,11 @@ class PlannerNode(Node):
                         'torque; 0 = full torque at touchdown',
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
         self._tau_rise = float(self.get_parameter('tau_rise').value)
+        self.declare_parameter('anchor', str(default_anchor_path()), ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING,
+            description="anchor model file (tdrslip anchor identify) of criterion 'anchor'; a new "
+                        'file is used from the next request on'))
+        self._anchor: AnchorSet | None = None
 
         self._robot = self._robot_params()
         self._limits = self._robot_limits()
@@ -203,6 +219,12 @@ class PlannerNode(Node):
         if self._criterion not in CRITERIA:
             msg = f"parameter 'criterion' = {self._criterion!r} must be one of {', '.join(CRITERIA)}"
             raise StartupError(msg)
+        if self._criterion == 'anchor':
+            anchor_path = str(self.get_parameter('anchor').value)
+            try:
+                self._anchor = self._load_anchor(anchor_path)
+            except (AnchorError, CliError) as exc:
+                raise StartupError(f"parameter 'anchor': {exc}") from None
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._atlas = self._load_atlas(path) if path else None
@@ -269,7 +291,16 @@ class PlannerNode(Node):
 
     def _plan_for(self, speed: float, damper: Any) -> Plan:
         return plan_running(self._robot, speed, damper, atlas=self._atlas, limits=self._limits,
-                            criterion=self._criterion, tau_rise=self._tau_rise)
+                            criterion=self._criterion, tau_rise=self._tau_rise, anchor=self._anchor)
+
+    @staticmethod
+    def _load_anchor(path: str) -> AnchorSet:
+        """The anchor model file; AnchorError / CliError name the file."""
+        if not path:
+            msg = "'' is not an anchor model file"
+            raise AnchorError(msg)
+        model: AnchorSet = load_anchor_model(Path(path))
+        return model
 
     def _load_atlas(self, path: str) -> Atlas:
         try:
@@ -311,6 +342,18 @@ class PlannerNode(Node):
                     'c_t >= 0 N m s/rad'))
         if not self._serving:
             return self._check_request(values)
+        if 'anchor' in values:
+            try:
+                anchor = self._load_anchor(str(values['anchor']))
+            except (AnchorError, CliError) as exc:
+                reason = f"parameter 'anchor': {exc}; the anchor model in use stays"
+                self.get_logger().warning(f'refused: {reason}')
+                return SetParametersResult(successful=False, reason=reason)
+            if any(name in values for name in REQUEST_PARAMETERS):
+                return SetParametersResult(successful=False, reason=(
+                    "parameter 'anchor': set it on its own, not with speed or damper"))
+            self._anchor = anchor
+            return SetParametersResult(successful=True)
         if not any(name in values for name in REQUEST_PARAMETERS):
             return SetParametersResult(successful=True)
         check = self._check_request(values)  # cheap checks first, whether busy or not
@@ -473,6 +516,7 @@ class PlannerNode(Node):
             'atlas': self._atlas_path,
             'criterion': plan.criterion,
             **(limits_values(plan.limits) if plan.limits is not None else {}),
+            **(_anchor_values(plan) if plan.anchor is not None else {}),
         }
         traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
                                                  stamp=self.get_clock().now().to_msg())
@@ -485,6 +529,16 @@ class PlannerNode(Node):
             f'{math.degrees(fp.beta):.2f} deg, tau~ {m.tau:.4g}, {fp.stability}, max|lambda| '
             f'{max(abs(e) for e in fp.eigenvalues):.3f}, period {plan.period_s * 1e3:.1f} ms '
             f'(planned in {seconds:.2f} s)')
+
+
+def _anchor_values(plan: Plan) -> dict[str, str]:
+    """Criterion 'anchor': what the model predicts the robot does with the plan."""
+    a = plan.anchor
+    assert a is not None
+    return {'anchor_robot_speed_mps': _num(a.robot_speed_mps),
+            'anchor_robot_flight_fraction': _num(a.robot_flight_fraction),
+            'anchor_plan_flight_fraction': _num(a.plan_flight_fraction),
+            'anchor_goal_ratio': _num(a.goal_ratio), 'anchor_inside': str(a.inside).lower()}
 
 
 def _raise_interrupt(signum: int, frame: Any) -> None:

@@ -8,6 +8,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+from tdrslip_core.planner import CRITERIA
 from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.model import _non_negative
 
@@ -33,10 +34,14 @@ def register(subparsers: Any) -> None:
                    help=f'robot params file (default {DEFAULT_ROBOT} if present, else Table I defaults)')
     p.add_argument('--anchor', type=Path, default=None,
                    help='anchor correction (tdrslip anchor identify, e.g. config/anchor.yaml): plan the '
-                        'template speed at which the robot is predicted to run at --speed')
-    p.add_argument('--criterion', default='robust', choices=('robust', 'similar_ics'),
+                        'template speed at which the robot is predicted to run at --speed; with '
+                        '--criterion anchor only the model file of that criterion (default: the '
+                        'installed anchor.yaml next to robot.yaml), no speed correction')
+    p.add_argument('--criterion', default='robust', choices=CRITERIA,
                    help='robust: largest stability margin; similar_ics: the paper\'s choice, touchdown '
-                        'states closest to those of the other leg settings (none, 500k, 1M) at the speed')
+                        'states closest to those of the other leg settings (none, 500k, 1M) at the speed; '
+                        'anchor: the plan whose robot run the anchor model predicts closest to the '
+                        'request and to its own flight fraction')
     p.add_argument('--ground-friction', type=float, default=DEFAULT_GROUND_FRICTION,
                    help="the ground's friction factor (config/sim.yaml ground_friction); the available "
                         "friction coefficient is robot.friction times it")
@@ -121,6 +126,16 @@ def limits_json(report: Any) -> dict[str, Any] | None:
     return d
 
 
+def anchor_json(score: Any) -> dict[str, Any] | None:
+    """Criterion 'anchor': the model's predicted robot speed and flight fraction for the plan."""
+    if score is None:
+        return None
+    return {'robot_speed_mps': score.robot_speed_mps, 'speed_error': score.speed_error,
+            'robot_flight_fraction': score.robot_flight_fraction,
+            'plan_flight_fraction': score.plan_flight_fraction, 'flight_gap': score.flight_gap,
+            'goal_ratio': score.goal_ratio, 'inside': score.inside}
+
+
 def plan_json(plan: Any) -> dict[str, Any]:
     rb = plan.robot
     d: dict[str, Any] = {
@@ -168,12 +183,18 @@ def cmd_plan(args: argparse.Namespace) -> int:
     limits = load_limits(args.robot, args.ground_friction)
     applied = None if args.no_limits else limits
 
+    anchor_set = None
+    if args.criterion == 'anchor':
+        from tdrslip_ros.cli.anchor import default_path, load_model
+
+        anchor_set = load_model(args.anchor if args.anchor is not None else default_path())
+
     def plan_at(v: float) -> Plan:
         return plan_running(robot, v, args.damper, atlas=atlas, limits=applied, criterion=args.criterion,
-                            tau_rise=args.tau_rise_s)
+                            tau_rise=args.tau_rise_s, anchor=anchor_set)
 
     template_speed = None
-    if args.anchor is not None:
+    if args.anchor is not None and anchor_set is None:
         from tdrslip_core.anchor import plan_for_anchor
         from tdrslip_ros.cli.anchor import load_model
 
@@ -188,6 +209,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
         d = plan_json(plan)
         d['limits'] = limits_json(report)
         d['anchor_template_speed_mps'] = template_speed
+        d['anchor_prediction'] = anchor_json(plan.anchor)
         print(json.dumps(d))
         return 0 if plan.ok else 1
     if not plan.ok:
@@ -208,6 +230,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
         print(f'{"recirculation":<18} shape p = {report.recirculation_shape:g}, peak '
               f'{report.peak_recirculation_speed:.4g} rad/s (cubic Hermite '
               f'{report.peak_recirculation_speed_hermite:.4g})')
+    if plan.anchor is not None:
+        a = plan.anchor
+        print(f'{"anchor":<18} robot predicted {a.robot_speed_mps:.4g} m/s ({a.speed_error:+.1%}), flight '
+              f'fraction {a.robot_flight_fraction:.3f} (plan {a.plan_flight_fraction:.3f}), goal ratio '
+              f'{a.goal_ratio:.3g}{"" if a.inside else " (outside the identified range)"}')
     if template_speed is not None:
         print(f'{"anchor":<18} template planned at {template_speed:.4g} m/s for the robot to run at '
               f'{args.speed:g} m/s')

@@ -1,0 +1,72 @@
+"""Planner criterion 'anchor': the feasible fixed point whose predicted robot run meets the issue's goals.
+
+The identified anchor model (``tdrslip_core.anchor``) predicts, from a plan's stance and flight
+times, the robot's speed ratio rho = v_robot / v_plan and its flight fraction. Issue 11's two goals
+for a run are the speed within SPEED_TOLERANCE of the request and the flight fraction within
+FLIGHT_TOLERANCE of the plan's. Each candidate is scored by the worse of the two, each as a share of
+its tolerance:
+
+    goal_ratio = max(|rho v_plan / v_request - 1| / SPEED_TOLERANCE, |flight_gap| / FLIGHT_TOLERANCE)
+
+(<= 1: the model predicts both goals met). The criterion picks the least goal ratio, ties to the
+more robust candidate. Pure numbers: the candidates come from the planner.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TypeVar
+
+from tdrslip_core.anchor import AnchorModel
+
+#: Issue 11's goals: robot speed within 5 % of the request, flight fraction within 7 points of the plan's.
+SPEED_TOLERANCE = 0.05
+FLIGHT_TOLERANCE = 0.07
+
+C = TypeVar('C')
+
+
+@dataclass(frozen=True)
+class AnchorScore:
+    """What the anchor model predicts the robot does with one candidate plan."""
+
+    robot_speed_mps: float  # rho x the plan's average speed
+    request_mps: float
+    robot_flight_fraction: float
+    plan_flight_fraction: float
+    inside: bool  # the plan's (T_s, T_f) lies in the model's identification box
+
+    @property
+    def speed_error(self) -> float:
+        """Predicted robot speed relative to the request, minus 1."""
+        return self.robot_speed_mps / self.request_mps - 1.0
+
+    @property
+    def flight_gap(self) -> float:
+        return self.robot_flight_fraction - self.plan_flight_fraction
+
+    @property
+    def goal_ratio(self) -> float:
+        return max(abs(self.speed_error) / SPEED_TOLERANCE, abs(self.flight_gap) / FLIGHT_TOLERANCE)
+
+
+def anchor_score(model: AnchorModel, stance_s: float, flight_s: float, plan_speed_mps: float,
+                 request_mps: float) -> AnchorScore:
+    """The model's prediction for a plan of stance / flight time (s) and average speed (m/s),
+    judged against ``request_mps`` (the plan's own speed unless it is a template-corrected one)."""
+    pred = model.predict(stance_s, flight_s)
+    return AnchorScore(robot_speed_mps=pred.speed_ratio * plan_speed_mps, request_mps=request_mps,
+                       robot_flight_fraction=pred.flight_fraction,
+                       plan_flight_fraction=pred.template_flight_fraction, inside=pred.inside)
+
+
+def choose_for_anchor(candidates: Sequence[C], score_of: Callable[[C], AnchorScore],
+                      robustness_of: Callable[[C], float]) -> tuple[C, AnchorScore]:
+    """The candidate with the least goal ratio; equal ratios: the larger robustness. Raises
+    ValueError for no candidates."""
+    if not candidates:
+        msg = 'no candidates to choose from'
+        raise ValueError(msg)
+    scored = [(c, score_of(c)) for c in candidates]
+    return min(scored, key=lambda cs: (cs[1].goal_ratio, -robustness_of(cs[0])))

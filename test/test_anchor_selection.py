@@ -1,0 +1,79 @@
+"""Planner criterion 'anchor' (tdrslip_core.anchor_selection, plan_running's hook)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tdrslip_core.anchor import AnchorModel, AnchorSample, AnchorSet, fit_anchor_set
+from tdrslip_core.anchor_selection import FLIGHT_TOLERANCE, SPEED_TOLERANCE, anchor_score, choose_for_anchor
+
+# rho = 1.2 - 2 T_f (long flights underrun), FF_robot = 0.6 whatever the plan.
+MODEL = AnchorModel(ratio_coef=(1.2, 0.0, -2.0), flight_coef=(0.6, 0.0, 0.0), ratio_sd=0.0, flight_sd=0.0,
+                    stance_range_s=(0.04, 0.1), flight_range_s=(0.03, 0.3))
+
+
+def test_goal_ratio_is_the_worse_goal_in_units_of_its_tolerance():
+    s = anchor_score(MODEL, 0.06, 0.1, 2.0, 2.0)  # rho 1.0, plan flight 0.625 -> gap -0.025
+    assert s.robot_speed_mps == pytest.approx(2.0)
+    assert s.goal_ratio == pytest.approx(0.025 / FLIGHT_TOLERANCE)
+    s = anchor_score(MODEL, 0.06, 0.05, 2.0, 2.0)  # rho 1.1, plan flight 0.4545
+    assert s.goal_ratio == pytest.approx(max(0.1 / SPEED_TOLERANCE, (0.6 - 0.05 / 0.11) / FLIGHT_TOLERANCE))
+
+
+def test_choose_picks_the_least_goal_ratio_ties_to_robustness():
+    # (stance, flight, robustness): the most robust is the worst for the anchor.
+    cands = [(0.06, 0.2, 0.9), (0.06, 0.1, 0.1), (0.06, 0.09, 0.3), (0.05, 0.3, 0.5)]
+    ratios = [anchor_score(MODEL, ts, tf, 2.0, 2.0).goal_ratio for ts, tf, _ in cands]
+    best, score = choose_for_anchor(cands, lambda c: anchor_score(MODEL, c[0], c[1], 2.0, 2.0), lambda c: c[2])
+    assert best == cands[ratios.index(min(ratios))] and score.goal_ratio == min(ratios)
+    same = [(0.06, 0.1, 0.1), (0.06, 0.1, 0.4), (0.06, 0.1, 0.2)]
+    best, _ = choose_for_anchor(same, lambda c: anchor_score(MODEL, c[0], c[1], 2.0, 2.0), lambda c: c[2])
+    assert best[2] == 0.4
+    with pytest.raises(ValueError, match='no candidates'):
+        choose_for_anchor([], lambda c: anchor_score(MODEL, 0.06, 0.1, 2.0, 2.0), lambda c: 0.0)
+
+
+@pytest.mark.slow
+def test_planner_anchor_criterion_beats_every_independently_planned_candidate(small_1m_atlas_file):
+    """Per torque and landing-angle interval of the atlas, the most robust plan (criterion robust,
+    that torque and interval alone) is a
+    feasible candidate the criterion could have chosen: the anchor plan's predicted goal ratio,
+    recomputed from its own times, is no larger than any of theirs, and below the robust plan's."""
+    from tdrslip_core.atlas import Atlas
+    from tdrslip_core.params import RobotParams
+    from tdrslip_core.planner import plan_running
+
+    atlas = Atlas.load(small_1m_atlas_file)
+    robot = RobotParams()
+    probe = plan_running(robot, 100.0, '1M', atlas=atlas)
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    betas = atlas.spec.beta_values
+    for w in (0.3, 0.5, 0.7, 0.15, 0.85):
+        v = lo + w * (hi - lo)
+        per_tau = [plan_running(robot, v, '1M', atlas=atlas, taus=(tau,), betas=betas[i:i + 2])
+                   for tau in atlas.spec.tau_values for i in range(len(betas) - 1)]
+        per_tau = [p for p in per_tau if p.ok]
+        if len({round(p.flight_s, 6) for p in per_tau}) >= 2:
+            break
+    assert len({round(p.flight_s, 6) for p in per_tau}) >= 2
+    # A model under which the candidates differ: rho falls with the flight time, centred on theirs.
+    flights = sorted(p.flight_s for p in per_tau)
+    mid = 0.5 * (flights[0] + flights[-1])
+    runs = [AnchorSample(f'r{i}', 0.06, mid + d, v, v * (1.0 - 2.0 * d), 0.5 + 0.1 * i, setting='1M')
+            for i, d in enumerate((-0.02, -0.01, 0.0, 0.01, 0.02))]
+    aset = fit_anchor_set(runs)
+    assert isinstance(aset, AnchorSet)
+    model = aset.for_setting('1M')
+
+    def ratio(p):
+        return anchor_score(model, p.stance_s, p.flight_s, p.average_speed_mps, v).goal_ratio
+
+    plan = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor', anchor=aset)
+    assert plan.ok and plan.criterion == 'anchor' and plan.anchor is not None
+    assert plan.average_speed_mps == pytest.approx(v, rel=1e-5)
+    assert plan.anchor.goal_ratio == pytest.approx(ratio(plan), rel=1e-6)
+    assert ratio(plan) <= min(ratio(p) for p in per_tau) + 1e-6
+    robust = plan_running(robot, v, '1M', atlas=atlas)
+    assert ratio(plan) <= ratio(robust)
+    with pytest.raises(ValueError, match='anchor model'):
+        plan_running(robot, v, '1M', atlas=atlas, criterion='anchor')
