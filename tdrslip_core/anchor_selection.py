@@ -8,8 +8,13 @@ its tolerance:
 
     goal_ratio = max(|rho v_plan / v_request - 1| / SPEED_TOLERANCE, |flight_gap| / FLIGHT_TOLERANCE)
 
-(<= 1: the model predicts both goals met). The criterion picks the least goal ratio, ties to the
-more robust candidate. Pure numbers: the candidates come from the planner.
+(<= 1: the model predicts both goals met). rho is ``AnchorPrediction.significant_ratio``: 1 where
+the identified ratio is within two standard errors of 1, as for the template-speed correction (a
+setting identified on a few scattered runs, e.g. a constant from 3 runs with s.d. 0.38, would
+otherwise rank every candidate by a speed error it cannot resolve and lose the flight goal).
+v_plan is the plan's template speed: the request, or the request / rho of a template-corrected
+candidate. The criterion picks the least goal ratio, ties to the more robust candidate. Pure
+numbers: the candidates come from the planner.
 """
 
 from __future__ import annotations
@@ -56,7 +61,7 @@ def anchor_score(model: AnchorModel, stance_s: float, flight_s: float, plan_spee
     """The model's prediction for a plan of stance / flight time (s) and average speed (m/s),
     judged against ``request_mps`` (the plan's own speed unless it is a template-corrected one)."""
     pred = model.predict(stance_s, flight_s)
-    return AnchorScore(robot_speed_mps=pred.speed_ratio * plan_speed_mps, request_mps=request_mps,
+    return AnchorScore(robot_speed_mps=pred.significant_ratio * plan_speed_mps, request_mps=request_mps,
                        robot_flight_fraction=pred.flight_fraction,
                        plan_flight_fraction=pred.template_flight_fraction, inside=pred.inside)
 

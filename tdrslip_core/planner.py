@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from tdrslip_core.anchor import AnchorSet
-from tdrslip_core.anchor_selection import AnchorScore, anchor_score, choose_for_anchor
+from tdrslip_core.anchor_selection import SPEED_TOLERANCE, AnchorScore, anchor_score, choose_for_anchor
 from tdrslip_core.atlas import Atlas, AtlasPoint
 from tdrslip_core.damper import resolve_damper
 from tdrslip_core.gait import GaitError, leg_cycle, plan_from_fixed_point
@@ -68,6 +68,9 @@ RECIRCULATION_SHAPES = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0)
 #: the lowest friction demand wins (friction is a soft limit).
 ROBUSTNESS_TIE = 0.02
 CRITERIA = ('robust', 'similar_ics', 'anchor')
+#: Criterion 'anchor': template-corrected speeds (request / rho) it also searches when the best
+#: point at the request predicts the speed goal missed (rho depends on the plan, so iterated).
+ANCHOR_TEMPLATE_STEPS = 3
 #: Stance samples of a plan's stride (gait.plan_from_fixed_point's default).
 PLAN_SAMPLES = 201
 #: The paper's three leg settings, planned together by the similar-ICs criterion.
@@ -670,18 +673,36 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
                 limits=report, criterion=criterion, anchor=anchor)
 
 
-def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet
-                ) -> tuple[tuple[FixedPoint, LimitsReport | None], AnchorScore]:
+def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet, again: Any
+                ) -> tuple[_Search, tuple[FixedPoint, LimitsReport | None], AnchorScore]:
+    """The least predicted goal ratio among the feasible points at the request and, while the
+    best predicts the speed goal missed, at the template speed request / rho(best) (``again(v)``:
+    the search at v), up to ANCHOR_TEMPLATE_STEPS such speeds."""
     model = anchor.for_setting(search.label)
     ts = search.base.time_scale
 
-    def score(o: tuple[FixedPoint, LimitsReport | None]) -> AnchorScore:
-        st = o[0].stride
+    def score(o: tuple[_Search, tuple[FixedPoint, LimitsReport | None]]) -> AnchorScore:
+        fp = o[1][0]
+        st = fp.stride
         assert st is not None
         return anchor_score(model, st.stance_time * ts, st.flight_time * ts,
-                            o[0].average_speed * search.base.speed_scale, speed_mps)
+                            fp.average_speed * search.base.speed_scale, speed_mps)
 
-    return choose_for_anchor(_feasible(search), score, lambda o: robustness(o[0]))
+    pool = [(search, o) for o in _feasible(search)]
+    best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
+    tried = [speed_mps]
+    for _ in range(ANCHOR_TEMPLATE_STEPS):
+        if abs(sc.speed_error) <= SPEED_TOLERANCE:
+            break
+        v_t = sc.request_mps / (sc.robot_speed_mps / (best[1][0].average_speed * search.base.speed_scale))
+        if any(abs(v_t - v) <= 1e-3 * speed_mps for v in tried):
+            break
+        tried.append(v_t)
+        more: _Search = again(v_t)
+        if more.refusal is None:
+            pool += [(more, o) for o in _feasible(more)]
+            best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
+    return best[0], best[1], sc
 
 
 def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
@@ -720,10 +741,16 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
         return replace(search.refusal, criterion=criterion)
     if criterion == 'anchor':
         assert anchor is not None
-        (fp, report), score = _for_anchor(search, speed_mps, anchor)
-        note = (f' (anchor: robot predicted {score.robot_speed_mps:.3g} m/s, flight '
-                f'{score.robot_flight_fraction:.2f} against the plan\'s {score.plan_flight_fraction:.2f})')
-        return _finish(search, speed_mps, fp, report, criterion, note, anchor=score)
+
+        def again(v: float) -> _Search:
+            return _search(robot, v, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
+                           shapes=shapes, tau_rise=tau_rise)
+
+        chosen, (fp, report), score = _for_anchor(search, speed_mps, anchor, again)
+        template = fp.average_speed * chosen.base.speed_scale
+        note = (f' (anchor: template {template:.4g} m/s, robot predicted {score.robot_speed_mps:.3g} m/s, '
+                f'flight {score.robot_flight_fraction:.2f}, the plan\'s {score.plan_flight_fraction:.2f})')
+        return _finish(chosen, speed_mps, fp, report, criterion, note, anchor=score)
     fp, report = _most_robust(_feasible(search))
     return _finish(search, speed_mps, fp, report, criterion)
 
