@@ -24,10 +24,14 @@ def test_choose_picks_the_least_goal_ratio_ties_to_robustness():
     # (stance, flight, robustness): the most robust is the worst for the anchor.
     cands = [(0.06, 0.2, 0.9), (0.06, 0.1, 0.1), (0.06, 0.09, 0.3), (0.05, 0.3, 0.5)]
     ratios = [anchor_score(MODEL, ts, tf, 2.0, 2.0).goal_ratio for ts, tf, _ in cands]
-    best, score = choose_for_anchor(cands, lambda c: anchor_score(MODEL, c[0], c[1], 2.0, 2.0), lambda c: c[2])
+
+    def score_of(c):
+        return anchor_score(MODEL, c[0], c[1], 2.0, 2.0)
+
+    best, score = choose_for_anchor(cands, score_of, lambda c: c[2])
     assert best == cands[ratios.index(min(ratios))] and score.goal_ratio == min(ratios)
     same = [(0.06, 0.1, 0.1), (0.06, 0.1, 0.4), (0.06, 0.1, 0.2)]
-    best, _ = choose_for_anchor(same, lambda c: anchor_score(MODEL, c[0], c[1], 2.0, 2.0), lambda c: c[2])
+    best, _ = choose_for_anchor(same, score_of, lambda c: c[2])
     assert best[2] == 0.4
     with pytest.raises(ValueError, match='no candidates'):
         choose_for_anchor([], lambda c: anchor_score(MODEL, 0.06, 0.1, 2.0, 2.0), lambda c: 0.0)
