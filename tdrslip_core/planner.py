@@ -24,7 +24,8 @@ friction demand (peak |Fx| / Fy of the stance against the rim's times the ground
 preferred lower among near-equally robust candidates. Criteria: 'robust' (largest stability
 margin) or 'similar_ics' (the paper's choice: across the leg settings of SIMILAR_ICS_DAMPERS at
 one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``) or 'anchor'
-(the identified anchor model's best predicted robot run, ``tdrslip_core.anchor_selection``).
+(the identified anchor model's best predicted robot run, ``tdrslip_core.anchor_selection``) or
+'anchor_similar_ics' (similar ICs among each setting's anchor-good points, goal ratio <= 1).
 
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
@@ -67,7 +68,9 @@ RECIRCULATION_SHAPES = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0)
 #: Candidates whose robustness is within this of the best count as equally robust; among them
 #: the lowest friction demand wins (friction is a soft limit).
 ROBUSTNESS_TIE = 0.02
-CRITERIA = ('robust', 'similar_ics', 'anchor')
+CRITERIA = ('robust', 'similar_ics', 'anchor', 'anchor_similar_ics')
+#: The criteria that need an anchor model.
+ANCHOR_CRITERIA = ('anchor', 'anchor_similar_ics')
 #: Criterion 'anchor': template-corrected speeds (request / rho) it also searches when the best
 #: point at the request predicts the speed goal missed (rho depends on the plan, so iterated).
 ANCHOR_TEMPLATE_STEPS = 3
@@ -725,16 +728,17 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     if criterion not in CRITERIA:
         msg = f'criterion = {criterion!r} is not one of {", ".join(CRITERIA)}'
         raise ValueError(msg)
-    if criterion == 'anchor' and anchor is None:
-        msg = "criterion = 'anchor' needs an anchor model (anchor=)"
+    if criterion in ANCHOR_CRITERIA and anchor is None:
+        msg = f"criterion = {criterion!r} needs an anchor model (anchor=)"
         raise ValueError(msg)
-    if criterion == 'similar_ics':
+    if criterion in ('similar_ics', 'anchor_similar_ics'):
         label = damper if isinstance(damper, str) else f'{float(damper):g}'
         dampers: tuple[str | float, ...] = tuple(SIMILAR_ICS_DAMPERS)
         if label not in SIMILAR_ICS_DAMPERS:
             dampers = (*dampers, damper)
         return plan_similar_ics(robot, speed_mps, dampers, atlas=atlas, taus=taus, betas=betas,
-                                limits=limits, shapes=shapes, tau_rise=tau_rise)[label]
+                                limits=limits, shapes=shapes, tau_rise=tau_rise,
+                                anchor=anchor if criterion == 'anchor_similar_ics' else None)[label]
     search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
                      shapes=shapes, tau_rise=tau_rise)
     if search.refusal is not None:
@@ -768,19 +772,32 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
                      *, atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                      betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
                      shapes: Sequence[float] = RECIRCULATION_SHAPES,
-                     tau_rise: float = 0.0) -> dict[str, Plan]:
+                     tau_rise: float = 0.0, anchor: AnchorSet | None = None) -> dict[str, Plan]:
     """The paper's choice (Section IV): one feasible stable fixed point per leg setting at
     ``speed_mps``, the set whose touchdown states (v, alpha, beta) are closest - the smallest sum
     of pairwise ``ic_distance``; ties go to the larger summed robustness. A setting with no
-    feasible point gets its refusal and the others are matched among themselves. Keys: the
-    damper labels."""
+    feasible point gets its refusal and the others are matched among themselves. With ``anchor``
+    (criterion 'anchor_similar_ics') only each setting's anchor-good points (predicted goal ratio
+    <= 1) take part, or its least goal ratio one when it has none. Keys: the damper labels."""
     searches = {}
     for d in dampers:
         srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits,
                        shapes=shapes, tau_rise=tau_rise)
         searches[srch.label] = srch
     options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
-    out: dict[str, Plan] = {k: replace(srch.refusal, criterion='similar_ics')
+    criterion = 'similar_ics' if anchor is None else 'anchor_similar_ics'
+    scores: dict[int, AnchorScore] = {}
+    if anchor is not None:
+        for k, opts in options.items():
+            model, ts = anchor.for_setting(k), searches[k].base.time_scale
+            for o in opts:
+                st = o[0].stride
+                assert st is not None
+                scores[id(o[0])] = anchor_score(model, st.stance_time * ts, st.flight_time * ts,
+                                                speed_mps, speed_mps)
+            good = [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
+            options[k] = good or [min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))]
+    out: dict[str, Plan] = {k: replace(srch.refusal, criterion=criterion)
                             for k, srch in searches.items() if srch.refusal is not None}
     if not options:
         return out
@@ -797,7 +814,7 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
     for k, i in zip(keys, best[2], strict=True):
         fp, report = options[k][i]
         note = f' (similar ICs across {", ".join(keys)}: summed distance {spread:.3g})'
-        out[k] = _finish(searches[k], speed_mps, fp, report, 'similar_ics', note)
+        out[k] = _finish(searches[k], speed_mps, fp, report, criterion, note, anchor=scores.get(id(fp)))
     return out
 
 

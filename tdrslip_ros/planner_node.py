@@ -53,10 +53,11 @@ bad params file stops the node at start-up with a one-line error naming the key,
 - criterion (read-only): 'robust' (largest stability margin), 'similar_ics' (the touchdown
   state closest to the other leg settings' at the speed, the paper's choice) or 'anchor' (the plan
   whose robot run the anchor model predicts closest to the request and to its own flight
-  fraction, tdrslip_core.anchor_selection; /plan/summary then adds anchor_robot_speed_mps,
+  fraction, tdrslip_core.anchor_selection) or 'anchor_similar_ics' (similar ICs among the
+  anchor-good points); /plan/summary then adds anchor_robot_speed_mps,
   anchor_robot_flight_fraction, anchor_goal_ratio, anchor_inside).
 - anchor (path; default the installed config/anchor.yaml next to robot.yaml, `tdrslip anchor
-  identify`): the anchor model of criterion 'anchor', loaded at start-up when that is the criterion
+  identify`): the anchor model of those criteria, loaded at start-up when that is the criterion
   (a bad file stops the node naming it). Settable: a new file is checked and used from the next
   request on; a bad one is refused naming it, and the model in use stays.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed``.
@@ -102,7 +103,7 @@ from tdrslip_core.atlas import Atlas, AtlasError
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.gait import GaitError, plan_from_fixed_point
 from tdrslip_core.params import RobotParams
-from tdrslip_core.planner import CRITERIA, Plan, RobotLimits, plan_running, robustness
+from tdrslip_core.planner import ANCHOR_CRITERIA, CRITERIA, Plan, RobotLimits, plan_running, robustness
 from tdrslip_ros import params_files, spinning
 from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.anchor import default_path as default_anchor_path
@@ -219,7 +220,7 @@ class PlannerNode(Node):
         if self._criterion not in CRITERIA:
             msg = f"parameter 'criterion' = {self._criterion!r} must be one of {', '.join(CRITERIA)}"
             raise StartupError(msg)
-        if self._criterion == 'anchor':
+        if self._criterion in ANCHOR_CRITERIA:
             anchor_path = str(self.get_parameter('anchor').value)
             try:
                 self._anchor = self._load_anchor(anchor_path)

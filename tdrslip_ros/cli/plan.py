@@ -8,7 +8,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from tdrslip_core.planner import CRITERIA
+from tdrslip_core.planner import ANCHOR_CRITERIA, CRITERIA
 from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.model import _non_negative
 
@@ -41,7 +41,8 @@ def register(subparsers: Any) -> None:
                    help='robust: largest stability margin; similar_ics: the paper\'s choice, touchdown '
                         'states closest to those of the other leg settings (none, 500k, 1M) at the speed; '
                         'anchor: the plan whose robot run the anchor model predicts closest to the '
-                        'request and to its own flight fraction')
+                        'request and to its own flight fraction; anchor_similar_ics: similar_ics among '
+                        'the points the anchor model predicts meet both goals')
     p.add_argument('--ground-friction', type=float, default=DEFAULT_GROUND_FRICTION,
                    help="the ground's friction factor (config/sim.yaml ground_friction); the available "
                         "friction coefficient is robot.friction times it")
@@ -184,7 +185,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     applied = None if args.no_limits else limits
 
     anchor_set = None
-    if args.criterion == 'anchor':
+    if args.criterion in ANCHOR_CRITERIA:
         from tdrslip_ros.cli.anchor import default_path, load_model
 
         anchor_set = load_model(args.anchor if args.anchor is not None else default_path())
