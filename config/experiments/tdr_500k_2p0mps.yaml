@@ -24,9 +24,12 @@ planner:
     speed: 2.0                             # m/s, requested average forward speed
     damper: '500k'                         # none | 500k | 1M | a c_t value; same leg setting as robot.damper
     atlas: ''                              # atlas file (tdrslip atlas); '' = search afresh (~30-60 s a plan)
-    criterion: 'similar_ics'               # the paper's choice: of the points the robot can run (robot limits
-                                           # of config/robot.yaml), those with touchdown states closest across
-                                           # none / 500k / 1M at this speed, so the settings compare like with like
+    criterion: 'anchor_similar_ics'        # the paper's similar-ICs choice (touchdown states closest across
+                                           # none / 500k / 1M at this speed, so the settings compare like with
+                                           # like) among the points the robot can run (robot limits of
+                                           # config/robot.yaml) that the anchor model (config/anchor.yaml)
+                                           # predicts run at the request and fly as planned: plain similar_ics
+                                           # plans fly 48-59 % and the robot 61-70 % (docs/decisions.md)
 
 # hexapod_sim_node: owns /clock. duration_s and seed come from the experiment section below,
 # per run; everything else from config/sim.yaml except what is set here.
