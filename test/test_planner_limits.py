@@ -328,3 +328,31 @@ def test_leg_mass_properties_are_those_pybullet_simulates(tmp_path: Path, limits
             assert tau == pytest.approx(-limits.leg_mass * 9.81 * r_x, rel=1e-6, abs=1e-9)
     finally:
         pb.disconnect(c)
+
+
+def test_anchor_similar_ics_matches_only_anchor_good_points(atlas: Atlas, limits: RobotLimits) -> None:
+    """criterion anchor_similar_ics with config/anchor.yaml: each setting's plan is anchor-good
+    (goal ratio <= 1, recomputed from the plan's own times) when the plain anchor criterion finds
+    one, and the pair's touchdown states are no farther apart than the anchor criterion's pair."""
+    import yaml
+
+    from tdrslip_core.anchor import AnchorSet
+    from tdrslip_core.anchor_selection import anchor_score
+
+    aset = AnchorSet.from_dict(yaml.safe_load((REPO / 'config' / 'anchor.yaml').read_text()))
+    robot = load_robot(ROBOT_YAML)
+    speed = 2.0
+    both = plan_similar_ics(robot, speed, ('500k', '1M'), atlas=atlas, limits=limits, anchor=aset)
+    best = {d: plan_running(robot, speed, d, atlas=atlas, limits=limits, criterion='anchor', anchor=aset)
+            for d in ('500k', '1M')}
+    assert all(p.ok for p in [*both.values(), *best.values()])
+    for d, p in both.items():
+        assert p.criterion == 'anchor_similar_ics' and p.anchor is not None
+        model = aset.for_setting(d)
+        ratio = anchor_score(model, p.stance_s, p.flight_s, p.average_speed_mps, speed).goal_ratio
+        assert ratio == pytest.approx(p.anchor.goal_ratio, rel=1e-9)
+        assert best[d].anchor is not None
+        assert ratio <= 1.0 or ratio == pytest.approx(best[d].anchor.goal_ratio, rel=1e-9)
+    if all(p.anchor is not None and p.anchor.goal_ratio <= 1.0 for p in best.values()):
+        fb, fa = ([p[d].fixed_point for d in ('500k', '1M')] for p in (both, best))
+        assert ic_distance(fb[0], fb[1]) <= ic_distance(fa[0], fa[1]) + 1e-12  # type: ignore[arg-type]
