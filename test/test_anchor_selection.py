@@ -81,3 +81,35 @@ def test_planner_anchor_criterion_beats_every_independently_planned_candidate(sm
     assert ratio(plan) <= ratio(robust)
     with pytest.raises(ValueError, match='anchor model'):
         plan_running(robot, v, '1M', atlas=atlas, criterion='anchor')
+
+
+@pytest.mark.slow
+def test_plan_cli_criterion_anchor_reports_the_prediction(tmp_path, small_1m_atlas_file, capsys):
+    import json
+
+    import yaml
+
+    from tdrslip_core.atlas import Atlas
+    from tdrslip_core.params import RobotParams
+    from tdrslip_core.planner import plan_running
+    from tdrslip_ros.cli import main as cli_main
+
+    probe = plan_running(RobotParams(), 100.0, '1M', atlas=Atlas.load(small_1m_atlas_file))
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    v = 0.5 * (lo + hi)
+    runs = [AnchorSample(f'r{i}', 0.06, 0.06 + 0.01 * i, v, v, 0.6 + 0.01 * i, setting='1M')
+            for i in range(5)]
+    aset = fit_anchor_set(runs)
+    path = tmp_path / 'anchor.yaml'
+    path.write_text(yaml.safe_dump(aset.to_dict()))
+    args = ['plan', '--speed', repr(v), '--damper', '1M', '--atlas', str(small_1m_atlas_file),
+            '--criterion', 'anchor', '--anchor', str(path), '--json']
+    assert cli_main(args) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d['criterion'] == 'anchor' and d['anchor_template_speed_mps'] is None
+    expect = anchor_score(aset.for_setting('1M'), d['stance_s'], d['flight_s'], d['average_speed_mps'], v)
+    assert d['anchor_prediction']['robot_flight_fraction'] == pytest.approx(expect.robot_flight_fraction)
+    assert d['anchor_prediction']['goal_ratio'] == pytest.approx(expect.goal_ratio)
+    (tmp_path / 'bad.yaml').write_text('format: other\n')
+    assert cli_main([*args[:-2], str(tmp_path / 'bad.yaml'), '--json']) != 0
+    assert 'bad.yaml' in capsys.readouterr().err
