@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from tdrslip_core.anchor import AnchorModel, AnchorSample, AnchorSet, fit_anchor_set
+from tdrslip_core.anchor import POOLED, AnchorModel, AnchorSample, AnchorSet, fit_anchor_set
 from tdrslip_core.anchor_selection import FLIGHT_TOLERANCE, SPEED_TOLERANCE, anchor_score, choose_for_anchor
 
 # rho = 1.2 - 2 T_f (long flights underrun), FF_robot = 0.6 whatever the plan.
@@ -40,9 +40,9 @@ def test_choose_picks_the_least_goal_ratio_ties_to_robustness():
 @pytest.mark.slow
 def test_planner_anchor_criterion_beats_every_independently_planned_candidate(small_1m_atlas_file):
     """Per torque and landing-angle interval of the atlas, the most robust plan (criterion robust,
-    that torque and interval alone) is a
-    feasible candidate the criterion could have chosen: the anchor plan's predicted goal ratio,
-    recomputed from its own times, is no larger than any of theirs, and below the robust plan's."""
+    that torque and interval alone) is a feasible candidate the criterion could have chosen: the
+    anchor plan's predicted goal ratio, recomputed from its own times, is no larger than any of
+    theirs, and below the robust plan's."""
     from tdrslip_core.atlas import Atlas
     from tdrslip_core.params import RobotParams
     from tdrslip_core.planner import plan_running
@@ -60,14 +60,19 @@ def test_planner_anchor_criterion_beats_every_independently_planned_candidate(sm
         if len({round(p.flight_s, 6) for p in per_tau}) >= 2:
             break
     assert len({round(p.flight_s, 6) for p in per_tau}) >= 2
-    # A model under which the candidates differ: rho falls with the flight time, centred on theirs.
-    flights = sorted(p.flight_s for p in per_tau)
-    mid = 0.5 * (flights[0] + flights[-1])
-    runs = [AnchorSample(f'r{i}', 0.06, mid + d, v, v * (1.0 - 2.0 * d), 0.5 + 0.1 * i, setting='1M')
-            for i, d in enumerate((-0.02, -0.01, 0.0, 0.01, 0.02))]
-    aset = fit_anchor_set(runs)
-    assert isinstance(aset, AnchorSet)
-    model = aset.for_setting('1M')
+    # A model under which the robust plan is not the best for the anchor: the robot flies the
+    # flight fraction of the independent candidate farthest from the robust plan's, at the plan's speed.
+    robust = plan_running(robot, v, '1M', atlas=atlas)
+    assert robust.ok
+
+    def fraction(p):
+        return p.flight_s / p.period_s
+
+    ff = fraction(max(per_tau, key=lambda p: abs(fraction(p) - fraction(robust))))
+    assert abs(ff - fraction(robust)) > 0.005
+    model = AnchorModel(ratio_coef=(1.0, 0.0, 0.0), flight_coef=(ff, 0.0, 0.0), ratio_sd=0.0, flight_sd=0.0,
+                        stance_range_s=(0.0, 1.0), flight_range_s=(0.0, 1.0))
+    aset = AnchorSet({POOLED: model})
 
     def ratio(p):
         return anchor_score(model, p.stance_s, p.flight_s, p.average_speed_mps, v).goal_ratio
@@ -77,8 +82,7 @@ def test_planner_anchor_criterion_beats_every_independently_planned_candidate(sm
     assert plan.average_speed_mps == pytest.approx(v, rel=1e-5)
     assert plan.anchor.goal_ratio == pytest.approx(ratio(plan), rel=1e-6)
     assert ratio(plan) <= min(ratio(p) for p in per_tau) + 1e-6
-    robust = plan_running(robot, v, '1M', atlas=atlas)
-    assert ratio(plan) <= ratio(robust)
+    assert ratio(plan) < ratio(robust)
     with pytest.raises(ValueError, match='anchor model'):
         plan_running(robot, v, '1M', atlas=atlas, criterion='anchor')
 
