@@ -83,6 +83,13 @@ def test_planner_anchor_criterion_beats_every_independently_planned_candidate(sm
     assert plan.anchor.goal_ratio == pytest.approx(ratio(plan), rel=1e-6)
     assert ratio(plan) <= min(ratio(p) for p in per_tau) + 1e-6
     assert ratio(plan) < ratio(robust)
+    # The planner node's index gives the same answer.
+    from tdrslip_core.planner_index import PlannerIndex
+
+    same = PlannerIndex(robot, atlas, dampers=('1M',)).plan(v, '1M', 'anchor', anchor=aset)
+    assert same.fixed_point is not None and plan.fixed_point is not None
+    assert same.fixed_point.beta == plan.fixed_point.beta
+    assert same.fixed_point.params.tau == plan.fixed_point.params.tau
     with pytest.raises(ValueError, match='anchor model'):
         plan_running(robot, v, '1M', atlas=atlas, criterion='anchor')
 
