@@ -23,7 +23,9 @@ acceleration on the recirculating leg's mass (``body_load_torque``, 'hip_torque_
 friction demand (peak |Fx| / Fy of the stance against the rim's times the ground's coefficient),
 preferred lower among near-equally robust candidates. Criteria: 'robust' (largest stability
 margin) or 'similar_ics' (the paper's choice: across the leg settings of SIMILAR_ICS_DAMPERS at
-one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``).
+one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``) or 'anchor'
+(the identified anchor model's best predicted robot run, ``tdrslip_core.planning.anchor_selection``) or
+'anchor_similar_ics' (similar ICs among each setting's anchor-good points, goal ratio <= 1).
 
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
@@ -34,7 +36,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -52,6 +54,13 @@ from tdrslip_core.maps.return_map import (
     newton_refine,
 )
 from tdrslip_core.model.params import ModelParams, RobotParams
+from tdrslip_core.planning.anchor import AnchorSet
+from tdrslip_core.planning.anchor_selection import (
+    SPEED_TOLERANCE,
+    AnchorScore,
+    anchor_score,
+    choose_for_anchor,
+)
 from tdrslip_core.planning.gait import GaitError, leg_cycle, plan_from_fixed_point
 
 SPEED_RTOL = 1e-6
@@ -63,7 +72,12 @@ RECIRCULATION_SHAPES = (2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0)
 #: Candidates whose robustness is within this of the best count as equally robust; among them
 #: the lowest friction demand wins (friction is a soft limit).
 ROBUSTNESS_TIE = 0.02
-CRITERIA = ('robust', 'similar_ics')
+CRITERIA = ('robust', 'similar_ics', 'anchor', 'anchor_similar_ics')
+#: The criteria that need an anchor model.
+ANCHOR_CRITERIA = ('anchor', 'anchor_similar_ics')
+#: Criterion 'anchor': template-corrected speeds (request / rho) it also searches when the best
+#: point at the request predicts the speed goal missed (rho depends on the plan, so iterated).
+ANCHOR_TEMPLATE_STEPS = 3
 #: Stance samples of a plan's stride (gait.plan_from_fixed_point's default).
 PLAN_SAMPLES = 201
 #: The paper's three leg settings, planned together by the similar-ICs criterion.
@@ -246,6 +260,7 @@ class Plan:
     feasible_intervals_mps: tuple[tuple[float, float], ...] = ()
     limits: LimitsReport | None = None  # None: planned without robot limits
     criterion: str = 'robust'
+    anchor: AnchorScore | None = None  # criterion 'anchor': the model's prediction for the robot
 
     @property
     def recirculation_shape(self) -> float:
@@ -712,7 +727,7 @@ def _most_robust(options: list[tuple[FixedPoint, LimitsReport | None]]
 
 
 def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsReport | None,
-            criterion: str, note: str = '') -> Plan:
+            criterion: str, note: str = '', anchor: AnchorScore | None = None) -> Plan:
     robot_used = _robot_of(fp, search.base)
     full = fixed_point_at(fp.params, fp.beta, fp.v, fp.alpha)
     from tdrslip_core.model.stride import simulate_stride
@@ -725,7 +740,39 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
     feasible = (iv[0][0], iv[-1][1]) if iv else None
     return Plan(True, 'ok', f'{full.stability} fixed point at {speed_mps:g} m/s{note}', speed_mps,
                 search.label, robot_used, feasible, full, feasible_intervals_mps=tuple(iv),
-                limits=report, criterion=criterion)
+                limits=report, criterion=criterion, anchor=anchor)
+
+
+def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet, again: Any
+                ) -> tuple[_Search, tuple[FixedPoint, LimitsReport | None], AnchorScore]:
+    """The least predicted goal ratio among the feasible points at the request and, while the
+    best predicts the speed goal missed, at the template speed request / rho(best) (``again(v)``:
+    the search at v), up to ANCHOR_TEMPLATE_STEPS such speeds."""
+    model = anchor.for_setting(search.label)
+    ts = search.base.time_scale
+
+    def score(o: tuple[_Search, tuple[FixedPoint, LimitsReport | None]]) -> AnchorScore:
+        fp = o[1][0]
+        st = fp.stride
+        assert st is not None
+        return anchor_score(model, st.stance_time * ts, st.flight_time * ts,
+                            fp.average_speed * search.base.speed_scale, speed_mps)
+
+    pool = [(search, o) for o in _feasible(search)]
+    best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
+    tried = [speed_mps]
+    for _ in range(ANCHOR_TEMPLATE_STEPS):
+        if abs(sc.speed_error) <= SPEED_TOLERANCE:
+            break
+        v_t = sc.request_mps / (sc.robot_speed_mps / (best[1][0].average_speed * search.base.speed_scale))
+        if any(abs(v_t - v) <= 1e-3 * speed_mps for v in tried):
+            break
+        tried.append(v_t)
+        more: _Search = again(v_t)
+        if more.refusal is None:
+            pool += [(more, o) for o in _feasible(more)]
+            best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
+    return best[0], best[1], sc
 
 
 def damper_label(damper: str | float) -> str:
@@ -750,7 +797,7 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
                  atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                  betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
                  criterion: str = 'robust', shapes: Sequence[float] = RECIRCULATION_SHAPES,
-                 tau_rise: float = 0.0) -> Plan:
+                 tau_rise: float = 0.0, anchor: AnchorSet | None = None) -> Plan:
     """The stable fixed point running at ``speed_mps`` with ``damper`` that ``criterion`` picks.
 
     ``robot`` gives mass, geometry and k_t; its c_t and tau are replaced by the damper's
@@ -758,26 +805,52 @@ def plan_running(robot: RobotParams, speed_mps: float, damper: str | float, *,
     (``RobotParams.tau_rise_s``; 0: full torque at touchdown). With ``limits`` only points the
     robot can execute qualify (module docstring), each with the best of the recirculation
     ``shapes``. criterion 'robust': the largest stability margin; 'similar_ics': this damper's
-    member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``). Raises
+    member of ``plan_similar_ics`` over SIMILAR_ICS_DAMPERS (and ``damper``); 'anchor': the least
+    predicted goal ratio of ``anchor``'s model for the damper (required then). Raises
     ValueError only for malformed input (NaN, negative speed, unknown damper or criterion); an
     infeasible request returns ``ok=False`` with a reason.
     """
     check_criterion(criterion)
-    if criterion == 'similar_ics':
+    check_anchor(criterion, anchor)
+    if criterion in ('similar_ics', 'anchor_similar_ics'):
         return plan_similar_ics(robot, speed_mps, similar_ics_dampers(damper), atlas=atlas, taus=taus,
-                                betas=betas, limits=limits, shapes=shapes,
-                                tau_rise=tau_rise)[damper_label(damper)]
-    search = _search(robot, speed_mps, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
-                     shapes=shapes, tau_rise=tau_rise)
-    return plan_robust(search, speed_mps)
+                                betas=betas, limits=limits, shapes=shapes, tau_rise=tau_rise,
+                                anchor=anchor if criterion == 'anchor_similar_ics' else None
+                                )[damper_label(damper)]
 
+    def at(v: float) -> _Search:
+        return _search(robot, v, damper, atlas=atlas, taus=taus, betas=betas, limits=limits,
+                       shapes=shapes, tau_rise=tau_rise)
 
+    if criterion == 'anchor':
+        assert anchor is not None
+        return plan_anchor(at(speed_mps), speed_mps, anchor, at)
+    return plan_robust(at(speed_mps), speed_mps)
 def plan_robust(search: _Search, speed_mps: float) -> Plan:
     """The 'robust' criterion's answer from a search: its refusal or its most robust point."""
     if search.refusal is not None:
         return search.refusal
     fp, report = _most_robust(_feasible(search))
     return _finish(search, speed_mps, fp, report, 'robust')
+
+
+def check_anchor(criterion: str, anchor: AnchorSet | None) -> None:
+    if criterion in ANCHOR_CRITERIA and anchor is None:
+        msg = f'criterion = {criterion!r} needs an anchor model (anchor=)'
+        raise ValueError(msg)
+
+
+def plan_anchor(search: _Search, speed_mps: float, anchor: AnchorSet,
+                again: Callable[[float], _Search]) -> Plan:
+    """The 'anchor' criterion's answer from the search at the request (``again(v)``: the
+    search at template speed v): its refusal or the least predicted goal ratio."""
+    if search.refusal is not None:
+        return replace(search.refusal, criterion='anchor')
+    chosen, (fp, report), score = _for_anchor(search, speed_mps, anchor, again)
+    template = fp.average_speed * chosen.base.speed_scale
+    note = (f' (anchor: template {template:.4g} m/s, robot predicted {score.robot_speed_mps:.3g} m/s, '
+            f'flight {score.robot_flight_fraction:.2f}, the plan\'s {score.plan_flight_fraction:.2f})')
+    return _finish(chosen, speed_mps, fp, report, 'anchor', note, anchor=score)
 
 
 def ic_distance(a: FixedPoint, b: FixedPoint) -> float:
@@ -793,24 +866,38 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
                      *, atlas: Atlas | None = None, taus: Sequence[float] | None = None,
                      betas: Sequence[float] | None = None, limits: RobotLimits | None = None,
                      shapes: Sequence[float] = RECIRCULATION_SHAPES,
-                     tau_rise: float = 0.0) -> dict[str, Plan]:
+                     tau_rise: float = 0.0, anchor: AnchorSet | None = None) -> dict[str, Plan]:
     """The paper's choice (Section IV): one feasible stable fixed point per leg setting at
     ``speed_mps``, the set whose touchdown states (v, alpha, beta) are closest - the smallest sum
     of pairwise ``ic_distance``; ties go to the larger summed robustness. A setting with no
-    feasible point gets its refusal and the others are matched among themselves. Keys: the
-    damper labels."""
+    feasible point gets its refusal and the others are matched among themselves. With ``anchor``
+    (criterion 'anchor_similar_ics') only each setting's anchor-good points (predicted goal ratio
+    <= 1) take part, or its least goal ratio one when it has none. Keys: the damper labels."""
     searches = {}
     for d in dampers:
         srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits,
                        shapes=shapes, tau_rise=tau_rise)
         searches[srch.label] = srch
-    return similar_ics_plans(searches, speed_mps)
+    return similar_ics_plans(searches, speed_mps, anchor=anchor)
 
 
-def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float) -> dict[str, Plan]:
+def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
+                      anchor: AnchorSet | None = None) -> dict[str, Plan]:
     """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels)."""
     options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
-    out: dict[str, Plan] = {k: replace(srch.refusal, criterion='similar_ics')
+    criterion = 'similar_ics' if anchor is None else 'anchor_similar_ics'
+    scores: dict[int, AnchorScore] = {}
+    if anchor is not None:
+        for k, opts in options.items():
+            model, ts = anchor.for_setting(k), searches[k].base.time_scale
+            for o in opts:
+                st = o[0].stride
+                assert st is not None
+                scores[id(o[0])] = anchor_score(model, st.stance_time * ts, st.flight_time * ts,
+                                                speed_mps, speed_mps)
+            good = [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
+            options[k] = good or [min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))]
+    out: dict[str, Plan] = {k: replace(srch.refusal, criterion=criterion)
                             for k, srch in searches.items() if srch.refusal is not None}
     if not options:
         return out
@@ -827,5 +914,5 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float) -> dict
     for k, i in zip(keys, best[2], strict=True):
         fp, report = options[k][i]
         note = f' (similar ICs across {", ".join(keys)}: summed distance {spread:.3g})'
-        out[k] = _finish(searches[k], speed_mps, fp, report, 'similar_ics', note)
+        out[k] = _finish(searches[k], speed_mps, fp, report, criterion, note, anchor=scores.get(id(fp)))
     return out

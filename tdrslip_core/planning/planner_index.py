@@ -20,16 +20,19 @@ from collections.abc import Iterable, Sequence
 from tdrslip_core.damper import DAMPER_PRESETS
 from tdrslip_core.maps.atlas import Atlas
 from tdrslip_core.model.params import RobotParams
+from tdrslip_core.planning.anchor import AnchorSet
 from tdrslip_core.planning.planner import (
     RECIRCULATION_SHAPES,
     Branches,
     Plan,
     RobotLimits,
     _Search,
+    check_anchor,
     check_criterion,
     check_speed,
     damper_branches,
     damper_label,
+    plan_anchor,
     plan_robust,
     search_at_speed,
     similar_ics_dampers,
@@ -91,16 +94,24 @@ class PlannerIndex:
         self._searches.move_to_end(key)
         return got
 
-    def plan(self, speed_mps: float, damper: str | float, criterion: str = 'robust') -> Plan:
+    def plan(self, speed_mps: float, damper: str | float, criterion: str = 'robust',
+             anchor: AnchorSet | None = None) -> Plan:
         """``plan_running``'s answer for this index's robot, atlas and limits (same errors)."""
         check_criterion(criterion)
+        check_anchor(criterion, anchor)
         check_speed(speed_mps)
-        if criterion == 'similar_ics':
+        if criterion in ('similar_ics', 'anchor_similar_ics'):
             searches = {}
             for d in similar_ics_dampers(damper):
                 srch = self._search(speed_mps, d)
                 searches[srch.label] = srch
-            return similar_ics_plans(searches, speed_mps)[damper_label(damper)]
+            return similar_ics_plans(searches, speed_mps,
+                                     anchor=anchor if criterion == 'anchor_similar_ics' else None
+                                     )[damper_label(damper)]
+        if criterion == 'anchor':
+            assert anchor is not None
+            return plan_anchor(self._search(speed_mps, damper), speed_mps, anchor,
+                               lambda v: self._search(v, damper))
         return plan_robust(self._search(speed_mps, damper, robust_only=True), speed_mps)
 
     def feasible_intervals_mps(self, damper: str | float) -> tuple[tuple[float, float], ...]:

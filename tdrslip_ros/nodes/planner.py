@@ -60,8 +60,16 @@ bad params file stops the node at start-up with a one-line error naming the key,
   (read-only, default 1.0 as config/sim.yaml): the robot's limits; a plan must keep the hip
   speed and torque over the whole leg cycle within them (refusal: 'exceeds_robot_limits', naming
   the binding limit); friction demand is reported.
-- criterion (read-only): 'robust' (largest stability margin) or 'similar_ics' (the touchdown
-  state closest to the other leg settings' at the speed, the paper's choice).
+- criterion (read-only): 'robust' (largest stability margin), 'similar_ics' (the touchdown
+  state closest to the other leg settings' at the speed, the paper's choice) or 'anchor' (the plan
+  whose robot run the anchor model predicts closest to the request and to its own flight
+  fraction, tdrslip_core.planning.anchor_selection) or 'anchor_similar_ics' (similar ICs among the
+  anchor-good points); /plan/summary then adds anchor_robot_speed_mps,
+  anchor_robot_flight_fraction, anchor_goal_ratio, anchor_inside).
+- anchor (path; default the installed config/anchor.yaml next to robot.yaml, `tdrslip anchor
+  identify`): the anchor model of those criteria, loaded at start-up when that is the criterion
+  (a bad file stops the node naming it). Settable: a new file is checked and used from the next
+  request on; a bad one is refused naming it, and the model in use stays.
 The initial speed and damper are planned at start-up; infeasible: exit 2 naming ``speed`` (after an
 atlas build: the summary's state 'failed' with that reason).
 
@@ -106,9 +114,20 @@ from hexapod_sim_node.robot_model import LegGeometry
 from tdrslip_core.damper import DAMPER_PRESETS, DamperError, resolve_damper
 from tdrslip_core.maps.atlas import Atlas, AtlasError
 from tdrslip_core.model.params import RobotParams
+from tdrslip_core.planning.anchor import AnchorError, AnchorSet
 from tdrslip_core.planning.gait import GaitError, plan_from_fixed_point
-from tdrslip_core.planning.planner import CRITERIA, Plan, RobotLimits, robustness, similar_ics_dampers
+from tdrslip_core.planning.planner import (
+    ANCHOR_CRITERIA,
+    CRITERIA,
+    Plan,
+    RobotLimits,
+    robustness,
+    similar_ics_dampers,
+)
 from tdrslip_core.planning.planner_index import PlannerIndex
+from tdrslip_ros.cli import CliError
+from tdrslip_ros.cli.anchor import default_path as default_anchor_path
+from tdrslip_ros.cli.anchor import load_model as load_anchor_model
 from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits
 from tdrslip_ros.graph import (
     LATCHED_QOS,
@@ -217,6 +236,11 @@ class PlannerNode(Node):
                         'torque; 0 = full torque at touchdown',
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=1.0)]))
         self._tau_rise = float(self.get_parameter('tau_rise').value)
+        self.declare_parameter('anchor', str(default_anchor_path()), ParameterDescriptor(
+            type=ParameterType.PARAMETER_STRING,
+            description="anchor model file (tdrslip anchor identify) of criterion 'anchor'; a new "
+                        'file is used from the next request on'))
+        self._anchor: AnchorSet | None = None
 
         self._robot = self._robot_params()
         self._limits = self._robot_limits()
@@ -224,6 +248,12 @@ class PlannerNode(Node):
         if self._criterion not in CRITERIA:
             msg = f"parameter 'criterion' = {self._criterion!r} must be one of {', '.join(CRITERIA)}"
             raise StartupError(msg)
+        if self._criterion in ANCHOR_CRITERIA:
+            anchor_path = str(self.get_parameter('anchor').value)
+            try:
+                self._anchor = self._load_anchor(anchor_path)
+            except (AnchorError, CliError) as exc:
+                raise StartupError(f"parameter 'anchor': {exc}") from None
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._index: PlannerIndex | None = None
@@ -394,7 +424,8 @@ class PlannerNode(Node):
         # request, so start-up costs one damper's part (each is seconds on a loaded machine). An
         # atlas of another robot is not used (each damper is searched afresh): nothing ahead.
         damper = self.get_parameter('damper').value
-        ahead = similar_ics_dampers(damper) if self._criterion == 'similar_ics' else (damper,)
+        similar = self._criterion in ('similar_ics', 'anchor_similar_ics')
+        ahead = similar_ics_dampers(damper) if similar else (damper,)
         if atlas_cache.matches(atlas, self._robot.to_model()):
             ahead = ()
         index = PlannerIndex(self._robot, atlas, limits=self._limits, tau_rise=self._tau_rise,
@@ -404,7 +435,16 @@ class PlannerNode(Node):
 
     def _plan_for(self, speed: float, damper: Any) -> Plan:
         assert self._index is not None
-        return self._index.plan(speed, damper, self._criterion)
+        return self._index.plan(speed, damper, self._criterion, anchor=self._anchor)
+
+    @staticmethod
+    def _load_anchor(path: str) -> AnchorSet:
+        """The anchor model file; AnchorError / CliError name the file."""
+        if not path:
+            msg = "'' is not an anchor model file"
+            raise AnchorError(msg)
+        model: AnchorSet = load_anchor_model(Path(path))
+        return model
 
     def _load_atlas(self, path: str) -> Atlas:
         try:
@@ -444,6 +484,18 @@ class PlannerNode(Node):
                     'c_t >= 0 N m s/rad'))
         if not self._serving:
             return self._check_request(values)
+        if 'anchor' in values:
+            try:
+                anchor = self._load_anchor(str(values['anchor']))
+            except (AnchorError, CliError) as exc:
+                reason = f"parameter 'anchor': {exc}; the anchor model in use stays"
+                self.get_logger().warning(f'refused: {reason}')
+                return SetParametersResult(successful=False, reason=reason)
+            if any(name in values for name in REQUEST_PARAMETERS):
+                return SetParametersResult(successful=False, reason=(
+                    "parameter 'anchor': set it on its own, not with speed or damper"))
+            self._anchor = anchor
+            return SetParametersResult(successful=True)
         if not any(name in values for name in REQUEST_PARAMETERS):
             return SetParametersResult(successful=True)
         check = self._check_request(values)  # cheap checks first, whether busy or not
@@ -625,6 +677,7 @@ class PlannerNode(Node):
             'atlas': self._atlas_path,
             'criterion': plan.criterion,
             **(limits_values(plan.limits) if plan.limits is not None else {}),
+            **(_anchor_values(plan) if plan.anchor is not None else {}),
         }
         traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
                                                  stamp=self.get_clock().now().to_msg())
@@ -637,6 +690,16 @@ class PlannerNode(Node):
             f'{math.degrees(fp.beta):.2f} deg, tau~ {m.tau:.4g}, {fp.stability}, max|lambda| '
             f'{max(abs(e) for e in fp.eigenvalues):.3f}, period {plan.period_s * 1e3:.1f} ms '
             f'(planned in {seconds:.2f} s)')
+
+
+def _anchor_values(plan: Plan) -> dict[str, str]:
+    """Criterion 'anchor': what the model predicts the robot does with the plan."""
+    a = plan.anchor
+    assert a is not None
+    return {'anchor_robot_speed_mps': _num(a.robot_speed_mps),
+            'anchor_robot_flight_fraction': _num(a.robot_flight_fraction),
+            'anchor_plan_flight_fraction': _num(a.plan_flight_fraction),
+            'anchor_goal_ratio': _num(a.goal_ratio), 'anchor_inside': str(a.inside).lower()}
 
 
 def _raise_interrupt(signum: int, frame: Any) -> None:
