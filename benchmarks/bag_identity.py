@@ -13,7 +13,9 @@ are: the graph is several processes, so what differs between runs of the same co
 - when the recorder received each message (log_time, publish_time, and metadata.yaml's start and
   duration, which follow from them), in the sim time of a 100 Hz /clock;
 - /tf and /tf_static, which the recorder derives from the messages in the order they arrive: the
-  same transforms, in another order;
+  same transforms, in another order (/tf_static re-sends the whole static set each time: its last
+  message is compared, and the count);
+- the order of the topics in metadata.yaml (the recorder's discovery order);
 - /plan/trajectory's header.stamp: the planner stamps a plan with the wall time it was made;
 - /diagnostics' real_time_factor and process_cpu_s: the simulator's measurements of the machine.
 EQUIVALENT: apart from those, every topic has the same messages (CDR bytes) in the same order, and
@@ -84,13 +86,15 @@ def _mcap_contents(path: Path) -> dict[str, Any]:
 
 #: Fields that carry wall-clock or machine measurements (see the module docstring).
 WALL_CLOCK_KEYS = frozenset({'real_time_factor', 'process_cpu_s'})
-UNORDERED_TOPICS = frozenset({'/tf', '/tf_static'})
+UNORDERED_TOPICS = frozenset({'/tf'})
 
 
 def _normalised(topic: str, msgtype: str, data: list[bytes]) -> list[Any]:
     """The messages of one topic with the run-dependent parts removed (module docstring)."""
     if topic in UNORDERED_TOPICS:
         return sorted(data)
+    if topic == '/tf_static':
+        return [len(data), data[-1] if data else b'']
     if topic not in ('/plan/trajectory', '/diagnostics'):
         return data
     from rosbags.typesys import Stores, get_typestore
@@ -150,6 +154,21 @@ def _bags(root: Path) -> dict[str, Path]:
 _METADATA_TIMES = ('nanoseconds_since_epoch:', 'nanoseconds:')  # start and duration: receive times
 
 
+def _metadata_without_times(path: Path) -> Any:
+    """metadata.yaml without its receive times, the topics in name order."""
+    import yaml
+
+    info = yaml.safe_load(path.read_text())['rosbag2_bagfile_information']
+    for key in ('duration', 'starting_time'):
+        info.pop(key, None)
+    for f in info.get('files', []):
+        f.pop('duration', None)
+        f.pop('starting_time', None)
+    info['topics_with_message_count'] = sorted(info.get('topics_with_message_count', []),
+                                               key=lambda e: e['topic_metadata']['name'])
+    return info
+
+
 def compare_bag_dirs(a: Path, b: Path) -> tuple[str, list[str]]:
     verdicts: list[str] = []
     notes: list[str] = []
@@ -160,11 +179,10 @@ def compare_bag_dirs(a: Path, b: Path) -> tuple[str, list[str]]:
     elif fa.is_file() and fa.read_bytes() != fb.read_bytes():
         la, lb = fa.read_text().splitlines(), fb.read_text().splitlines()
         changed = [(x.strip(), y.strip()) for x, y in zip(la, lb, strict=False) if x != y]
-        times_only = len(la) == len(lb) and all(
-            x.startswith(_METADATA_TIMES) and y.startswith(_METADATA_TIMES) for x, y in changed)
-        verdicts.append('EQUIVALENT' if times_only else 'DIFFER')
+        same = _metadata_without_times(fa) == _metadata_without_times(fb)
+        verdicts.append('EQUIVALENT' if same else 'DIFFER')
         notes.append(f'metadata.yaml: {len(changed)} lines differ'
-                     + (' (start and duration only)' if times_only else f', e.g. {changed[:2]}'))
+                     + (' (start, duration, topic order only)' if same else f', e.g. {changed[:2]}'))
     ma, mb = sorted(p.name for p in a.glob('*.mcap')), sorted(p.name for p in b.glob('*.mcap'))
     if ma != mb:
         verdicts.append('DIFFER')
