@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -25,7 +26,10 @@ def main() -> None:
     ap.add_argument('--states', type=int, default=3000)
     ap.add_argument('--repeat', type=int, default=7)
     args = ap.parse_args()
-    spec = importlib.util.spec_from_file_location('old_kernel', f'{args.old_tree}/tdrslip_core/_kernel.py')
+    # The kernel's place in the other tree: tdrslip_core/model/kernel.py, or _kernel.py before issue 14.
+    where = [Path(args.old_tree, 'tdrslip_core', *p) for p in (('model', 'kernel.py'), ('_kernel.py',))]
+    path = next((p for p in where if p.is_file()), where[0])
+    spec = importlib.util.spec_from_file_location('old_kernel', path)
     assert spec is not None and spec.loader is not None
     old = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(old)
