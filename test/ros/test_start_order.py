@@ -167,8 +167,9 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     with AnyReader([bag]) as reader:
         counts = {c.topic: c.msgcount for c in reader.connections}
         odom = [c for c in reader.connections if c.topic == '/odom']
+        # connections=[] would mean every topic to rosbags: only read /odom when the bag has it.
         bag_x = [reader.deserialize(raw, c.msgtype).pose.pose.position.x
-                 for c, _, raw in reader.messages(connections=odom)]
+                 for c, _, raw in reader.messages(connections=odom)] if odom else []
     # The robot ran forward, seen by the observer or in the bag: a simulator started last runs at
     # once, and on a loaded machine DDS discovery can take longer than its 2 s run for one of them.
     moved = [xs[-1] - xs[0] for xs in (observer.x, bag_x) if xs]
