@@ -69,7 +69,8 @@ Publishes (stamps are sim time; rates in sim time, from config/sim.yaml)
   uncovered_s, command_waits and command_wait_wall_s (how often and how long, in wall time, the
   loop waited for the gait node's next window: time the real-time factor does not count against
   the simulator), seed, damper; with a set disturbance (config/sim.yaml, issue 15) also
-  disturbance_step_down / _friction_patch / _push (what and where) and push_steps_applied.
+  disturbance_step_down / _friction_patch / _push (what and where) and push_steps_applied. The
+  final status also has distance_x_m and distance_y_m: the body's displacement from its spawn point.
 Sensor topics are KEEP_LAST 10000 (10 s at 1 kHz), RELIABLE (``reliable_sensors``, default) or BEST_EFFORT.
 No /tf over DDS (no tf2_msgs type support is installable); the recorder writes /tf and /tf_static
 into its bags from /robot_description, /odom, /joint_states and /force_plates (tdrslip_ros.io.tf_frames).
@@ -420,6 +421,10 @@ class HexapodSimNode(Node):
             values['push_steps_applied'] = str(self.world.push_steps)
         if end_reason:
             values['end_reason'] = end_reason
+            # Where the body ended, from where it was spawned: a run's distance even for a
+            # subscriber that joined too late for /odom.
+            values['distance_x_m'] = f'{self.world.base_position[0] - self.world.spawn_xy[0]:.6f}'
+            values['distance_y_m'] = f'{self.world.base_position[1] - self.world.spawn_xy[1]:.6f}'
         status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = _stamp(steps * self._step_ns)

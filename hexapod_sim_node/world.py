@@ -332,6 +332,7 @@ class World:
         a = math.radians(s.initial_angle_noise_deg)
         rpy = (a * noise[2], a * noise[3], math.radians(s.initial_yaw_deg) + a * noise[4])
         orn = pb.getQuaternionFromEuler(rpy)
+        self.spawn_xy = (x, y)
         self.robot = pb.loadURDF(str(self.urdf_path), [x, y, 1.0], orn, useFixedBase=fixed_base,
                                  flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
         names = {pb.getJointInfo(self.robot, j, physicsClientId=c)[1].decode(): j

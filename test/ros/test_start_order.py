@@ -170,10 +170,12 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
         # connections=[] would mean every topic to rosbags: only read /odom when the bag has it.
         bag_x = [reader.deserialize(raw, c.msgtype).pose.pose.position.x
                  for c, _, raw in reader.messages(connections=odom)] if odom else []
-    # The robot ran forward, seen by the observer or in the bag: a simulator started last runs at
-    # once, and on a loaded machine DDS discovery can take longer than its 2 s run for one of them.
-    moved = [xs[-1] - xs[0] for xs in (observer.x, bag_x) if xs]
-    assert moved and max(moved) > 0.1, ('the robot did not move forward', moved)
+    # The robot ran forward: by the simulator's final status (latched, so seen however late the
+    # observer matched), and by /odom where the observer or the bag saw the whole run.
+    assert float(final['distance_x_m']) > 0.2, ('the robot did not move forward', final)
+    assert abs(float(final['distance_y_m'])) < float(final['distance_x_m']), final
+    moved = [xs[-1] - xs[0] for xs in (observer.x, bag_x) if len(xs) >= 250 * DURATION_S * 0.99]
+    assert all(m == pytest.approx(float(final['distance_x_m']), abs=0.1) for m in moved), (moved, final)
     for topic in ('/plan/summary', '/plan/trajectory', '/gait/status', '/hip_trajectory'):  # latched
         assert counts.get(topic, 0) > 0, (topic, counts)
     # A recorder started after the simulator may find the (2 s) run over; started before it, it
