@@ -52,6 +52,10 @@ def register(subparsers: Any) -> None:
                    help='extra parameter for one node of every experiment, e.g. experiment:duration_s:=2; '
                         'repeatable')
     r.add_argument('--no-analysis', action='store_true', help='skip the analysis and the table')
+    r.add_argument('--fresh-graph', action='store_true',
+                   help='start every node from its executable and let every planner index its atlas (by '
+                        'default the nodes are forked from one warm process and the planners share their '
+                        'index: the same bags, without the start-up cost)')
     r.set_defaults(func=cmd_run)
 
 
@@ -76,7 +80,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the running run as Ctrl-C does
     try:
         result = run_campaign(configs, out, runs=args.runs, all_runs=args.all, force=args.force,
-                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param)
+                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param,
+                              fresh_graph=args.fresh_graph)
     except KeyboardInterrupt:
         print(f'tdrslip campaign: interrupted; finished runs are kept in {out} - run the same command '
               f'again to continue', file=sys.stderr)

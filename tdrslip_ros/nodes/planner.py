@@ -86,8 +86,10 @@ node with exit 0 at any moment, also during a search (see `main`).
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
+import pickle
 import signal
 import subprocess
 import sys
@@ -141,7 +143,7 @@ from tdrslip_ros.io import params_files
 from tdrslip_ros.nodes import spinning
 from tdrslip_ros.nodes.plan_msgs import limits_values, make_plan_messages
 from tdrslip_ros.orchestration import atlas_cache
-from tdrslip_ros.orchestration.experiment import _die_with
+from tdrslip_ros.orchestration.experiment import INDEX_CACHE_ENV, _die_with
 
 NODE_NAME = PLANNER_NODE
 EXIT_BAD_PARAMS = params_files.EXIT_BAD_PARAMS
@@ -257,6 +259,7 @@ class PlannerNode(Node):
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._index: PlannerIndex | None = None
+        self._index_file: Path | None = None
         self._builder: subprocess.Popen[bytes] | None = None
         self._build_error = ''
         if path:
@@ -301,6 +304,7 @@ class PlannerNode(Node):
             msg = f"parameters 'speed' = {speed!r}, 'damper' = {damper!r}: planning failed: {exc}"
             raise StartupError(msg) from None
         self._remember(plan, damper)
+        self._store_index()
         if not plan.ok:
             msg = f"parameter 'speed' = {speed!r} m/s: {self._refusal(plan)}"
             raise StartupError(msg)
@@ -428,10 +432,57 @@ class PlannerNode(Node):
         ahead = similar_ics_dampers(damper) if similar else (damper,)
         if atlas_cache.matches(atlas, self._robot.to_model()):
             ahead = ()
+        self._index_file = self._index_cache_file(ahead)
+        if self._index_file is not None and self._index_file.is_file():
+            try:
+                with self._index_file.open('rb') as f:
+                    cached = pickle.load(f)
+                if isinstance(cached, PlannerIndex):
+                    self.get_logger().info(f'atlas index from {self._index_file} in '
+                                           f'{time.perf_counter() - t0:.2f} s')
+                    return cached
+            except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
+                self.get_logger().warning(f'atlas index {self._index_file} unreadable ({exc}): '
+                                          'indexing afresh')
         index = PlannerIndex(self._robot, atlas, limits=self._limits, tau_rise=self._tau_rise,
                              dampers=ahead)
         self.get_logger().info(f'atlas indexed by damper in {time.perf_counter() - t0:.2f} s')
         return index
+
+    def _index_cache_file(self, ahead: Sequence[Any]) -> Path | None:
+        """Where this start's index is shared ($TDRSLIP_PLANNER_INDEX_CACHE: a private directory the
+        campaign makes for its own runs; unset: every start indexes afresh), keyed by everything the
+        index depends on: the atlas file's bytes, the robot, its limits, tau_rise, the dampers indexed
+        ahead and the model code (tdrslip_core's sources), so a file found there is this very index."""
+        directory = os.environ.get(INDEX_CACHE_ENV, '')
+        if not directory or not self._atlas_path:
+            return None
+        import tdrslip_core
+
+        h = hashlib.sha256()
+        try:
+            h.update(Path(self._atlas_path).read_bytes())
+            for source in sorted(Path(tdrslip_core.__file__).parent.rglob('*.py')):
+                h.update(source.read_bytes())
+        except OSError:
+            return None
+        h.update(repr((self._robot, self._limits, self._tau_rise, tuple(map(repr, ahead)))).encode())
+        return Path(directory) / f'planner-index-{h.hexdigest()[:24]}.pickle'
+
+    def _store_index(self) -> None:
+        """Share the index, with its searches for the start-up request, for the next start with the
+        same inputs (`_index_cache_file`); written whole or not at all."""
+        target = self._index_file
+        if target is None or self._index is None:
+            return
+        tmp = target.with_name(f'{target.name}.{os.getpid()}.tmp')
+        try:
+            with tmp.open('wb') as f:
+                pickle.dump(self._index, f, protocol=pickle.HIGHEST_PROTOCOL)
+            os.replace(tmp, target)
+        except (OSError, pickle.PicklingError) as exc:
+            self.get_logger().warning(f'atlas index not shared ({exc})')
+            tmp.unlink(missing_ok=True)
 
     def _plan_for(self, speed: float, damper: Any) -> Plan:
         assert self._index is not None

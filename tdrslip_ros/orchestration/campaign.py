@@ -15,6 +15,13 @@ no MCAP footer) it is salvaged (tdrslip_ros.io.bags.salvage: the bag becomes the
 the raw file is kept as ``bag.partial/*.mcap.partial`` so the analysis does not read it twice).
 The campaign goes on.
 
+Fast path (default; ``fresh_graph`` for the old one): `WarmStart` forks every run's nodes from one
+zygote (tdrslip_ros.orchestration.zygote: the node processes without their interpreter start and
+imports) and gives the planners one private directory to share their atlas index (the first run's
+planner makes it, the next ones load it). Each run is still its own graph of four fresh node
+processes in a domain of its own, so its bag is what a fresh graph records (benchmarks/bag_identity.py:
+EQUIVALENT; test/ros/test_campaign_warm.py).
+
 Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
 interrupted; it is re-raised here so the caller stops with every finished run kept.
 
@@ -25,11 +32,13 @@ analyze`` command) over every experiment folder of OUT that holds a bag.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import shutil
 import sys
+import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -43,6 +52,7 @@ from tdrslip_ros.orchestration.experiment import (
     run_once,
     with_params,
 )
+from tdrslip_ros.orchestration.zygote import Zygote, ZygoteError
 
 #: runs per experiment of the default campaign: 6 experiments x 3 runs took 207 s of wall time on 2
 #: shared cores (9-19 s a run, 4.5 s of sim time each), the analysis ~4 s: under ~5 min with margin
@@ -116,6 +126,46 @@ def ensure_atlas(out: Path, atlas: Path | None = None, progress: Progress = _std
 
 
 # ---------------------------------------------------------------------- runs
+
+
+class WarmStart:
+    """The campaign's fast path (module docstring): one zygote for every run's nodes, restarted if it
+    dies, and a private directory for the planners' shared atlas index, removed by `close`."""
+
+    def __init__(self, log: Path, progress: Progress = _stderr) -> None:
+        self._log, self._progress = log, progress
+        self.index_cache = Path(tempfile.mkdtemp(prefix='tdrslip_planner_index_'))
+        self._zygote: Zygote | None = None
+
+    def zygote(self) -> Zygote | None:
+        """The live zygote (started or restarted here); None if it cannot start (then runs start
+        their executables as with fresh_graph, and the reason is reported)."""
+        if self._zygote is not None and self._zygote.alive:
+            return self._zygote
+        if self._zygote is not None:
+            self._progress('campaign: the zygote exited; starting another')
+            self._zygote.close()
+        try:
+            self._zygote = Zygote(log=self._log)
+        except (ZygoteError, OSError) as exc:
+            self._progress(f'campaign: no zygote ({exc}): this run starts its executables')
+            self._zygote = None
+        return self._zygote
+
+    def close(self) -> None:
+        if self._zygote is not None:
+            self._zygote.close()
+        shutil.rmtree(self.index_cache, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def _warm_start(fresh_graph: bool, out: Path, progress: Progress) -> Iterator[WarmStart | None]:
+    warm = None if fresh_graph else WarmStart(out / 'zygote.log', progress)
+    try:
+        yield warm
+    finally:
+        if warm is not None:
+            warm.close()
 
 
 def read_run_json(run_dir: Path) -> dict[str, Any] | None:
@@ -256,10 +306,12 @@ def plan_runs(configs: Sequence[ExperimentConfig], runs: int | None, *, all_runs
 
 def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = None, all_runs: bool = False,
                  force: bool = False, retry_failed: bool = False, atlas: Path | None = None,
-                 params: Sequence[str] = (), progress: Progress = _stderr) -> CampaignResult:
+                 params: Sequence[str] = (), progress: Progress = _stderr,
+                 fresh_graph: bool = False) -> CampaignResult:
     """Run the campaign (see the module docstring). runs: per experiment (None: DEFAULT_RUNS, or each
     file's experiment.runs with all_runs). params: NODE:PARAM:=VALUE for every experiment, after the
-    planner's atlas. Raises ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
+    planner's atlas. fresh_graph: every node from its executable and every planner indexing its atlas
+    (no `WarmStart`). Raises ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
     t0 = time.monotonic()
     loaded = [load_experiment(p) for p in config_files]
     schedule = plan_runs(loaded, runs, all_runs=all_runs)
@@ -273,7 +325,7 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
     prints = {c.name: fingerprint(c, params) for c in loaded}
     result = CampaignResult(out=out, atlas=atlas_path, experiments=[c.name for c in loaded])
     out.mkdir(parents=True, exist_ok=True)
-    with (out / 'campaign.log').open('a') as log:
+    with (out / 'campaign.log').open('a') as log, _warm_start(fresh_graph, out, progress) as warm:
         def detail(line: str) -> None:
             log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
             log.flush()
@@ -303,13 +355,18 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
             if run_dir.exists():  # a rerun, a stale or interrupted run or one without run.json
                 shutil.rmtree(run_dir)
             try:
-                r = run_once(config, k, exp_dir, progress=detail)
+                if warm is not None:
+                    r = run_once(config, k, exp_dir, progress=detail, zygote=warm.zygote(),
+                                 index_cache=warm.index_cache)
+                else:
+                    r = run_once(config, k, exp_dir, progress=detail)
             except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
                 progress(f'{head}: interrupted')
                 raise
             salvaged = salvage_bag(run_dir) if not r.ok else None
             doc = r.to_json()
-            doc['campaign'] = {'fingerprint': fp, 'params': list(params)}
+            doc['campaign'] = {'fingerprint': fp, 'params': list(params),
+                               'graph': 'fresh' if warm is None else 'warm'}
             if salvaged is not None:
                 doc['bag_salvage'] = salvaged
             (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')

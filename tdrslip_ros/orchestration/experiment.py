@@ -78,6 +78,7 @@ from tdrslip_ros.graph import (
     SUMMARY_TOPIC,
 )
 from tdrslip_ros.io.params_files import load_yaml
+from tdrslip_ros.orchestration.zygote import Zygote, ZygoteError, ZygoteProcess
 
 SECTION = 'experiment'
 SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
@@ -85,6 +86,8 @@ SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
 #: Fast DDS ports fit below 65536.
 DOMAIN_IDS = range(102, 233)
 DDS_PROFILE = 'fastdds_loopback.xml'  # in the config dir
+#: The planners' shared atlas index (a directory; tdrslip_ros.nodes.planner reads it).
+INDEX_CACHE_ENV = 'TDRSLIP_PLANNER_INDEX_CACHE'
 _PR_SET_PDEATHSIG = 1
 
 Progress = Callable[[str], None]
@@ -386,7 +389,7 @@ def _last_line(log: Path) -> str:
 @dataclass
 class _Proc:
     exe: str
-    popen: subprocess.Popen[bytes]
+    popen: subprocess.Popen[bytes] | ZygoteProcess
     log: Path
     stream: IO[bytes]
 
@@ -414,11 +417,19 @@ def _die_with(parent: int) -> Callable[[], None]:
     return preexec
 
 
-def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None = None) -> _Proc:
+def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None = None,
+           zygote: Zygote | None = None) -> _Proc:
     log = run_dir / f'{exe}.log'
     stream = log.open('wb')
     stream.write(('$ ' + ' '.join(cmd) + '\n').encode())
     stream.flush()
+    if zygote is not None:  # forked from the warm zygote: the same node, without its start-up
+        try:
+            return _Proc(exe, zygote.spawn(exe, cmd, log, dict(env if env is not None else os.environ)),
+                         log, stream)
+        except ZygoteError as exc:
+            stream.close()
+            raise _RunFailed('start', str(exc), exe) from None
     # Own session: a Ctrl-C in the terminal reaches only the orchestrator, which stops the
     # nodes itself (in finally), so the recorder is never interrupted before the simulator ends.
     # The parent-death signal covers an orchestrator that cannot: killed, or crashed. It fires
@@ -527,10 +538,14 @@ class _RunFailed(Exception):
 
 
 def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: int | None = None,
-             progress: Progress = _stderr_progress) -> RunResult:
+             progress: Progress = _stderr_progress, zygote: Zygote | None = None,
+             index_cache: Path | None = None) -> RunResult:
     """Run number `run` (1-based) of the experiment into out_dir/run_<run>; writes run.json.
     The seed defaults to config.seeds[run - 1]. Raises ExperimentConfigError if the run
-    directory already exists or an executable is missing; every other problem is a failed run."""
+    directory already exists or an executable is missing; every other problem is a failed run.
+    zygote: fork the nodes from it instead of starting their executables (the same graph without
+    the imports; tdrslip_ros.orchestration.zygote); index_cache: a private directory where the
+    planners of successive runs share their atlas index (the same index without re-making it)."""
     if seed is None:
         if not 1 <= run <= len(config.seeds):
             msg = f'{config.path}: {SECTION}.seeds: no seed for run {run} ({len(config.seeds)} seeds)'
@@ -554,11 +569,13 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     interrupted = False
     lease = DomainLease()
     env = dds_env(dict(os.environ), lease.domain_id)
+    if index_cache is not None:
+        env[INDEX_CACHE_ENV] = str(index_cache)
     result.ros_domain_id = lease.domain_id
     try:
         observer = _Observer(lease.domain_id)
         say: Progress = lambda m: progress(f'{tag}: {m}')  # noqa: E731
-        _start_graph(config, commands, run_dir, env, observer, procs, say, wall0)
+        _start_graph(config, commands, run_dir, env, observer, procs, say, wall0, zygote)
         result.pids = {p.exe: p.popen.pid for p in procs}
         progress(f'{tag}: all {len(procs)} nodes up after {time.monotonic() - wall0:.1f} s; running '
                  f'{config.duration_s:g} s of sim time')
@@ -588,18 +605,18 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
 
 def _start_graph(config: ExperimentConfig, commands: dict[str, list[str]], run_dir: Path,
                  env: dict[str, str], observer: _Observer, procs: list[_Proc], progress: Progress,
-                 wall0: float) -> None:
+                 wall0: float, zygote: Zygote | None = None) -> None:
     """Start the nodes (into `procs`), the START_LAST ones once the others are on the graph."""
     first = [exe for exe in config.nodes if exe not in START_LAST]
     last = [exe for exe in config.nodes if exe in START_LAST]
     progress(f'starting {", ".join(first)}')
     for exe in first:
-        procs.append(_start(exe, commands[exe], run_dir, env))
+        procs.append(_start(exe, commands[exe], run_dir, env, zygote))
     _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in first], config, wall0)
     if last:
         progress(f'graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
         for exe in last:
-            procs.append(_start(exe, commands[exe], run_dir, env))
+            procs.append(_start(exe, commands[exe], run_dir, env, zygote))
         _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic())
 
 
