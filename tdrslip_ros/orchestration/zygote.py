@@ -9,7 +9,9 @@ session, the parent-death signal, stdout/stderr into the node's log, the run's e
 (ROS_DOMAIN_ID, the Fast DDS profile), ``sys.argv`` as the executable would have it, then the entry
 point's ``main()``. The zygote itself never calls rclpy.init and starts no thread of its own, so
 each child is a node process like a fresh one (rclpy initialised in the child, its own DDS
-participant): the graph of a run is still a fresh graph, only without the start-up cost.
+participant): the graph of a run is still a fresh graph, only without the start-up cost. It also
+loads the model's compiled kernel once (`_warm_up`: numba's on-disk cache, ~4 s of a planner's first
+plan on a loaded machine), the same machine code every fresh planner loads for itself.
 
 Protocol (JSON lines): requests on the zygote's stdin ``{"exe", "argv", "env", "log", "cwd"}``, answers
 on its stdout ``{"pid": N}`` or ``{"error": "..."}``, and ``{"exit": pid, "code": c}`` when a child ends
@@ -59,6 +61,18 @@ def entry_point(exe: str) -> tuple[str, str]:
 
 
 # ---------------------------------------------------------------------- the zygote process
+
+
+def _warm_up() -> None:
+    """One stride through the compiled kernel (tdrslip_core.model.kernel), so that its numba dispatchers
+    hold their machine code before the fork. Serial code only: numba's parallel threading layer would
+    start threads, which a fork does not carry."""
+    import math
+
+    from tdrslip_core.model.params import RobotParams
+    from tdrslip_core.model.stride import simulate_stride
+
+    simulate_stride(RobotParams().to_model(), math.radians(88.0), 1.0, math.radians(60.0), samples=11)
 
 
 def _child(request: dict[str, Any], proto: tuple[int, int], zygote_pid: int,
@@ -117,6 +131,14 @@ def serve() -> int:
     for exe in NODE_NAMES:
         module, attr = entry_point(exe)
         mains[exe] = getattr(importlib.import_module(module), attr)
+    try:
+        _warm_up()
+    except Exception:  # a slower first plan, nothing else: the children load the kernel themselves
+        traceback.print_exc()
+    if threading.active_count() != 1:
+        msg = (f'the zygote has {threading.active_count()} Python threads after its imports; a fork would '
+               'not carry them')
+        raise ZygoteError(msg)
     # The node modules note SIGINT/SIGTERM for their nodes; the zygote itself ends on SIGTERM (its
     # parent's death) and ignores SIGINT (it has its own session).
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
