@@ -58,17 +58,29 @@ def log_lines(path: Path) -> list[tuple[float, str]]:
 
 
 def first(lines: list[tuple[float, str]], text: str) -> float:
+    """The time of the first line holding `text`."""
     return next(t for t, s in lines if text in s)
+
+
+def seconds_in(lines: list[tuple[float, str]], text: str, pattern: str) -> float:
+    """A duration the node logged itself: `pattern`'s number in the first line holding `text`."""
+    line = next(s for _, s in lines if text in s)
+    return float(re.findall(pattern, line)[-1])
 
 
 def phases(run_dir: Path, marks: dict[str, float], t0: float, t_end: float) -> dict[str, float]:
     sim = log_lines(run_dir / 'hexapod_sim_node.log')
     running, ended = first(sim, 'running from t = '), first(sim, 'run ended at t = ')
     graph = marks['graph up']
+    planner = log_lines(run_dir / 'planner_node.log')
+    index_s = seconds_in(planner, 'atlas index', r' in (\d+\.\d+) s')
+    plan_s = seconds_in(planner, 'planned in', r'planned in (\d+\.\d+) s')
     return {
         'first three nodes up (start, imports, init, discovery, recorder subscribed)': graph - t0,
         'planner up (start, imports, atlas, index, first plan, on the graph)': marks['all up'] - graph,
         'planner up -> simulator leaves t = 0 (plan to the gait, first windows)': running - marks['all up'],
+        "  of which the planner's atlas index (made, or loaded from the shared one)": index_s,
+        '  of which its first plan after the index': plan_s - index_s,
         'simulated duration (physics + publishing + gait + recording)': ended - running,
         'end: final status, SIGINT, nodes exit, bag closed': t_end - ended,
         'total (run_once)': t_end - t0,
