@@ -79,9 +79,11 @@ def bag_commands(bag: Path) -> tuple[list[tuple[np.ndarray, ...]], float | None]
                 last_x = float(msg.pose.pose.position.x)
                 continue
             cols = [list(msg.joint_names).index(j) for j in HIP_JOINTS]
-            t0 = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            t0 = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
             pts = msg.points
-            t = np.array([t0 + p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in pts])
+            # In integer ns, then seconds, as the node does (HexapodSimNode._insert): the same floats.
+            t = (t0 + np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
+                                for p in pts], dtype=np.int64)) * 1e-9
             q = np.array([np.asarray(p.positions)[cols] for p in pts])
             v = np.array([np.asarray(p.velocities)[cols] for p in pts]) if len(pts[0].velocities) else None
             e = np.array([np.asarray(p.effort)[cols] for p in pts]) if len(pts[0].effort) else None
