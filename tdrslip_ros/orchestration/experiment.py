@@ -86,6 +86,9 @@ SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
 #: Fast DDS ports fit below 65536.
 DOMAIN_IDS = range(102, 233)
 DDS_PROFILE = 'fastdds_loopback.xml'  # in the config dir
+#: s the recorder gets to take the last nodes' latched messages (transient local: delivered on
+#: matching, within milliseconds) when the simulator ended before those nodes were discovered.
+LATCHED_SETTLE_S = 0.5
 #: The planners' shared atlas index (a directory; tdrslip_ros.nodes.planner reads it).
 INDEX_CACHE_ENV = 'TDRSLIP_PLANNER_INDEX_CACHE'
 _PR_SET_PDEATHSIG = 1
@@ -617,7 +620,8 @@ def _start_graph(config: ExperimentConfig, commands: dict[str, list[str]], run_d
         progress(f'graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
         for exe in last:
             procs.append(_start(exe, commands[exe], run_dir, env, zygote))
-        _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic())
+        _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic(),
+                        sim_may_end=True)
 
 
 def _wait_for_sim(config: ExperimentConfig, sim: _Proc, procs: Sequence[_Proc], observer: _Observer,
@@ -683,12 +687,27 @@ def _check_alive(procs: Sequence[_Proc], exclude: str = '') -> None:
 
 
 def _wait_for_graph(observer: _Observer, procs: Sequence[_Proc], names: Sequence[str],
-                    config: ExperimentConfig, t0: float) -> None:
+                    config: ExperimentConfig, t0: float, sim_may_end: bool = False) -> None:
+    """Until every node of `names` is on the graph and the recorder subscribed to what is published.
+    sim_may_end (the START_LAST nodes' wait): a simulator that already ended its run (exit 0 or 3;
+    a run of 1.5 s on a fast path can end before the planner is discovered) is not a death: the
+    wait goes on for the others, then gives the recorder LATCHED_SETTLE_S to take their latched
+    messages before anything is stopped."""
     deadline = t0 + config.graph_timeout_s
+    sim_name = NODE_NAMES[CLOCK_SOURCE]
     while True:
-        _check_alive(procs)
-        missing = observer.missing(names, config.recorded_topics)
+        sim = next((p for p in procs if p.exe == CLOCK_SOURCE), None) if sim_may_end else None
+        sim_done = sim is not None and sim.popen.poll() is not None
+        if sim is not None and sim_done and sim.popen.returncode not in (SIM_EXIT_OK, SIM_EXIT_FAULT):
+            raise _RunFailed('node_died', sim.death(), sim.exe)
+        _check_alive(procs, exclude=CLOCK_SOURCE if sim_done else '')
+        missing = observer.missing([n for n in names if not (sim_done and n == sim_name)],
+                                   config.recorded_topics)
         if not missing:
+            if sim_done:
+                end = time.monotonic() + LATCHED_SETTLE_S
+                while time.monotonic() < end:
+                    observer.spin(0.05)
             return
         if time.monotonic() > deadline:
             raise _RunFailed('graph_timeout', f'not on the graph after graph_timeout_s = '
