@@ -27,6 +27,18 @@
           <transport_id>loopback_udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+        <!-- A node started into a running graph (the planner, last) is announced 20 times 50 ms
+             apart instead of Fast DDS's 5 x 100 ms: with those, the others often found it only at
+             its next periodic announcement, ~3 s later (docs/decisions.md, Issue 16: runs without
+             start-up cost). -->
+        <builtin>
+          <discovery_config>
+            <initialAnnouncements>
+              <count>20</count>
+              <period><sec>0</sec><nanosec>50000000</nanosec></period>
+            </initialAnnouncements>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
   </profiles>
