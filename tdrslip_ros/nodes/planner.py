@@ -480,7 +480,7 @@ class PlannerNode(Node):
             with tmp.open('wb') as f:
                 pickle.dump(self._index, f, protocol=pickle.HIGHEST_PROTOCOL)
             os.replace(tmp, target)
-        except (OSError, pickle.PicklingError) as exc:
+        except (OSError, pickle.PicklingError, TypeError, AttributeError) as exc:  # e.g. a lock inside
             self.get_logger().warning(f'atlas index not shared ({exc})')
             tmp.unlink(missing_ok=True)
 
