@@ -17,7 +17,10 @@ are: the graph is several processes, so what differs between runs of the same co
   message is compared, and the count);
 - the order of the topics in metadata.yaml (the recorder's discovery order);
 - /plan/trajectory's header.stamp: the planner stamps a plan with the wall time it was made;
-- /diagnostics' real_time_factor and process_cpu_s: the simulator's measurements of the machine.
+- /diagnostics' real_time_factor and process_cpu_s: the simulator's measurements of the machine;
+- /plan/summary's atlas: where the atlas file is on the machine that ran the planner (a campaign's
+  run on a Dask worker reads its copy of the campaign's atlas from the worker's own folder); what the
+  atlas holds shows in every other key of the plan.
 EQUIVALENT: apart from those, every topic has the same messages (CDR bytes) in the same order, and
 the same schemas and channels. Anything else is reported as a difference.
 """
@@ -86,6 +89,7 @@ def _mcap_contents(path: Path) -> dict[str, Any]:
 
 #: Fields that carry wall-clock or machine measurements (see the module docstring).
 WALL_CLOCK_KEYS = frozenset({'real_time_factor', 'process_cpu_s'})
+LOCATION_KEYS = frozenset({'atlas'})  # /plan/summary: a file path on the machine that ran
 UNORDERED_TOPICS = frozenset({'/tf'})
 
 
@@ -95,7 +99,7 @@ def _normalised(topic: str, msgtype: str, data: list[bytes]) -> list[Any]:
         return sorted(data)
     if topic == '/tf_static':
         return [len(data), data[-1] if data else b'']
-    if topic not in ('/plan/trajectory', '/diagnostics'):
+    if topic not in ('/plan/trajectory', '/diagnostics', '/plan/summary'):
         return data
     from rosbags.typesys import Stores, get_typestore
 
@@ -105,6 +109,9 @@ def _normalised(topic: str, msgtype: str, data: list[bytes]) -> list[Any]:
         msg = store.deserialize_cdr(raw, msgtype)
         if topic == '/plan/trajectory':
             out.append(repr(msg).replace(repr(msg.header.stamp), 'STAMP'))
+        elif topic == '/plan/summary':
+            out.append((msg.name, msg.level, msg.message, msg.hardware_id,
+                        [(kv.key, kv.value) for kv in msg.values if kv.key not in LOCATION_KEYS]))
         else:
             out.append([(s.name, s.level, s.message, [(kv.key, kv.value) for kv in s.values
                                                       if kv.key not in WALL_CLOCK_KEYS])
@@ -132,7 +139,7 @@ def compare_mcap(a: Path, b: Path) -> tuple[str, list[str]]:
             continue
         msgtype = ca['channels'][topic][1] if topic in ca['channels'] else ''
         if _normalised(topic, msgtype, da) == _normalised(topic, msgtype, db):
-            tolerated.append(f'{topic}: equal but for order or wall-clock fields')
+            tolerated.append(f'{topic}: equal but for order, wall-clock or file-location fields')
         else:
             bad = [k for k, (x, y) in enumerate(zip(da, db, strict=True)) if x != y]
             diffs.append(f'{topic}: data differs in {len(bad)} of {len(da)} messages (first #{bad[0]})')

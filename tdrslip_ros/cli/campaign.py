@@ -51,6 +51,9 @@ def register(subparsers: Any) -> None:
     r.add_argument('-p', '--param', action='append', default=[], metavar='NODE:PARAM:=VALUE',
                    help='extra parameter for one node of every experiment, e.g. experiment:duration_s:=2; '
                         'repeatable')
+    r.add_argument('--scheduler', default=None, metavar='ADDRESS',
+                   help='make the runs on the workers of a Dask cluster (e.g. tcp://host:8786; each worker '
+                        'needs this package installed), in parallel; their folders come back to OUT')
     r.add_argument('--no-analysis', action='store_true', help='skip the analysis and the table')
     r.set_defaults(func=cmd_run)
 
@@ -76,7 +79,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the running run as Ctrl-C does
     try:
         result = run_campaign(configs, out, runs=args.runs, all_runs=args.all, force=args.force,
-                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param)
+                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param,
+                              scheduler=args.scheduler)
     except KeyboardInterrupt:
         print(f'tdrslip campaign: interrupted; finished runs are kept in {out} - run the same command '
               f'again to continue', file=sys.stderr)

@@ -38,6 +38,7 @@ from tdrslip_ros.graph import NODE_NAMES
 from tdrslip_ros.orchestration.experiment import (
     ExperimentConfig,
     ExperimentConfigError,
+    RunResult,
     base_params_files,
     load_experiment,
     run_once,
@@ -256,16 +257,37 @@ def plan_runs(configs: Sequence[ExperimentConfig], runs: int | None, *, all_runs
 
 def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = None, all_runs: bool = False,
                  force: bool = False, retry_failed: bool = False, atlas: Path | None = None,
-                 params: Sequence[str] = (), progress: Progress = _stderr) -> CampaignResult:
+                 params: Sequence[str] = (), progress: Progress = _stderr,
+                 scheduler: str | None = None) -> CampaignResult:
     """Run the campaign (see the module docstring). runs: per experiment (None: DEFAULT_RUNS, or each
     file's experiment.runs with all_runs). params: NODE:PARAM:=VALUE for every experiment, after the
-    planner's atlas. Raises ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
+    planner's atlas. scheduler: a Dask scheduler's address; the runs to make are then made on its
+    workers, in parallel (tdrslip_ros.orchestration.distributed). Raises ExperimentConfigError for a
+    bad request, KeyboardInterrupt on Ctrl-C."""
     t0 = time.monotonic()
     loaded = [load_experiment(p) for p in config_files]
     schedule = plan_runs(loaded, runs, all_runs=all_runs)
     out = Path(out)
     for cfg, k, _ in schedule:  # before the atlas and any run: a refusal leaves everything as it was
         check_run_dir(out / cfg.name / f'run_{k}')
+    client = None
+    if scheduler is not None:  # before the atlas: a bad address is refused at once
+        from tdrslip_ros.orchestration import distributed
+
+        client = distributed.connect(scheduler)
+    try:
+        return _run_campaign(loaded, schedule, out, client, force=force, retry_failed=retry_failed,
+                             atlas=atlas, params=params, progress=progress, t0=t0)
+    finally:
+        if client is not None:
+            client.close()
+
+
+def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[ExperimentConfig, int, int]],
+                  out: Path, client: Any, *, force: bool, retry_failed: bool, atlas: Path | None,
+                  params: Sequence[str], progress: Progress, t0: float) -> CampaignResult:
+    if client is not None:
+        from tdrslip_ros.orchestration import distributed
     needs_planner = any('planner_node' in c.nodes for c in loaded)
     atlas_path = ensure_atlas(out, atlas, progress) if needs_planner else None
     extra = ([f'planner:atlas:={atlas_path.resolve()}'] if atlas_path else []) + list(params)
@@ -278,7 +300,28 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
             log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
             log.flush()
 
+        def finish(head: str, name: str, k: int, n: int, fp: str, run_dir: Path, r: RunResult,
+                   more: dict[str, Any] | None = None) -> None:
+            """Salvage a failed run's bag, write its run.json, count and report it."""
+            salvaged = salvage_bag(run_dir) if not r.ok else None
+            doc = r.to_json()
+            doc['campaign'] = {'fingerprint': fp, 'params': list(params)}
+            doc.update(more or {})
+            if salvaged is not None:
+                doc['bag_salvage'] = salvaged
+            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
+            reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
+            o = RunOutcome(name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
+            result.outcomes.append(o)
+            extra_note = ''
+            if salvaged:
+                extra_note = (f'; bag salvaged ({salvaged["messages"]} messages)' if salvaged.get('salvaged')
+                              else f'; bag not salvageable: {salvaged.get("error")}')
+            where = f' on {more["worker"]["host"]}' if more and 'worker' in more else ''
+            progress(f'{head}: {o.status} ({o.reason}){extra_note} in {o.wall_time_s:.1f} s wall{where}')
+
         detail(f'campaign: {len(schedule)} runs of {", ".join(configs)} (force={force})')
+        remote: list[Any] = []
         for i, (cfg, k, n) in enumerate(schedule, 1):
             config = configs[cfg.name]
             exp_dir = out / config.name
@@ -302,25 +345,33 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
                 progress(f'{head}: recorded with other settings (experiment, robot or sim file, -p): rerun')
             if run_dir.exists():  # a rerun, a stale or interrupted run or one without run.json
                 shutil.rmtree(run_dir)
+            if client is not None:
+                needs = atlas_path if 'planner_node' in cfg.nodes else None
+                tag = (head, config.name, k, n, fp)
+                remote.append(distributed.job(cfg.path, k, run_dir, params, needs, tag))
+                continue
             try:
                 r = run_once(config, k, exp_dir, progress=detail)
             except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
                 progress(f'{head}: interrupted')
                 raise
-            salvaged = salvage_bag(run_dir) if not r.ok else None
-            doc = r.to_json()
-            doc['campaign'] = {'fingerprint': fp, 'params': list(params)}
-            if salvaged is not None:
-                doc['bag_salvage'] = salvaged
-            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
-            reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
-            o = RunOutcome(config.name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
-            result.outcomes.append(o)
-            extra_note = ''
-            if salvaged:
-                extra_note = (f'; bag salvaged ({salvaged["messages"]} messages)' if salvaged.get('salvaged')
-                              else f'; bag not salvageable: {salvaged.get("error")}')
-            progress(f'{head}: {o.status} ({o.reason}){extra_note} in {o.wall_time_s:.1f} s wall')
+            finish(head, config.name, k, n, fp, run_dir, r)
+        if remote:
+            progress(f'campaign: {len(remote)} runs on the Dask cluster at {client.scheduler.address} '
+                     f'({distributed.workers_line(client)})')
+            try:
+                for done in distributed.run_remote(client, remote, atlas_path, detail=detail):
+                    head, name, k, n, fp = done.job.tag
+                    if done.result is None:
+                        o = RunOutcome(name, k, n, done.job.run_dir, 'failed', f'worker: {done.error}', 0.0)
+                        result.outcomes.append(o)
+                        progress(f'{head}: failed on the cluster, no result ({done.error}); the next '
+                                 'campaign makes it again')
+                        continue
+                    finish(head, name, k, n, fp, done.job.run_dir, done.result, {'worker': done.worker})
+            except KeyboardInterrupt:
+                progress('campaign: interrupted: the runs not finished on the cluster are cancelled')
+                raise
     result.wall_time_s = time.monotonic() - t0
     return result
 
