@@ -34,7 +34,9 @@ def register(subparsers: Any) -> None:
                     'results/atlas.json or computed if missing). Finished runs (run.json with status ok '
                     'or failed) are skipped unless --force; a failed run keeps its reason and its bag is '
                     'salvaged if unclosed. Then analyses OUT/<experiment> into OUT/analysis and prints a '
-                    'summary table. Exit 0: all runs ok; 3: some runs failed (recorded); 1: the analysis '
+                    'summary table. With --scheduler the runs are made on the workers of a Dask '
+                    'cluster, in parallel, and their folders brought back to OUT. Exit 0: all runs ok; '
+                    '3: some runs failed (recorded); 1: the analysis '
                     'failed; 2: bad request; 130: interrupted (finished runs kept).')
     r.add_argument('configs', nargs='*', type=Path, metavar='CONFIG',
                    help='experiment files (default: all of config/experiments/*.yaml)')

@@ -18,6 +18,10 @@ The campaign goes on.
 Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
 interrupted; it is re-raised here so the caller stops with every finished run kept.
 
+With ``scheduler`` (a Dask scheduler's address) the runs to make are made on the cluster's
+workers, in parallel, and their folders come back into OUT (tdrslip_ros.orchestration.distributed);
+skipping, run.json, salvage and the analysis are the same.
+
 Detailed progress of every run goes to OUT/campaign.log; one line per run to ``progress``.
 `analyse` runs the analysis (tdrslip_ros.reporting.experiment_report.write_report, else the ``tdrslip
 analyze`` command) over every experiment folder of OUT that holds a bag.
