@@ -4,8 +4,9 @@ campaign run locally.
 
 One campaign, two runs (tdr_1m_2p0mps seeds 1 and 2, 1.5 s of sim time); the local campaign runs at
 the same time as the distributed one (the runs' domain leases keep the three graphs apart, and a
-run's bag does not depend on its pacing). One worker is SIGKILLed during its run: the scheduler
-gives that run to a worker again, and the worker's node processes die with it (parent-death signal).
+run's bag does not depend on its pacing). One worker is SIGKILLed as its run starts its nodes: the
+scheduler gives that run to a worker again, and the worker's node processes die with it
+(parent-death signal).
 
 Bags are never byte-identical between two runs (receive times, /tf order, wall stamps, the atlas's
 path in /plan/summary): benchmarks/bag_identity.py classifies them, and EQUIVALENT is what two
@@ -82,18 +83,18 @@ def alive(pid: int) -> bool:
 
 
 def kill_a_worker_mid_run(client: Any, timeout_s: float = 120.0) -> tuple[int, list[int]]:
-    """SIGKILL the worker process of the first run once its node processes are up; its pid and
-    the pids of those nodes."""
+    """SIGKILL the worker process of the first run that has started a node process (as early as
+    that: what the killed worker did is CPU the test pays again); its pid and its child processes."""
     pids: dict[str, int] = client.run(os.getpid)
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         for address, keys in client.processing().items():
             if any('tdrslip-run' in str(k) for k in keys):
                 nodes = children(pids[address])
-                if len(nodes) >= 3:  # the graph before the planner: mid-run
+                if nodes:
                     os.kill(pids[address], signal.SIGKILL)
                     return pids[address], nodes
-        time.sleep(0.2)
+        time.sleep(0.05)
     raise AssertionError('no worker started a run')
 
 
@@ -148,12 +149,17 @@ def test_distributed_campaign_equals_local(tmp_path: Path, atlas_file: Path) -> 
 
 
 def test_bad_scheduler_address(tmp_path: Path) -> None:
-    for address in ('tcp://127.0.0.1:1', 'localhost'):  # refused before the atlas is even looked at
-        r = subprocess.run(campaign(tmp_path / 'out', tmp_path / 'no_atlas.json', '--scheduler', address),
-                           capture_output=True, text=True, timeout=120)
-        last = r.stderr.strip().splitlines()[-1]
-        assert r.returncode == 2 and '--scheduler' in last and address in last, r.stderr
+    from tdrslip_ros.orchestration.distributed import connect
+    from tdrslip_ros.orchestration.experiment import ExperimentConfigError
+
+    address = 'tcp://127.0.0.1:1'  # refused at once, before the atlas is even looked at
+    r = subprocess.run(campaign(tmp_path / 'out', tmp_path / 'no_atlas.json', '--scheduler', address),
+                       capture_output=True, text=True, timeout=120)
+    last = r.stderr.strip().splitlines()[-1]
+    assert r.returncode == 2 and f'--scheduler {address}: cannot reach' in last, r.stderr
     assert not (tmp_path / 'out').exists()
+    with pytest.raises(ExperimentConfigError, match=r"--scheduler: 'localhost' is not an address"):
+        connect('localhost')
 
 
 def test_worker_refuses_another_package(tmp_path: Path) -> None:
