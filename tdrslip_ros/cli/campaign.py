@@ -94,8 +94,8 @@ def cmd_run(args: argparse.Namespace) -> int:
           f'{len(result.outcomes) - len(ran)} skipped (finished before), {len(result.failed)} failed',
           file=sys.stderr)
     for o in result.failed:
-        print(f'tdrslip campaign: failed: {o.experiment} run {o.run}: {o.reason} ({o.run_dir}/run.json)',
-              file=sys.stderr)
+        where = f'{o.run_dir}/run.json' if (o.run_dir / 'run.json').is_file() else 'no result: made next time'
+        print(f'tdrslip campaign: failed: {o.experiment} run {o.run}: {o.reason} ({where})', file=sys.stderr)
     code = EXIT_RUNS_FAILED if result.failed else EXIT_OK
     if args.no_analysis:
         print(f'results: {out}/<experiment>/run_k/ (run.json, bag, node logs), log {out}/campaign.log')

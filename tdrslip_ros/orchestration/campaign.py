@@ -274,17 +274,14 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
     out = Path(out)
     for cfg, k, _ in schedule:  # before the atlas and any run: a refusal leaves everything as it was
         check_run_dir(out / cfg.name / f'run_{k}')
-    client = None
-    if scheduler is not None:  # before the atlas: a bad address is refused at once
-        from tdrslip_ros.orchestration import distributed
+    if scheduler is None:
+        return _run_campaign(loaded, schedule, out, None, force=force, retry_failed=retry_failed,
+                             atlas=atlas, params=params, progress=progress, t0=t0)
+    from tdrslip_ros.orchestration import distributed
 
-        client = distributed.connect(scheduler)
-    try:
+    with distributed.scheduler_client(scheduler) as client:  # before the atlas: a bad address fails at once
         return _run_campaign(loaded, schedule, out, client, force=force, retry_failed=retry_failed,
                              atlas=atlas, params=params, progress=progress, t0=t0)
-    finally:
-        if client is not None:
-            client.close()
 
 
 def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[ExperimentConfig, int, int]],

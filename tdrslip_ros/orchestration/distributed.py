@@ -31,10 +31,12 @@ its result is dropped and its worker folder removed.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import hashlib
 import io
+import logging
 import os
 import shutil
 import socket
@@ -217,13 +219,30 @@ def _package_fingerprint_cached() -> tuple[tuple[str, str], ...]:
     return package_fingerprint()
 
 
+@contextlib.contextmanager
+def scheduler_client(address: str) -> Iterator[Any]:
+    """`connect`, closed at the end. The client's own log is off meanwhile (retries, tracebacks when
+    the scheduler goes away): what matters of it reaches the campaign as an exception or a
+    cancelled run, reported in one line."""
+    log = logging.getLogger('distributed.client')
+    level = log.level
+    log.setLevel(logging.CRITICAL)
+    try:
+        client = connect(address)
+        try:
+            yield client
+        finally:
+            client.close()
+    finally:
+        log.setLevel(level)
+
+
 def connect(address: str) -> Any:
     """A distributed.Client of the scheduler at `address`; ExperimentConfigError (one line naming
     --scheduler) if it is no address or cannot be reached within CONNECT_TIMEOUT_S."""
     if '://' not in address:
         msg = f'--scheduler: {address!r} is not an address like tcp://host:8786'
         raise ExperimentConfigError(msg)
-    import logging
     from urllib.parse import urlsplit
 
     from distributed import Client
@@ -236,7 +255,7 @@ def connect(address: str) -> Any:
             msg = f'--scheduler {address}: cannot reach the Dask scheduler ({exc.strerror or exc})'
             raise ExperimentConfigError(msg) from None
 
-    quiet = logging.getLogger('distributed')  # its own retry messages would bury the one-line error
+    quiet = logging.getLogger('distributed')  # its retry messages would bury the one-line error
     level = quiet.level
     quiet.setLevel(logging.CRITICAL)
     try:
@@ -255,9 +274,13 @@ def _unpack(data: bytes, run_dir: Path) -> None:
     if incoming.exists():
         shutil.rmtree(incoming)
     incoming.mkdir(parents=True)
-    with tarfile.open(fileobj=io.BytesIO(data), mode='r') as tar:
-        tar.extractall(incoming, filter='data')  # no absolute paths, links or devices
-    incoming.rename(run_dir)
+    try:
+        with tarfile.open(fileobj=io.BytesIO(data), mode='r') as tar:
+            tar.extractall(incoming, filter='data')  # no absolute paths, links or devices
+        incoming.rename(run_dir)
+    except BaseException:  # Ctrl-C too: a half folder would hold an .mcap the analysis reads
+        shutil.rmtree(incoming, ignore_errors=True)
+        raise
 
 
 def _client_result(payload: dict[str, Any], job: RemoteRun) -> RunResult:
@@ -286,6 +309,7 @@ def run_remote(client: Any, jobs: Sequence[RemoteRun], atlas: Path | None, *,
     """Submit every job, yield each outcome as it arrives (its folder already in job.run_dir).
     KeyboardInterrupt cancels the runs not yet finished (module docstring) and is re-raised."""
     from distributed import as_completed
+    from distributed.utils import CancelledError  # a BaseException: e.g. the cluster was restarted
 
     atlas_future = None
     if atlas is not None and any(j.request.atlas_sha256 for j in jobs):
@@ -299,7 +323,7 @@ def run_remote(client: Any, jobs: Sequence[RemoteRun], atlas: Path | None, *,
             job = futures.pop(fut)
             try:
                 payload = fut.result()
-            except Exception as exc:  # the worker's error with its retries used up: reported, not raised
+            except (Exception, CancelledError) as exc:  # retries used up: reported, not raised
                 text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
                 yield RemoteOutcome(job, None, {}, f'{type(exc).__name__}: {text}')
                 continue
