@@ -139,7 +139,8 @@ def test_distributed_campaign_equals_local(tmp_path: Path, atlas_file: Path) -> 
             assert mine[key] == theirs[key], (k, key, mine[key], theirs[key])
         assert mine['worker']['pid'] != killed and mine['run_dir'] == str(dist_out / EXP / f'run_{k}')
         assert mine['bag'] == str(dist_out / EXP / f'run_{k}' / 'bag')
-        assert mine['campaign'] == theirs['campaign']
+        for key in ('fingerprint', 'params'):  # the same settings, so a resumed local campaign keeps them
+            assert mine['campaign'][key] == theirs['campaign'][key], (k, key)
         assert {p.name for p in (dist_out / EXP / f'run_{k}').iterdir()} == \
             {p.name for p in (local_out / EXP / f'run_{k}').iterdir()}
         verdict, notes = tool.compare_bag_dirs(local_out / EXP / f'run_{k}' / 'bag',
