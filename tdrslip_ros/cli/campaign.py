@@ -34,7 +34,9 @@ def register(subparsers: Any) -> None:
                     'results/atlas.json or computed if missing). Finished runs (run.json with status ok '
                     'or failed) are skipped unless --force; a failed run keeps its reason and its bag is '
                     'salvaged if unclosed. Then analyses OUT/<experiment> into OUT/analysis and prints a '
-                    'summary table. Exit 0: all runs ok; 3: some runs failed (recorded); 1: the analysis '
+                    'summary table. With --scheduler the runs are made on the workers of a Dask '
+                    'cluster, in parallel, and their folders brought back to OUT. Exit 0: all runs ok; '
+                    '3: some runs failed (recorded); 1: the analysis '
                     'failed; 2: bad request; 130: interrupted (finished runs kept).')
     r.add_argument('configs', nargs='*', type=Path, metavar='CONFIG',
                    help='experiment files (default: all of config/experiments/*.yaml)')
@@ -51,6 +53,9 @@ def register(subparsers: Any) -> None:
     r.add_argument('-p', '--param', action='append', default=[], metavar='NODE:PARAM:=VALUE',
                    help='extra parameter for one node of every experiment, e.g. experiment:duration_s:=2; '
                         'repeatable')
+    r.add_argument('--scheduler', default=None, metavar='ADDRESS',
+                   help='make the runs on the workers of a Dask cluster (e.g. tcp://host:8786; each worker '
+                        'needs this package installed), in parallel; their folders come back to OUT')
     r.add_argument('--no-analysis', action='store_true', help='skip the analysis and the table')
     r.set_defaults(func=cmd_run)
 
@@ -76,7 +81,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops the running run as Ctrl-C does
     try:
         result = run_campaign(configs, out, runs=args.runs, all_runs=args.all, force=args.force,
-                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param)
+                              retry_failed=args.retry_failed, atlas=args.atlas, params=args.param,
+                              scheduler=args.scheduler)
     except KeyboardInterrupt:
         print(f'tdrslip campaign: interrupted; finished runs are kept in {out} - run the same command '
               f'again to continue', file=sys.stderr)
@@ -88,8 +94,8 @@ def cmd_run(args: argparse.Namespace) -> int:
           f'{len(result.outcomes) - len(ran)} skipped (finished before), {len(result.failed)} failed',
           file=sys.stderr)
     for o in result.failed:
-        print(f'tdrslip campaign: failed: {o.experiment} run {o.run}: {o.reason} ({o.run_dir}/run.json)',
-              file=sys.stderr)
+        where = f'{o.run_dir}/run.json' if (o.run_dir / 'run.json').is_file() else 'no result: made next time'
+        print(f'tdrslip campaign: failed: {o.experiment} run {o.run}: {o.reason} ({where})', file=sys.stderr)
     code = EXIT_RUNS_FAILED if result.failed else EXIT_OK
     if args.no_analysis:
         print(f'results: {out}/<experiment>/run_k/ (run.json, bag, node logs), log {out}/campaign.log')
