@@ -44,8 +44,13 @@ pytest: $(STAMP)
 
 test: lint typecheck pytest
 
+# Benchmarks that compare given inputs (bags, run folders, another tree) run by hand, not here.
+BENCH_NEED_INPUT := analysis.py bag_identity.py kernel_ab.py yaw_per_stride.py
+
 bench: $(STAMP)
-	@for b in benchmarks/*.py; do echo "=== $$b"; $(BIN)/python $$b || exit 1; done
+	@for b in benchmarks/*.py; do \
+		case " $(BENCH_NEED_INPUT) " in *" $$(basename $$b) "*) echo "=== $$b: needs inputs, see its docstring"; continue;; esac; \
+		echo "=== $$b"; $(BIN)/python $$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) build install log
