@@ -77,7 +77,8 @@ def main() -> None:
                 plan, _ = plan_from_fixed_point(p.fixed_point, p.robot, plan_id=1)
                 s = measure(plan, p.average_speed_mps, robot.with_damper(damper), sim, a.duration, a.window,
                             label)
-                pr = model.predict(plan.stance_s, plan.flight_s)
+                pr = model.predict(plan.stance_s, plan.flight_s, p.average_speed_mps,
+                                   beta_deg=math.degrees(plan.beta), tau=p.fixed_point.params.tau)
                 err = 100 * (s.anchor_speed / speed - 1)
                 rows.append(f'{damper:4s} {speed:.1f} {label:9s} | {v:6.3f} {plan.period_s * 1e3:5.0f} '
                             f'{plan.flight_fraction:5.2f} | {s.anchor_speed:6.3f} {err:+6.1f} '

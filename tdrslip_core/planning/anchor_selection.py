@@ -19,6 +19,7 @@ numbers: the candidates come from the planner.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TypeVar
@@ -57,10 +58,11 @@ class AnchorScore:
 
 
 def anchor_score(model: AnchorModel, stance_s: float, flight_s: float, plan_speed_mps: float,
-                 request_mps: float) -> AnchorScore:
-    """The model's prediction for a plan of stance / flight time (s) and average speed (m/s),
-    judged against ``request_mps`` (the plan's own speed unless it is a template-corrected one)."""
-    pred = model.predict(stance_s, flight_s)
+                 request_mps: float, *, beta_deg: float = math.nan, tau: float = math.nan) -> AnchorScore:
+    """The model's prediction for a plan of stance / flight time (s), average speed (m/s), landing
+    angle (deg) and tau~, judged against ``request_mps`` (the plan's own speed unless it is a
+    template-corrected one)."""
+    pred = model.predict(stance_s, flight_s, plan_speed_mps, beta_deg=beta_deg, tau=tau)
     return AnchorScore(robot_speed_mps=pred.significant_ratio * plan_speed_mps, request_mps=request_mps,
                        robot_flight_fraction=pred.flight_fraction,
                        plan_flight_fraction=pred.template_flight_fraction, inside=pred.inside)

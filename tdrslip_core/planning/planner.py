@@ -756,7 +756,8 @@ def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet, again: Any
         st = fp.stride
         assert st is not None
         return anchor_score(model, st.stance_time * ts, st.flight_time * ts,
-                            fp.average_speed * search.base.speed_scale, speed_mps)
+                            fp.average_speed * search.base.speed_scale, speed_mps,
+                            beta_deg=math.degrees(fp.beta), tau=fp.params.tau)
 
     pool = [(search, o) for o in _feasible(search)]
     best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
@@ -894,7 +895,8 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
                 st = o[0].stride
                 assert st is not None
                 scores[id(o[0])] = anchor_score(model, st.stance_time * ts, st.flight_time * ts,
-                                                speed_mps, speed_mps)
+                                                speed_mps, speed_mps, beta_deg=math.degrees(o[0].beta),
+                                                tau=o[0].params.tau)
             good = [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
             options[k] = good or [min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))]
     out: dict[str, Plan] = {k: replace(srch.refusal, criterion=criterion)

@@ -30,6 +30,13 @@ def _floats(text: str) -> tuple[float, ...]:
         raise argparse.ArgumentTypeError(f'must be comma-separated numbers, got {text!r}') from None
 
 
+def _ints(text: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(v) for v in text.split(','))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'must be comma-separated integers, got {text!r}') from None
+
+
 def _range_deg(text: str) -> tuple[float, ...]:
     """'a:b:s' (b excluded) or a comma list, in degrees."""
     if ':' not in text:
@@ -64,11 +71,27 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     ident.add_argument('--window', type=_positive, default=1.5, help='measured over the last this many s')
     ident.add_argument('--max-plans', type=int, default=0, help='at most this many plans, spread over the '
                        'periods (0: all)')
+    ident.add_argument('--atlas', type=Path, default=None,
+                       help="with --speeds: the planner's atlas (tdrslip plan --atlas)")
+    ident.add_argument('--speeds', type=_floats, default=None,
+                       help='requested speeds (m/s, comma-separated): run every feasible stable fixed point '
+                            'the planner chooses from at each (robot limits of config/robot.yaml, landing '
+                            'angles within --betas-deg), instead of the torque x landing-angle grid')
+    ident.add_argument('--experiment', type=Path, default=None,
+                       help="run as this experiment file's simulator does (its hexapod_sim disturbances: "
+                            "friction, ground, initial-pose noise) and measure where its force plates are "
+                            "(the whole-robot CoM's speed across the plates' x span) instead of --window")
+    ident.add_argument('--seeds', type=_ints, default=(0,),
+                       help='simulator seeds: each plan runs once per seed (comma-separated)')
+    ident.add_argument('--workers', type=int, default=1, help='runs in parallel processes')
     ident.set_defaults(func=_identify)
     show = sub.add_parser('show', help='print an anchor model and, for a plan, its prediction')
     show.add_argument('file', nargs='?', type=Path, default=None, help='default: config/anchor.yaml')
     show.add_argument('--stance-s', type=_positive, default=None)
     show.add_argument('--flight-s', type=_positive, default=None)
+    show.add_argument('--speed', type=_positive, default=math.nan, help="the plan's template speed (m/s)")
+    show.add_argument('--beta-deg', type=float, default=math.nan, help="the plan's landing angle (deg)")
+    show.add_argument('--tau', type=float, default=math.nan, help="the plan's tau~")
     show.add_argument('--setting', default='', help="leg setting (damper) of the plan; '' = pooled model")
     show.set_defaults(func=_show)
 
@@ -93,8 +116,8 @@ def load_model(path: Path) -> Any:
     return AnchorSet.from_dict(doc, source=str(path))
 
 
-def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float]]:
-    """(label, damper, plan, average speed in m/s) of every executable stable fixed point."""
+def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float, float]]:
+    """(label, damper, plan, average speed in m/s, tau~) of every executable stable fixed point."""
     from tdrslip_core.damper import resolve_damper
     from tdrslip_core.maps.return_map import ASYMPTOTICALLY_STABLE, MARGINALLY_STABLE, find_fixed_points
     from tdrslip_core.planning.gait import plan_from_fixed_point, recirculation_speed_range
@@ -123,7 +146,7 @@ def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, f
                     continue
                 label = (f'{damper} tau~{tau:g} beta {math.degrees(fp.beta):.1f} deg '
                          f'v~ {fp.v:.3f} T {plan.period_s * 1e3:.0f} ms')
-                out.append((label, damper, plan, fp.average_speed * rp.speed_scale))
+                out.append((label, damper, plan, fp.average_speed * rp.speed_scale, tau))
     if args.max_plans and len(out) > args.max_plans:
         out.sort(key=lambda x: x[2].period_s)
         idx = sorted({round(i * (len(out) - 1) / (args.max_plans - 1)) for i in range(args.max_plans)})
@@ -131,27 +154,94 @@ def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, f
     return out
 
 
+def _planner_family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float, float]]:
+    """(label, damper, plan, average speed in m/s, tau~) of every candidate the planner chooses from at
+    each of ``args.speeds``: the feasible stable fixed points of its search with the robot limits,
+    each with the recirculation shape the planner's limits check keeps (as the planner node
+    publishes it), landing angles within the range of --betas-deg."""
+    from tdrslip_core.maps.atlas import Atlas, AtlasError
+    from tdrslip_core.model.params import RobotParams
+    from tdrslip_core.planning.gait import GaitError, plan_from_fixed_point
+    from tdrslip_core.planning.planner import search_at_speed
+    from tdrslip_core.planning.planner_index import PlannerIndex
+    from tdrslip_ros.cli import CliError
+    from tdrslip_ros.cli.plan import DEFAULT_GROUND_FRICTION, robot_limits, robot_params
+
+    try:
+        atlas = Atlas.load(args.atlas) if args.atlas is not None else None
+    except AtlasError as exc:
+        raise CliError(f'--atlas: {exc}') from None
+    limits = robot_limits(leg=robot, hip_speed_limit=robot.hip_speed_limit,
+                          hip_torque_limit=robot.hip_torque_limit, friction=robot.friction,
+                          ground_friction=DEFAULT_GROUND_FRICTION)
+    dampers = args.dampers.split(',')
+    for damper in dampers:
+        if damper not in robot.damper_settings:
+            known = list(robot.damper_settings)
+            raise CliError(f'--dampers: {damper!r} is not one of robot.damper_settings {known}')
+    index = PlannerIndex(robot_params(robot, c_t=0.0, tau=0.0), atlas, limits=limits, dampers=dampers)
+    lo, hi = math.radians(min(args.betas_deg)) - 1e-9, math.radians(max(args.betas_deg)) + 1e-9
+    out, seen = [], set()
+    for damper in dampers:
+        branches = index.branches(damper)
+        base = branches.base
+        for v in args.speeds:
+            search = search_at_speed(branches, v, limits=limits)
+            for fp, report in search.solutions:
+                key = (damper, v, round(math.degrees(fp.beta), 1), round(fp.params.tau, 2))
+                if (report is not None and not report.feasible) or not lo <= fp.beta <= hi or key in seen:
+                    continue  # infeasible, outside the angles, or one point found from two branches
+                seen.add(key)
+                rb = RobotParams.from_model(fp.params, mass=base.mass, l0=base.l0,
+                                            legs_in_stance=base.legs_in_stance, g=base.g)
+                shape = 2.0 if report is None else report.recirculation_shape
+                try:
+                    plan, _ = plan_from_fixed_point(fp, rb, plan_id=1, recirculation_shape=shape)
+                except GaitError:
+                    continue
+                label = (f'{damper} v {v:g} tau~{fp.params.tau:.3f} beta {math.degrees(fp.beta):.2f} deg '
+                         f'v~ {fp.v:.3f} T {plan.period_s * 1e3:.0f} ms p {shape:g}')
+                out.append((label, damper, plan, fp.average_speed * base.speed_scale, fp.params.tau))
+    return out
+
+
+def _measure_job(job: tuple[Any, ...]) -> Any:
+    return measure(*job)
+
+
 def measure(plan: Any, template_speed: float, robot: Any, sim: Any, duration: float, window: float,
-            label: str) -> Any:
-    """One identification run of the robot alone on ``plan`` (average speed ``template_speed``):
-    an AnchorSample."""
+            label: str, x_window: tuple[float, float] | None = None, tau: float | None = None) -> Any:
+    """One identification run of the robot alone on ``plan`` (average speed ``template_speed``,
+    dimensionless torque ``tau``): an AnchorSample. Measured over the last ``window`` s, or with
+    ``x_window`` (m) from the whole-robot CoM's first crossing of its start to that of its end
+    (where an experiment's force plates measure its strides)."""
+    import numpy as np
+
     from hexapod_sim_node.tools.run_offline import run_gait
     from tdrslip_core.planning.anchor import AnchorSample
     from tdrslip_core.planning.gait import WALK_START_DUTY, TripodGait
 
     gait = TripodGait(plan, start_s=0.5, ramp_s=2.0, start_duty=WALK_START_DUTY)
     run = run_gait(gait, duration, robot=robot, sim=sim, record_every=2, whole_robot_com=True)
-    t0, t1 = duration - window, duration
-    sel = run.window(t0, t1)
-    complete = run.t.size > 0 and run.t[-1] >= t1 - 2 * sim.physics_step_s
+    complete = run.t.size > 0 and run.t[-1] >= duration - 2 * sim.physics_step_s
+    fault = None if complete else (run.fault or 'run ended early')
     speed = ff = math.nan
-    if complete and run.com is not None and run.ground_fz is not None and sel.sum() > 2:
-        i, j = int(sel.nonzero()[0][0]), int(sel.nonzero()[0][-1])
-        speed = float((run.com[j, 0] - run.com[i, 0]) / (run.t[j] - run.t[i]))
-        ff = flight_fraction(run.t, run.ground_fz, t0, t1, robot.mass * sim.gravity)
+    if fault is None and run.com is not None and run.ground_fz is not None:
+        if x_window is None:
+            t0, t1 = duration - window, duration
+        else:
+            past = [np.flatnonzero(run.com[:, 0] >= x) for x in x_window]
+            if past[1].size == 0:
+                fault = f'the CoM did not reach x = {x_window[1]:g} m in {duration:g} s'
+            t0, t1 = (float(run.t[p[0]]) if p.size else math.nan for p in past)
+        sel = run.window(t0, t1)
+        if fault is None and sel.sum() > 2:
+            i, j = int(sel.nonzero()[0][0]), int(sel.nonzero()[0][-1])
+            speed = float((run.com[j, 0] - run.com[i, 0]) / (run.t[j] - run.t[i]))
+            ff = flight_fraction(run.t, run.ground_fz, t0, t1, robot.mass * sim.gravity)
     return AnchorSample(label=label, stance_s=plan.stance_s, flight_s=plan.flight_s,
                         template_speed=template_speed, anchor_speed=speed, anchor_flight_fraction=ff,
-                        fault=None if complete else (run.fault or 'run ended early'), setting=robot.damper)
+                        fault=fault, setting=robot.damper, beta_deg=math.degrees(plan.beta), tau=tau)
 
 
 def flight_fraction(t: Any, fz: Any, t0: float, t1: float, weight: float) -> float:
@@ -171,6 +261,28 @@ def flight_fraction(t: Any, fz: Any, t0: float, t1: float, weight: float) -> flo
     return float(np.mean(st.flight_fraction[inside])) if np.any(inside) else math.nan
 
 
+def _experiment_sims(path: Path, sim: Any) -> tuple[list[Any], tuple[float, float]]:
+    """``sim`` with the experiment file's hexapod_sim disturbances, and its force plates' x span."""
+    from hexapod_sim_node.robot_model import ConfigError, read_params_section
+    from tdrslip_ros.cli import CliError
+    from tdrslip_ros.graph import SIM_NODE
+
+    try:
+        params = read_params_section(path, '', (SIM_NODE,))
+    except ConfigError as exc:
+        raise CliError(f'--experiment {path}: {exc}') from None
+    noise = ('ground_friction_noise', 'ground_height_noise', 'initial_position_noise',
+             'initial_angle_noise_deg')
+    changes = {k: float(params[k]) for k in noise if k in params}
+    try:
+        xs, ls = [float(v) for v in params['plate_x']], [float(v) for v in params['plate_length']]
+    except (KeyError, TypeError, ValueError):
+        raise CliError(f'--experiment {path}: no hexapod_sim plate_x / plate_length to measure on') from None
+    ends = [(x - ln / 2, x + ln / 2) for x, ln in zip(xs, ls, strict=True)]
+    span = (min(a for a, _ in ends), max(b for _, b in ends))
+    return [dataclasses.replace(sim, **changes)], span
+
+
 def _identify(args: argparse.Namespace) -> int:
     import yaml
     from tqdm import tqdm
@@ -186,19 +298,37 @@ def _identify(args: argparse.Namespace) -> int:
     robot = load_robot_config()
     # Long and wide runway: a fast plan or a drifting heading must not end a run early.
     sim = dataclasses.replace(load_sim_config(), runway_length=40.0, runway_width=40.0)
-    family = _family(args, robot)
+    if args.speeds is not None:
+        family = _planner_family(args, robot)
+    elif args.atlas is not None:
+        raise CliError('--atlas goes with --speeds (the planner family)')
+    else:
+        family = _family(args, robot)
     if not family:
         raise CliError('no executable stable fixed point in the requested family')
-    samples = []
-    for label, damper, plan, speed in tqdm(family, desc='anchor identify', unit='run'):
-        samples.append(measure(plan, speed, robot.with_damper(damper), sim, args.duration, args.window,
-                               label))
+    sims, x_window = [sim], None
+    if args.experiment is not None:
+        sims, x_window = _experiment_sims(args.experiment, sim)
+    jobs = [(plan, speed, robot.with_damper(damper), dataclasses.replace(s, seed=seed), args.duration,
+             args.window, label if len(args.seeds) == 1 else f'{label} seed {seed}', x_window, tau)
+            for label, damper, plan, speed, tau in family for s in sims for seed in args.seeds]
+    if args.workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(args.workers) as pool:
+            samples = list(tqdm(pool.map(_measure_job, jobs), total=len(jobs), desc='anchor identify',
+                                unit='run'))
+    else:
+        samples = [_measure_job(j) for j in tqdm(jobs, desc='anchor identify', unit='run')]
     models = fit_anchor_set(samples)
     out = args.out or default_path()
+    where = f'over the last {args.window:g} s' if x_window is None else \
+        f'across x = {x_window[0]:g}-{x_window[1]:g} m as {args.experiment}'
     header = ('# Template-to-anchor correction (tdrslip_core.planning.anchor), identified by\n'
-              f'# `tdrslip anchor identify` ({len(family)} plans, {args.duration:g} s runs, measured\n'
-              f'# over the last {args.window:g} s); regenerate after changing config/robot.yaml or\n'
-              '# config/sim.yaml. Not hand-edited.\n')
+              f'# `tdrslip anchor identify` ({len(family)} plans x {len(args.seeds)} seeds, '
+              f'{args.duration:g} s runs,\n'
+              f'# measured {where}); regenerate after changing config/robot.yaml,\n'
+              '# config/sim.yaml or the experiment file. Not hand-edited.\n')
     out.write_text(header + yaml.safe_dump(models.to_dict(), sort_keys=False))
     print(f'{out}: {sum(s.usable for s in samples)} of {len(samples)} runs usable')
     _print_models(models)
@@ -208,9 +338,11 @@ def _identify(args: argparse.Namespace) -> int:
 def _print_models(models: Any) -> None:
     for key, m in models.models.items():
         n = sum(s.usable for s in m.samples if key == '*' or s.setting == key)
-        print(f'  {key}: {n} runs; speed ratio = {m.ratio_coef[0]:.3f} {m.ratio_coef[1]:+.3f}/s T_s '
-              f'{m.ratio_coef[2]:+.3f}/s T_f (sd {m.ratio_sd:.3f}); flight fraction = {m.flight_coef[0]:.3f} '
-              f'{m.flight_coef[1]:+.3f}/s T_s {m.flight_coef[2]:+.3f}/s T_f (sd {m.flight_sd:.3f}); '
+        tried = ', '.join(f'{k or "const"} {v:.3f}' for k, v in m.ratio_loo_sd.items())
+        print(f'  {key}: {n} runs; speed ratio = {m.ratio_text()} (T_s, T_f in s, v in m/s, beta in deg; '
+              f'residual sd {m.ratio_sd:.3f}{f"; leave-one-out sd: {tried}" if tried else ""}); '
+              f'flight fraction = {m.flight_coef[0]:.3f} {m.flight_coef[1]:+.3f}/s T_s '
+              f'{m.flight_coef[2]:+.3f}/s T_f (sd {m.flight_sd:.3f}); '
               f'T_s {m.stance_range_s[0]:.3f}-{m.stance_range_s[1]:.3f} s, '
               f'T_f {m.flight_range_s[0]:.3f}-{m.flight_range_s[1]:.3f} s')
 
@@ -226,9 +358,10 @@ def _show(args: argparse.Namespace) -> int:
         raise CliError('--stance-s and --flight-s go together')
     if args.stance_s is not None:
         model = models.for_setting(args.setting)
-        p = model.predict(args.stance_s, args.flight_s)
+        p = model.predict(args.stance_s, args.flight_s, args.speed, beta_deg=args.beta_deg, tau=args.tau)
         print(f'plan T_s {args.stance_s:g} s, T_f {args.flight_s:g} s ({args.setting or "pooled"}): '
-              f'speed ratio {p.speed_ratio:.3f}, anchor flight fraction {p.flight_fraction:.3f} (plan '
+              f'speed ratio {p.speed_ratio:.3f} +- {p.speed_ratio_se:.3f} (s.e.; applied as '
+              f'{p.significant_ratio:.3f}), anchor flight fraction {p.flight_fraction:.3f} (plan '
               f'{p.template_flight_fraction:.3f}, gap {p.flight_gap:+.3f})'
               f'{"" if p.inside else " - outside the identified range"}')
     return 0

@@ -59,12 +59,47 @@ def test_round_trip_and_bad_input_name_the_problem():
     with pytest.raises(AnchorError, match='not an anchor model'):
         AnchorModel.from_dict({'format': 'other'})
     few = fit_anchor_model(_samples()[:4])  # too few for planes: the means
-    assert few.ratio_coef[1:] == (0.0, 0.0)
-    assert few.ratio_coef[0] == pytest.approx(np.mean([s.speed_ratio for s in _samples()[:4]]))
+    assert few.ratio_features == () and few.flight_coef[1:] == (0.0, 0.0)
+    assert few.ratio_coef == (pytest.approx(np.mean([s.speed_ratio for s in _samples()[:4]])),)
     with pytest.raises(AnchorError, match='usable identification runs'):
         fit_anchor_model(_samples()[:1])
     with pytest.raises(AnchorError, match='ratio_coef'):
         AnchorModel((1.0, math.nan, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0))
+    with pytest.raises(AnchorError, match='ratio_features'):
+        AnchorModel((1.0, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0), ratio_features=('slope',))
+    # A file from before the feature designs (no 'features', no 'cov') is the plane it was.
+    plane = fit_anchor_model(_samples(noise=0.01), designs=(('T_s', 'T_f'),))
+    old = plane.to_dict()
+    del old['speed_ratio']['features'], old['speed_ratio']['cov']
+    legacy = AnchorModel.from_dict(old)
+    assert legacy.ratio_features == ('T_s', 'T_f') and legacy.ratio_cov is None
+    assert legacy.predict(0.06, 0.1).speed_ratio == pytest.approx(plane.predict(0.06, 0.1).speed_ratio)
+
+
+def test_the_ratio_design_with_the_least_leave_one_out_error_is_chosen():
+    # rho depends on the template speed as well: the plane in (T_s, T_f) cannot fit it, the design
+    # with v can; the design with beta and tau needs them recorded (these runs have none).
+    rng = np.random.default_rng(3)
+    runs = []
+    for i in range(12):
+        ts, tf, v = 0.04 + 0.004 * i, 0.05 + 0.02 * ((i * 7) % 12), 1.3 + 0.1 * ((i * 5) % 11)
+        rho = 1.1 - 2.0 * ts + 0.5 * tf - 0.1 * v + 0.002 * rng.standard_normal()
+        runs.append(AnchorSample(f'p{i}', ts, tf, v, v * rho, 0.6))
+    model = fit_anchor_model(runs)
+    assert model.ratio_features == ('T_s', 'T_f', 'v')
+    assert set(model.ratio_loo_sd) == {'', 'T_s+T_f', 'T_s+T_f+v'}
+    assert model.ratio_loo_sd['T_s+T_f+v'] < 0.2 * model.ratio_loo_sd['T_s+T_f']
+    np.testing.assert_allclose(model.ratio_coef, (1.1, -2.0, 0.5, -0.1), atol=0.05)
+    with pytest.raises(AnchorError, match='needs the plan.s v'):
+        model.predict(0.05, 0.1)
+    p = model.predict(0.05, 0.1, 1.6)
+    assert p.speed_ratio == pytest.approx(1.1 - 0.1 + 0.05 - 0.16, abs=0.005)
+    # The standard error grows away from the runs (covariance of the fit), and is small inside.
+    far = model.predict(0.2, 0.6, 4.0)
+    assert p.speed_ratio_se < 0.002 < far.speed_ratio_se
+    with_angles = [dataclasses.replace(r, beta_deg=80.0 + (i * 3) % 7, tau=0.1 * (i % 5)) for i, r in
+                   enumerate(runs)]
+    assert 'T_s+T_f+v+beta+tau' in fit_anchor_model(with_angles).ratio_loo_sd
 
 
 def test_template_speed_makes_the_predicted_anchor_speed_the_request():
@@ -123,7 +158,7 @@ def test_a_setting_with_enough_runs_gets_its_own_model_others_the_pooled_one():
     lone = [dataclasses.replace(_samples()[0], setting='500k')]
     models = fit_anchor_set(own + other + lone)
     assert set(models.models) == {POOLED, '1M', 'none'}
-    assert models.for_setting('none').ratio_coef[1:] == (0.0, 0.0)  # 3 runs: constants
+    assert models.for_setting('none').ratio_features == ()  # 3 runs: constants
     np.testing.assert_allclose(models.for_setting('1M').ratio_coef, RATIO, atol=1e-9)
     assert models.for_setting('500k') is models.models[POOLED]
     assert models.models[POOLED].ratio_sd > 0.01  # the 'none' runs disagree with the plane
