@@ -147,11 +147,18 @@ def _family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, f
                 label = (f'{damper} tau~{tau:g} beta {math.degrees(fp.beta):.1f} deg '
                          f'v~ {fp.v:.3f} T {plan.period_s * 1e3:.0f} ms')
                 out.append((label, damper, plan, fp.average_speed * rp.speed_scale, tau))
-    if args.max_plans and len(out) > args.max_plans:
-        out.sort(key=lambda x: x[2].period_s)
-        idx = sorted({round(i * (len(out) - 1) / (args.max_plans - 1)) for i in range(args.max_plans)})
-        out = [out[i] for i in idx]
     return out
+
+
+def _thinned(family: list[Any], max_plans: int) -> list[Any]:
+    """At most ``max_plans`` of the family, spread over the periods (0: all)."""
+    if not max_plans or len(family) <= max_plans:
+        return family
+    family = sorted(family, key=lambda x: x[2].period_s)
+    if max_plans == 1:
+        return family[:1]
+    idx = sorted({round(i * (len(family) - 1) / (max_plans - 1)) for i in range(max_plans)})
+    return [family[i] for i in idx]
 
 
 def _planner_family(args: argparse.Namespace, robot: Any) -> list[tuple[str, str, Any, float, float]]:
@@ -304,6 +311,7 @@ def _identify(args: argparse.Namespace) -> int:
         raise CliError('--atlas goes with --speeds (the planner family)')
     else:
         family = _family(args, robot)
+    family = _thinned(family, args.max_plans)
     if not family:
         raise CliError('no executable stable fixed point in the requested family')
     sims, x_window = [sim], None

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -90,7 +91,7 @@ def test_the_ratio_design_with_the_least_leave_one_out_error_is_chosen():
     assert set(model.ratio_loo_sd) == {'', 'T_s+T_f', 'T_s+T_f+v'}
     assert model.ratio_loo_sd['T_s+T_f+v'] < 0.2 * model.ratio_loo_sd['T_s+T_f']
     np.testing.assert_allclose(model.ratio_coef, (1.1, -2.0, 0.5, -0.1), atol=0.05)
-    with pytest.raises(AnchorError, match='needs the plan.s v'):
+    with pytest.raises(AnchorError, match="needs the plan's v"):
         model.predict(0.05, 0.1)
     p = model.predict(0.05, 0.1, 1.6)
     assert p.speed_ratio == pytest.approx(1.1 - 0.1 + 0.05 - 0.16, abs=0.005)
@@ -198,6 +199,50 @@ def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
     assert model.stance_range_s[0] == pytest.approx(min(s.stance_s for s in usable))
     assert cli_main(['anchor', 'identify', '--out', str(out), '--dampers', '2M']) == 2
     assert '2M' in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_identify_on_the_planners_candidates_as_the_experiment_measures(tmp_path, capsys,
+                                                                        small_1m_atlas_file):
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.planner import damper_branches, search_at_speed
+    from tdrslip_ros.cli.plan import load_limits, load_robot
+
+    out = tmp_path / 'anchor.yaml'
+    experiment = str(Path(__file__).resolve().parents[2] / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml')
+
+    def args(exp: str) -> list[str]:
+        return ['anchor', 'identify', '--out', str(out), '--dampers', '1M', '--atlas',
+                str(small_1m_atlas_file), '--speeds', '2.0', '--experiment', exp, '--seeds', '5,6',
+                '--max-plans', '2', '--duration', '4.5']
+
+    assert cli_main(args(experiment)) == 0
+    samples = AnchorSet.from_dict(yaml.safe_load(out.read_text())).models[POOLED].samples
+    assert len(samples) == 4 and {s.label.rsplit(' ', 1)[1] for s in samples} == {'5', '6'}
+    # Every run is one of the planner's candidates at the request: its template speed is 2 m/s,
+    # its landing angle and torque recorded, and the plan the planner would publish for it.
+    limits = load_limits(None, 1.0)
+    search = search_at_speed(damper_branches(load_robot(None), '1M', atlas=Atlas.load(small_1m_atlas_file)),
+                             2.0, limits=limits)
+    feasible = [fp for fp, r in search.solutions if r is not None and r.feasible]
+    for s in samples:
+        assert any(abs(s.beta_deg - math.degrees(fp.beta)) < 1e-6 and abs(s.tau - fp.params.tau) < 1e-9
+                   for fp in feasible)
+    for s in samples:
+        assert s.template_speed == pytest.approx(2.0, rel=1e-6) and 84.5 < s.beta_deg < 90.0
+        assert 0.5 < s.tau < 0.9  # the small atlas' torques 0.6 and 0.8, continued to the speed
+        assert s.usable and 0.6 < s.speed_ratio < 1.6 and 0.0 < s.anchor_flight_fraction < 1.0
+    # Two seeds of one plan: the experiment's disturbances make them differ.
+    by_plan: dict[str, list[float]] = {}
+    for s in samples:
+        by_plan.setdefault(s.label.rsplit(' seed', 1)[0], []).append(s.anchor_speed)
+    assert len(by_plan) == 2 and all(v[0] != v[1] for v in by_plan.values())
+    assert f'across x = 1.7-3.31 m as {experiment}' in out.read_text()
+    bad = tmp_path / 'none.yaml'
+    bad.write_text('hexapod_sim:\n  ros__parameters:\n    seed: 1\n')
+    assert cli_main(args(str(bad))) == 2
+    err = capsys.readouterr().err
+    assert 'none.yaml' in err and 'plate_x' in err
 
 
 @pytest.mark.slow
