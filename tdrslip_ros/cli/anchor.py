@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import math
 from pathlib import Path
 from typing import Any
@@ -290,6 +291,22 @@ def _experiment_sims(path: Path, sim: Any) -> tuple[list[Any], tuple[float, floa
     return [dataclasses.replace(sim, **changes)], span
 
 
+def _read_journal(path: Path) -> dict[str, Any]:
+    """The runs of an interrupted identification's journal, by label (none: {})."""
+    from tdrslip_core.planning.anchor import AnchorSample
+
+    if not path.exists():
+        return {}
+    out = {}
+    for line in path.read_text().splitlines():
+        try:
+            sample = AnchorSample.from_dict(json.loads(line))
+        except ValueError:  # AnchorError too
+            continue  # the line being written when it stopped
+        out[sample.label] = sample
+    return out
+
+
 def _identify(args: argparse.Namespace) -> int:
     import yaml
     from tqdm import tqdm
@@ -320,16 +337,30 @@ def _identify(args: argparse.Namespace) -> int:
     jobs = [(plan, speed, robot.with_damper(damper), dataclasses.replace(s, seed=seed), args.duration,
              args.window, label if len(args.seeds) == 1 else f'{label} seed {seed}', x_window, tau)
             for label, damper, plan, speed, tau in family for s in sims for seed in args.seeds]
-    if args.workers > 1:
-        from concurrent.futures import ProcessPoolExecutor
-
-        with ProcessPoolExecutor(args.workers) as pool:
-            samples = list(tqdm(pool.map(_measure_job, jobs), total=len(jobs), desc='anchor identify',
-                                unit='run'))
-    else:
-        samples = [_measure_job(j) for j in tqdm(jobs, desc='anchor identify', unit='run')]
-    models = fit_anchor_set(samples)
     out = args.out or default_path()
+    # Every finished run goes to a journal next to the output at once, and a run already in it is
+    # not run again: an interrupted identification resumes where it stopped.
+    journal = out.with_name(out.name + '.runs.jsonl')
+    done = _read_journal(journal)
+    todo = [j for j in jobs if j[6] not in done]
+    with journal.open('a') as fh:
+        def record(sample: Any) -> None:
+            done[sample.label] = sample
+            fh.write(json.dumps(sample.to_dict()) + '\n')
+            fh.flush()
+
+        if args.workers > 1:
+            from concurrent.futures import ProcessPoolExecutor
+
+            with ProcessPoolExecutor(args.workers) as pool:
+                for sample in tqdm(pool.map(_measure_job, todo), total=len(todo), desc='anchor identify',
+                                   unit='run'):
+                    record(sample)
+        else:
+            for j in tqdm(todo, desc='anchor identify', unit='run'):
+                record(_measure_job(j))
+    samples = [done[j[6]] for j in jobs]
+    models = fit_anchor_set(samples)
     where = f'over the last {args.window:g} s' if x_window is None else \
         f'across x = {x_window[0]:g}-{x_window[1]:g} m as {args.experiment}'
     header = ('# Template-to-anchor correction (tdrslip_core.planning.anchor), identified by\n'
@@ -338,6 +369,7 @@ def _identify(args: argparse.Namespace) -> int:
               f'# measured {where}); regenerate after changing config/robot.yaml,\n'
               '# config/sim.yaml or the experiment file. Not hand-edited.\n')
     out.write_text(header + yaml.safe_dump(models.to_dict(), sort_keys=False))
+    journal.unlink()
     print(f'{out}: {sum(s.usable for s in samples)} of {len(samples)} runs usable')
     _print_models(models)
     return 0
