@@ -72,22 +72,25 @@ def main() -> None:
                           ground_friction=1.0)
     index = PlannerIndex(robot_params(robot, c_t=0.0, tau=0.0), Atlas.load(a.atlas), limits=limits)
     print()
-    print('| experiment | file | beta deg | tau~ | T ms | plan FF | predicted rho (applied) | goal ratio | '
+    print('| experiment | criterion\'s file | template m/s | beta deg | tau~ | T ms | plan FF | '
+          'rho predicted by the first file +- s.e. (applied) | goal ratio | '
           'identification runs: measured rho |')
-    print('|---|---|---|---|---|---|---|---|---|')
+    print('|---|---|---|---|---|---|---|---|---|---|')
     for d, v in EXPERIMENTS:
         for path in [p for p in (a.before, a.anchor) if p is not None]:
             plan = index.plan(v, d, 'anchor_similar_ics', anchor=load_model(path))
             fp = plan.fixed_point
             sc = plan.anchor
             beta = math.degrees(fp.beta)
-            p = models.for_setting(d).predict(plan.stance_s, plan.flight_s, v, beta_deg=beta,
-                                              tau=fp.params.tau)
-            near = [s for (dd, vv, cand), ss in runs.items() if dd == d and abs(vv - v) < 1e-9
+            p = models.for_setting(d).predict(plan.stance_s, plan.flight_s, plan.average_speed_mps,
+                                              beta_deg=beta, tau=fp.params.tau)
+            near = [s for (dd, vv, cand), ss in runs.items() if dd == d
+                    and abs(vv - plan.average_speed_mps) < 1e-3
                     and abs(float(cand.split()[2]) - beta) < 0.06 for s in ss if s.usable]
             r = np.array([s.speed_ratio for s in near])
             meas = f'{r.mean():.3f} +- {r.std(ddof=1):.3f} ({r.size})' if r.size > 1 else '-'
-            print(f'| {d} {v:g} | {path} | {beta:.2f} | {fp.params.tau:.3f} | {plan.period_s * 1e3:.1f} | '
+            print(f'| {d} {v:g} | {path} | {plan.average_speed_mps:.3f} | {beta:.2f} | {fp.params.tau:.3f} | '
+                  f'{plan.period_s * 1e3:.1f} | '
                   f'{plan.flight_s / plan.period_s:.3f} | {p.speed_ratio:.3f} +- {p.speed_ratio_se:.3f} '
                   f'({p.significant_ratio:.3f}) | {sc.goal_ratio if sc else math.nan:.2f} | {meas} |')
 

@@ -54,7 +54,7 @@ from tdrslip_core.maps.return_map import (
     newton_refine,
 )
 from tdrslip_core.model.params import ModelParams, RobotParams
-from tdrslip_core.planning.anchor import AnchorSet
+from tdrslip_core.planning.anchor import AnchorModel, AnchorSet
 from tdrslip_core.planning.anchor_selection import (
     SPEED_TOLERANCE,
     AnchorScore,
@@ -875,28 +875,67 @@ def plan_similar_ics(robot: RobotParams, speed_mps: float,
     (criterion 'anchor_similar_ics') only each setting's anchor-good points (predicted goal ratio
     <= 1) take part, or its least goal ratio one when it has none. Keys: the damper labels."""
     searches = {}
-    for d in dampers:
-        srch = _search(robot, speed_mps, d, atlas=atlas, taus=taus, betas=betas, limits=limits,
+    by_label = {damper_label(d): d for d in dampers}
+
+    def again(label: str, v: float) -> _Search:
+        return _search(robot, v, by_label[label], atlas=atlas, taus=taus, betas=betas, limits=limits,
                        shapes=shapes, tau_rise=tau_rise)
+
+    for d in dampers:
+        srch = again(damper_label(d), speed_mps)
         searches[srch.label] = srch
-    return similar_ics_plans(searches, speed_mps, anchor=anchor)
+    return similar_ics_plans(searches, speed_mps, anchor=anchor, again=again)
 
 
 def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
-                      anchor: AnchorSet | None = None) -> dict[str, Plan]:
-    """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels)."""
-    options = {k: _feasible(srch) for k, srch in searches.items() if srch.refusal is None}
+                      anchor: AnchorSet | None = None,
+                      again: Callable[[str, float], _Search] | None = None) -> dict[str, Plan]:
+    """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels).
+
+    With ``anchor`` and ``again(label, v)`` (that setting's search at template speed v): a setting
+    with no anchor-good point at the request also takes the points at the template speed request /
+    rho of its least-goal-ratio point, as the 'anchor' criterion does (up to ANCHOR_TEMPLATE_STEPS
+    speeds, until one is anchor-good); the plan's ``speed_mps`` stays the request."""
+    options: dict[str, list[tuple[FixedPoint, LimitsReport | None, _Search]]] = {
+        k: [(fp, r, srch) for fp, r in _feasible(srch)]
+        for k, srch in searches.items() if srch.refusal is None}
     criterion = 'similar_ics' if anchor is None else 'anchor_similar_ics'
     scores: dict[int, AnchorScore] = {}
     if anchor is not None:
         for k, opts in options.items():
-            model, ts = anchor.for_setting(k), searches[k].base.time_scale
-            for o in opts:
-                st = o[0].stride
+            model = anchor.for_setting(k)
+
+            def score_of(o: tuple[FixedPoint, LimitsReport | None, _Search],
+                         model: AnchorModel = model) -> AnchorScore:
+                fp, srch = o[0], o[2]
+                st = fp.stride
                 assert st is not None
-                scores[id(o[0])] = anchor_score(model, st.stance_time * ts, st.flight_time * ts,
-                                                speed_mps, speed_mps, beta_deg=math.degrees(o[0].beta),
-                                                tau=o[0].params.tau)
+                ts = srch.base.time_scale
+                return anchor_score(model, st.stance_time * ts, st.flight_time * ts,
+                                    fp.average_speed * srch.base.speed_scale, speed_mps,
+                                    beta_deg=math.degrees(fp.beta), tau=fp.params.tau)
+
+            for o in opts:
+                scores[id(o[0])] = score_of(o)
+            tried = [speed_mps]
+            for _ in range(ANCHOR_TEMPLATE_STEPS if again is not None else 0):
+                if any(scores[id(o[0])].goal_ratio <= 1.0 for o in opts):
+                    break
+                least = min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))
+                sc = scores[id(least[0])]
+                if abs(sc.speed_error) <= SPEED_TOLERANCE:
+                    break  # the flight goal is what it misses: another speed does not help
+                plan_speed = least[0].average_speed * least[2].base.speed_scale
+                v_t = sc.request_mps * plan_speed / sc.robot_speed_mps
+                if any(abs(v_t - v) <= 1e-3 * speed_mps for v in tried):
+                    break
+                tried.append(v_t)
+                assert again is not None
+                more = again(k, v_t)
+                if more.refusal is None:
+                    for fp, r in _feasible(more):
+                        opts.append((fp, r, more))
+                        scores[id(fp)] = score_of(opts[-1])
             good = [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
             options[k] = good or [min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))]
     out: dict[str, Plan] = {k: replace(srch.refusal, criterion=criterion)
@@ -914,7 +953,9 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
     assert best is not None
     spread = best[0]
     for k, i in zip(keys, best[2], strict=True):
-        fp, report = options[k][i]
+        fp, report, srch = options[k][i]
         note = f' (similar ICs across {", ".join(keys)}: summed distance {spread:.3g})'
-        out[k] = _finish(searches[k], speed_mps, fp, report, criterion, note, anchor=scores.get(id(fp)))
+        if srch is not searches[k]:
+            note += f' (anchor: template {fp.average_speed * srch.base.speed_scale:.4g} m/s)'
+        out[k] = _finish(srch, speed_mps, fp, report, criterion, note, anchor=scores.get(id(fp)))
     return out

@@ -102,12 +102,13 @@ class PlannerIndex:
         check_speed(speed_mps)
         if criterion in ('similar_ics', 'anchor_similar_ics'):
             searches = {}
-            for d in similar_ics_dampers(damper):
+            by_label = {damper_label(d): d for d in similar_ics_dampers(damper)}
+            for d in by_label.values():
                 srch = self._search(speed_mps, d)
                 searches[srch.label] = srch
             return similar_ics_plans(searches, speed_mps,
-                                     anchor=anchor if criterion == 'anchor_similar_ics' else None
-                                     )[damper_label(damper)]
+                                     anchor=anchor if criterion == 'anchor_similar_ics' else None,
+                                     again=lambda k, v: self._search(v, by_label[k]))[damper_label(damper)]
         if criterion == 'anchor':
             assert anchor is not None
             return plan_anchor(self._search(speed_mps, damper), speed_mps, anchor,

@@ -366,8 +366,9 @@ def _identify(args: argparse.Namespace) -> int:
     header = ('# Template-to-anchor correction (tdrslip_core.planning.anchor), identified by\n'
               f'# `tdrslip anchor identify` ({len(family)} plans x {len(args.seeds)} seeds, '
               f'{args.duration:g} s runs,\n'
-              f'# measured {where}); regenerate after changing config/robot.yaml,\n'
-              '# config/sim.yaml or the experiment file. Not hand-edited.\n')
+              f'# measured {where});\n'
+              '# regenerate after changing config/robot.yaml, config/sim.yaml or the experiment file.\n'
+              '# Not hand-edited.\n')
     out.write_text(header + yaml.safe_dump(models.to_dict(), sort_keys=False))
     journal.unlink()
     print(f'{out}: {sum(s.usable for s in samples)} of {len(samples)} runs usable')
