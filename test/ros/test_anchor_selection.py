@@ -129,3 +129,39 @@ def test_plan_cli_criterion_anchor_reports_the_prediction(tmp_path, small_1m_atl
     (tmp_path / 'bad.yaml').write_text('format: other\n')
     assert cli_main([*args[:-2], str(tmp_path / 'bad.yaml'), '--json']) != 0
     assert 'bad.yaml' in capsys.readouterr().err
+
+
+def test_anchor_similar_ics_plans_the_template_speed_a_slow_robot_needs(small_1m_atlas_file):
+    """A 1M robot predicted (significantly) 10 % slower than every plan: no point at the request is
+    anchor-good, so anchor_similar_ics plans the template at request / 0.9, whose predicted robot
+    speed is the request; the plan keeps the request as its speed, and the index agrees."""
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.model.params import RobotParams
+    from tdrslip_core.planning.planner import plan_running
+    from tdrslip_core.planning.planner_index import PlannerIndex
+
+    atlas = Atlas.load(small_1m_atlas_file)
+    robot = RobotParams()
+    probe = plan_running(robot, 100.0, '1M', atlas=atlas)
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    v = lo + 0.3 * (hi - lo)
+    assert v / 0.9 < hi
+    at_template = plan_running(robot, v / 0.9, '1M', atlas=atlas)
+    ff = at_template.flight_s / at_template.period_s  # the robot flies as the template's plan there
+    slow = AnchorSet({POOLED: AnchorModel(ratio_coef=(0.9,), ratio_features=(), flight_coef=(ff, 0.0, 0.0),
+                                          ratio_sd=0.0, flight_sd=0.0, stance_range_s=(0.0, 1.0),
+                                          flight_range_s=(0.0, 1.0))})
+    plan = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor_similar_ics', anchor=slow)
+    assert plan.ok and plan.criterion == 'anchor_similar_ics' and plan.anchor is not None
+    assert plan.speed_mps == v
+    assert plan.average_speed_mps == pytest.approx(v / 0.9, rel=2e-3)
+    assert abs(plan.anchor.speed_error) <= SPEED_TOLERANCE and 'template' in plan.message
+    same = PlannerIndex(robot, atlas).plan(v, '1M', 'anchor_similar_ics', anchor=slow)
+    assert same.fixed_point is not None and plan.fixed_point is not None
+    assert same.fixed_point.beta == plan.fixed_point.beta and same.average_speed_mps == plan.average_speed_mps
+    # A robot that runs as planned: the request itself, as before.
+    exact = AnchorSet({POOLED: AnchorModel(ratio_coef=(1.0,), ratio_features=(), flight_coef=(ff, 0.0, 0.0),
+                                           ratio_sd=0.0, flight_sd=0.0, stance_range_s=(0.0, 1.0),
+                                           flight_range_s=(0.0, 1.0))})
+    plain = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor_similar_ics', anchor=exact)
+    assert plain.average_speed_mps == pytest.approx(v, rel=1e-5)
