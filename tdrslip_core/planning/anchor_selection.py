@@ -1,7 +1,8 @@
 """Planner criterion 'anchor': the feasible fixed point whose predicted robot run meets the issue's goals.
 
 The identified anchor model (``tdrslip_core.planning.anchor``) predicts, from a plan's stance and flight
-times, the robot's speed ratio rho = v_robot / v_plan and its flight fraction. Issue 11's two goals
+times (and, as its design needs, template speed, landing angle and torque), the robot's speed ratio
+rho = v_robot / v_plan and its flight fraction. Issue 11's two goals
 for a run are the speed within SPEED_TOLERANCE of the request and the flight fraction within
 FLIGHT_TOLERANCE of the plan's. Each candidate is scored by the worse of the two, each as a share of
 its tolerance:
@@ -9,9 +10,9 @@ its tolerance:
     goal_ratio = max(|rho v_plan / v_request - 1| / SPEED_TOLERANCE, |flight_gap| / FLIGHT_TOLERANCE)
 
 (<= 1: the model predicts both goals met). rho is ``AnchorPrediction.significant_ratio``: 1 where
-the identified ratio is within two standard errors of 1, as for the template-speed correction (a
-setting identified on a few scattered runs, e.g. a constant from 3 runs with s.d. 0.38, would
-otherwise rank every candidate by a speed error it cannot resolve and lose the flight goal).
+the identified ratio is within two standard errors (of the fit, at that plan) of 1, as for the
+template-speed correction (a setting identified on a few scattered runs would otherwise rank every
+candidate by a speed error it cannot resolve and lose the flight goal).
 v_plan is the plan's template speed: the request, or the request / rho of a template-corrected
 candidate. The criterion picks the least goal ratio, ties to the more robust candidate. Pure
 numbers: the candidates come from the planner.

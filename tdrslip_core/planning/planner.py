@@ -25,7 +25,8 @@ preferred lower among near-equally robust candidates. Criteria: 'robust' (larges
 margin) or 'similar_ics' (the paper's choice: across the leg settings of SIMILAR_ICS_DAMPERS at
 one speed, the feasible set with the closest touchdown states, ``plan_similar_ics``) or 'anchor'
 (the identified anchor model's best predicted robot run, ``tdrslip_core.planning.anchor_selection``) or
-'anchor_similar_ics' (similar ICs among each setting's anchor-good points, goal ratio <= 1).
+'anchor_similar_ics' (similar ICs among each setting's anchor-good points, goal ratio <= 1; a
+setting with none at the request also searches the template speed request / rho).
 
 R-SLIP (no oil: c = tau = 0) has one-parameter families of marginally stable fixed points;
 there the touchdown speed is the free variable and robustness is judged on the eigenvalue
