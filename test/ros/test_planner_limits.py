@@ -350,7 +350,10 @@ def test_anchor_similar_ics_matches_only_anchor_good_points(atlas: Atlas, limits
     for d, p in both.items():
         assert p.criterion == 'anchor_similar_ics' and p.anchor is not None
         model = aset.for_setting(d)
-        ratio = anchor_score(model, p.stance_s, p.flight_s, p.average_speed_mps, speed).goal_ratio
+        assert p.fixed_point is not None
+        fp = p.fixed_point
+        ratio = anchor_score(model, p.stance_s, p.flight_s, p.average_speed_mps, speed,
+                             beta_deg=math.degrees(fp.beta), tau=fp.params.tau).goal_ratio
         assert ratio == pytest.approx(p.anchor.goal_ratio, rel=1e-9)
         assert best[d].anchor is not None
         assert ratio <= 1.0 or ratio == pytest.approx(best[d].anchor.goal_ratio, rel=1e-9)
