@@ -371,15 +371,15 @@ def fit_anchor_set(samples: Sequence[AnchorSample]) -> AnchorSet:
     return AnchorSet(models)
 
 
-def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[float, float] | None],
+def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[float, ...] | None],
                        model: AnchorModel, *, iterations: int = 20, rtol: float = 1e-3) -> tuple[float, int]:
     """The template speed v_t with v_t rho(plan(v_t)) = request, and the iterations used; rho is
     ``AnchorPrediction.significant_ratio`` (1 where the identified ratio is within two standard
     errors of 1).
 
-    ``plan_times(v)``: the (T_s, T_f) of the plan the planner picks at template speed v, or None
-    when it has none. Fixed-point iteration v_t <- request / rho from v_t = request; raises
-    AnchorError when the planner has no plan on the way or rho is not positive.
+    ``plan_times(v)``: the (T_s, T_f), or (T_s, T_f, beta in deg, tau~), of the plan the planner
+    picks at template speed v, or None when it has none. Fixed-point iteration v_t <- request / rho
+    from v_t = request; raises AnchorError when the planner has no plan on the way or rho is not positive.
     """
     if not (math.isfinite(request_mps) and request_mps > 0.0):
         msg = f'speed = {request_mps!r} m/s must be a finite number > 0'
@@ -390,7 +390,8 @@ def template_speed_for(request_mps: float, plan_times: Callable[[float], tuple[f
         if times is None:
             msg = f'no plan at template speed {v:.3f} m/s (anchor-corrected from {request_mps:g} m/s)'
             raise AnchorError(msg)
-        rho = model.predict(*times, v).significant_ratio
+        beta, tau = (times[2], times[3]) if len(times) >= 4 else (math.nan, math.nan)
+        rho = model.predict(times[0], times[1], v, beta_deg=beta, tau=tau).significant_ratio
         if not rho > 0.0:
             msg = f'anchor model predicts speed ratio {rho:.3g} at template speed {v:.3f} m/s'
             raise AnchorError(msg)
@@ -424,9 +425,14 @@ def plan_for_anchor(plan_at: Callable[[float], PlanT], request_mps: float, model
     The hook into a planner: ``plan_at(v)`` plans the template at v (e.g. ``lambda v:
     plan_running(robot, v, damper, atlas=atlas)``); raises AnchorError as ``template_speed_for``.
     """
-    def times(v: float) -> tuple[float, float] | None:
+    def times(v: float) -> tuple[float, ...] | None:
         p = plan_at(v)
-        return (p.stance_s, p.flight_s) if p.ok else None
+        if not p.ok:
+            return None
+        fp = getattr(p, 'fixed_point', None)  # a planner Plan: its landing angle and torque too
+        if fp is None:
+            return (p.stance_s, p.flight_s)
+        return (p.stance_s, p.flight_s, math.degrees(fp.beta), fp.params.tau)
 
     v_t, _ = template_speed_for(request_mps, times, model, iterations=iterations, rtol=rtol)
     return plan_at(v_t), v_t

@@ -399,7 +399,12 @@ def _show(args: argparse.Namespace) -> int:
         raise CliError('--stance-s and --flight-s go together')
     if args.stance_s is not None:
         model = models.for_setting(args.setting)
-        p = model.predict(args.stance_s, args.flight_s, args.speed, beta_deg=args.beta_deg, tau=args.tau)
+        from tdrslip_core.planning.anchor import AnchorError
+
+        try:
+            p = model.predict(args.stance_s, args.flight_s, args.speed, beta_deg=args.beta_deg, tau=args.tau)
+        except AnchorError as exc:
+            raise CliError(f'{exc}; give them with --speed, --beta-deg, --tau') from None
         print(f'plan T_s {args.stance_s:g} s, T_f {args.flight_s:g} s ({args.setting or "pooled"}): '
               f'speed ratio {p.speed_ratio:.3f} +- {p.speed_ratio_se:.3f} (s.e.; applied as '
               f'{p.significant_ratio:.3f}), anchor flight fraction {p.flight_fraction:.3f} (plan '

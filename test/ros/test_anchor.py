@@ -271,3 +271,22 @@ def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path, small_1m_a
     d = json.loads(r.stdout)
     assert d['anchor_template_speed_mps'] == pytest.approx(template, rel=1e-3)
     assert d['average_speed_mps'] == pytest.approx(d['anchor_template_speed_mps'], rel=1e-6)
+
+
+def test_plan_for_anchor_gives_a_planner_plans_landing_angle_and_torque_to_the_model():
+    from types import SimpleNamespace
+
+    rng = np.random.default_rng(1)
+    runs = []
+    for i in range(10):
+        ts, tf, v, beta, tau = rng.uniform((0.04, 0.06, 1.4, 80.0, 0.0), (0.08, 0.2, 2.2, 90.0, 0.8))
+        rho = 0.8 + 0.01 * beta - 0.5 * tau
+        runs.append(AnchorSample(f'p{i}', ts, tf, v, v * rho, 0.6, beta_deg=beta, tau=tau))
+    model = fit_anchor_model(runs, designs=(('T_s', 'T_f', 'v', 'beta', 'tau'),))
+    fp = SimpleNamespace(beta=math.radians(85.0), params=SimpleNamespace(tau=0.2))
+    plan = SimpleNamespace(ok=True, stance_s=0.06, flight_s=0.12, fixed_point=fp)
+    _, v_t = plan_for_anchor(lambda v: plan, 2.0, model)
+    rho = 0.8 + 0.85 - 0.1  # the runs' law at beta 85 deg, tau~ 0.2
+    assert v_t == pytest.approx(2.0 / rho, rel=2e-3)
+    with pytest.raises(AnchorError, match='beta, tau'):
+        plan_for_anchor(lambda v: SimpleNamespace(ok=True, stance_s=0.06, flight_s=0.12), 2.0, model)
