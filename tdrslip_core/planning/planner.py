@@ -261,6 +261,8 @@ class Plan:
     limits: LimitsReport | None = None  # None: planned without robot limits
     criterion: str = 'robust'
     anchor: AnchorScore | None = None  # criterion 'anchor': the model's prediction for the robot
+    # The speed the fixed point was solved for, when not speed_mps (PlannerIndex's speed lattice).
+    solved_speed_mps: float | None = None
 
     @property
     def recirculation_shape(self) -> float:

@@ -6,7 +6,10 @@ Run: ``planner_node --ros-args --params-file config/robot.yaml -p speed:=2.0 -p 
 A request is a parameter change of ``speed`` and/or ``damper`` (``ros2 param set /planner speed
 2.0``, or /planner/set_parameters[_atomically] from any client). The on-set-parameters callback
 plans it as `tdrslip_core.planning.planner.plan_running` would, from the atlas indexed by damper
-(`tdrslip_core.planning.planner_index.PlannerIndex`: the same answers), and, if feasible, publishes
+(`tdrslip_core.planning.planner_index.PlannerIndex`: plan_running's answer at the request's speed
+lattice point, multiples of SPEED_STEP_MPS = 0.02 m/s; a request on the lattice gets exactly
+plan_running's, any other a plan running within 0.02 m/s of it; the anchor criteria at the requested
+speed itself), and, if feasible, publishes
 the new plan (new plan_id) before it accepts the change; otherwise it refuses with
 SetParametersResult(successful=False, reason=...) naming the feasible speed range(s) for the damper,
 and the plan in use stays published. The SetParameters service sets one parameter at a time (each
@@ -53,6 +56,10 @@ bad params file stops the node at start-up with a one-line error naming the key,
   thread for a minute. Then the start-up request is planned and published (plan_id 1); if it or
   the build fails, the summary says so (state 'failed', level ERROR) and requests are refused
   naming why. The next start finds the atlas cached and plans at once.
+- index_ahead (bool, read-only, default true): after the first plan, a background thread makes the
+  start-up damper's lattice answers over its feasible speeds, nearest the start-up speed first
+  (log: 'speed lattice of damper ... ready'); a request then is a look-up. A lattice point not made
+  yet (another damper, or before the thread is done) is made by the request itself.
 - tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
   (the model's torque profile); an atlas of another tau_rise is continued to it.
 - robot.hip_speed_limit, robot.hip_torque_limit, robot.friction, robot.leg_mass, robot.rim_mass,
@@ -230,6 +237,10 @@ class PlannerNode(Node):
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' = this robot's cached atlas, built on "
                         'first use (about a minute)'))
+        self.declare_parameter('index_ahead', True, ParameterDescriptor(
+            type=ParameterType.PARAMETER_BOOL, read_only=True,
+            description="after the first plan, make the start-up damper's answers on the speed lattice "
+                        '(PlannerIndex.precompute) in a background thread, so requests are look-ups'))
         self.declare_parameter('tau_rise', 0.0, ParameterDescriptor(
             type=ParameterType.PARAMETER_DOUBLE, read_only=True,
             description='hip torque rise time after touchdown [s], C1 smoothstep from 0 to the planned '
@@ -257,6 +268,8 @@ class PlannerNode(Node):
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._index: PlannerIndex | None = None
+        self._ahead: threading.Thread | None = None
+        self._stopping = threading.Event()
         self._builder: subprocess.Popen[bytes] | None = None
         self._build_error = ''
         if path:
@@ -309,6 +322,31 @@ class PlannerNode(Node):
         except GaitError as exc:
             msg = f"parameter 'speed' = {speed!r} m/s: {exc}"
             raise StartupError(msg) from None
+        if self.get_parameter('index_ahead').value:
+            self._ahead = threading.Thread(target=self._precompute, args=(damper, speed),
+                                           name='planner_index_ahead', daemon=True)
+            self._ahead.start()
+
+    def _precompute(self, damper: Any, speed: float) -> None:
+        """The start-up damper's speed lattice, nearest the start-up speed first (a request meanwhile
+        makes its own lattice points: never waits for this thread)."""
+        assert self._index is not None
+        t0 = time.perf_counter()
+        try:
+            made = self._index.precompute(damper, self._criterion, near_mps=speed,
+                                          stop=self._stopping.is_set)
+        except Exception as exc:  # requests still make their lattice points themselves
+            self.get_logger().error(f'speed lattice of damper {_damper_label(damper)} failed: '
+                                    f'{type(exc).__name__}: {exc}')
+            return
+        if not self._stopping.is_set():
+            self.get_logger().info(f'speed lattice of damper {_damper_label(damper)} ready: {made} '
+                                   f'speeds made ahead in {time.perf_counter() - t0:.1f} s')
+
+    @property
+    def precomputing(self) -> bool:
+        """The background thread of index_ahead is still making lattice points."""
+        return self._ahead is not None and self._ahead.is_alive()
 
     # ------------------------------------------------------------------ no atlas: build one
 
@@ -527,7 +565,9 @@ class PlannerNode(Node):
             self._lock.release()
 
     def destroy_node(self) -> None:
-        """Also end an atlas build still running (its journal keeps the finished cells)."""
+        """Also end an atlas build still running (its journal keeps the finished cells) and the
+        index_ahead thread (after its current lattice point)."""
+        self._stopping.set()
         if self._builder is not None and self._builder.poll() is None:
             self._builder.terminate()
             try:
@@ -730,12 +770,14 @@ def main(args: list[str] | None = None) -> int:
         try:
             spinning.spin(node, executor=executor)
         finally:
-            busy = node.busy
+            busy = node.busy or node.precomputing
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not interrupt the clean-up
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if node is not None:
+            node._stopping.set()
         if node is not None and not busy:
             node.destroy_node()
         rclpy.try_shutdown()

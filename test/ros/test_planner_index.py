@@ -4,6 +4,7 @@ per-robot atlas cache (tdrslip_ros.orchestration.atlas_cache)."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -13,8 +14,9 @@ from planner_process import ROBOT_YAML
 
 from tdrslip_core.maps.atlas import Atlas, AtlasError, AtlasSpec
 from tdrslip_core.model.params import RobotParams
+from tdrslip_core.planning import planner_index
 from tdrslip_core.planning.planner import Plan, RobotLimits, plan_running
-from tdrslip_core.planning.planner_index import PlannerIndex
+from tdrslip_core.planning.planner_index import SPEED_STEP_MPS, PlannerIndex, lattice_index, lattice_speed
 from tdrslip_ros.cli.plan import load_limits
 from tdrslip_ros.orchestration import atlas_cache
 from tdrslip_ros.orchestration.sweep import run_sweep
@@ -46,12 +48,32 @@ def _answer(plan: Plan) -> tuple[Any, ...]:
 
 
 def _speeds(atlas: Atlas) -> list[float]:
-    """Inside, at the edges of and beyond each damper's feasible intervals."""
+    """Inside, at the edges of and beyond each damper's feasible intervals; on and off the lattice."""
     out = {0.3, 100.0}
     probe = plan_running(RobotParams(), 100.0, '1M', atlas=atlas)
     lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
     out.update(float(x) for x in np.linspace(lo, hi, 4))
+    out.add(lattice_speed(lattice_index(0.5 * (lo + hi))))
     return sorted(out)
+
+
+def _check_answer(index: PlannerIndex, robot: RobotParams, speed: float, damper: str | float, criterion: str,
+                  limits: RobotLimits | None, atlas: Atlas) -> Plan:
+    """The index's answer is plan_running's at the request's lattice speed, every field, except the
+    requested speed and the note in the message; its plan runs within the lattice step."""
+    got = index.plan(speed, damper, criterion)
+    at = speed if got.solved_speed_mps is None else got.solved_speed_mps
+    if got.solved_speed_mps is None:
+        assert lattice_speed(lattice_index(speed)) == speed
+    else:
+        assert abs(at - speed) < SPEED_STEP_MPS and lattice_speed(lattice_index(at)) == at
+    want = plan_running(robot, at, damper, atlas=atlas, limits=limits, criterion=criterion)
+    assert got.message.startswith(want.message)
+    assert _answer(replace(got, speed_mps=at, message=want.message)) == _answer(want), speed
+    if got.ok:
+        assert abs(got.average_speed_mps - speed) <= SPEED_STEP_MPS
+        assert got.average_speed_mps == pytest.approx(at, rel=1e-6)
+    return want
 
 
 @pytest.mark.parametrize(('criterion', 'damper', 'with_limits'), [
@@ -68,12 +90,32 @@ def test_index_answers_as_the_search(atlas: Atlas, limits: RobotLimits, criterio
         speeds = [speeds[0], *speeds[2:4]]
     answered = {'ok': 0, 'refused': 0}
     for speed in speeds:
-        want = plan_running(robot, speed, damper, atlas=atlas, limits=applied, criterion=criterion)
-        got = index.plan(speed, damper, criterion)
-        assert _answer(got) == _answer(want), speed
+        want = _check_answer(index, robot, speed, damper, criterion, applied, atlas)
         answered['ok' if want.ok else 'refused'] += 1
     # The grid must exercise both answers, or the comparison says little.
     assert answered['ok'] >= 1 and answered['refused'] >= 1, answered
+
+
+def test_precomputed_lattice_answers_without_a_search(atlas: Atlas, monkeypatch: pytest.MonkeyPatch) -> None:
+    """After ``precompute`` every request inside the feasible interval is a look-up (a search would
+    raise here), and a lattice point between two requests is made once."""
+    robot = RobotParams()
+    index = PlannerIndex(robot, atlas, dampers=('1M',))
+    points = index.lattice_points('1M')
+    lo, hi = index.feasible_intervals_mps('1M')[0]
+    assert lattice_speed(points[0]) <= lo and lattice_speed(points[-1]) >= hi
+    assert index.precompute('1M', 'robust', near_mps=0.5 * (lo + hi)) == len(points)
+    assert index.precompute('1M', 'robust') == 0
+
+    def no_search(*args: Any, **kwargs: Any) -> Any:
+        raise AssertionError('searched after precompute')
+
+    monkeypatch.setattr(planner_index, 'search_at_speed', no_search)
+    for speed in np.linspace(lo, hi, 7):
+        plan = index.plan(float(speed), '1M')
+        assert plan.speed_mps == float(speed)
+        if plan.ok:
+            assert abs(plan.average_speed_mps - speed) <= SPEED_STEP_MPS
 
 
 def test_index_refuses_bad_requests_as_the_search(atlas: Atlas) -> None:
