@@ -3,10 +3,14 @@
 Starts planner_node (its console script) with the full default atlas (results/atlas.json, made
 here with ``tdrslip atlas`` when missing, ~45 s on 2 cores), once per criterion, and from this
 process sends speed requests through /planner/set_parameters. Latency is measured from the
-SetParameters call to the arrival of the new /plan/summary (plan_id advanced). The node answers
-from its index (tdrslip_core.planning.planner_index). Baseline, in this process: the same requests through
-the old per-request search (``plan_running``), timed without DDS, and the index's own time; every
-answer of the index is checked to equal the search's. With ``--cold`` it also starts a node with an
+SetParameters call to the arrival of the new /plan/summary (plan_id advanced), after the node has
+made its start-up damper's speed lattice ahead (index_ahead; the log line 'speed lattice ... ready',
+whose time is printed). The node answers from its index (tdrslip_core.planning.planner_index: the
+search's answer at the request's lattice speed). Baseline, in this process: the same requests
+through the per-request search (``plan_running``) at that lattice speed, timed without DDS, and the
+index's own time, once making the lattice points (as without index_ahead) and once looking them up;
+every answer of the index is checked to equal the search's (but for the requested speed and the
+message's note). With ``--cold`` it also starts a node with an
 empty atlas cache: time until its parameters answer and "planning" is on /plan/summary, until
 its first plan (the atlas build), and a second start from the cache.
 
@@ -35,6 +39,8 @@ EXE = Path(sys.executable).parent / 'planner_node'
 ROBOT_YAML = REPO / 'config' / 'robot.yaml'
 START_TIMEOUT = 600.0
 REQUEST_TIMEOUT = 600.0
+LATTICE_TIMEOUT = 3600.0  # the start-up damper's lattice: ~1 min on an idle machine, 6 min at load 13
+LATTICE_READY = 'speed lattice of damper'  # planner_node's log line once index_ahead is done
 DEFAULT_ATLAS = REPO / 'results' / 'atlas.json'
 
 
@@ -87,6 +93,10 @@ class Bench:
     def started(self) -> None:
         self._until(lambda: self.client.service_is_ready() and self.plan_id > 0, START_TIMEOUT, 'start-up')
 
+    def lattice(self, log: Path) -> None:
+        """Until the node logs that its start-up damper's lattice is made."""
+        self._until(lambda: LATTICE_READY in log.read_text(errors='replace'), LATTICE_TIMEOUT, 'index_ahead')
+
     def serving(self) -> None:
         """Until the node answers get_parameters and says 'planning' (or has a plan)."""
         from rcl_interfaces.srv import GetParameters
@@ -128,14 +138,14 @@ class Bench:
 def _start(atlas: Path | None, speed: float, criterion: str, tmp: Path, name: str,
            env: dict[str, str] | None = None) -> tuple[subprocess.Popen[bytes], Path]:
     lines = ['planner:', '  ros__parameters:', f'    speed: {speed!r}', "    damper: '1M'",
-             f"    atlas: '{atlas or ''}'", f"    criterion: '{criterion}'"]
+             f"    atlas: '{atlas or ''}'", f"    criterion: '{criterion}'", '    index_ahead: true']
     params = tmp / f'{name}.yaml'
     params.write_text('\n'.join(lines) + '\n')
     log = tmp / f'{name}.log'
     with log.open('wb') as out:
         proc = subprocess.Popen([str(EXE), '--ros-args', '--params-file', str(ROBOT_YAML), '--params-file',
-                                 str(params), '--log-level', 'warn'], stdout=out, stderr=subprocess.STDOUT,
-                                env=env)
+                                 str(params), '--log-level', 'info'], stdout=out, stderr=subprocess.STDOUT,
+                                env=dict(env or os.environ, RCUTILS_LOGGING_BUFFERED_STREAM='0'))
     return proc, log
 
 
@@ -148,8 +158,9 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
 
 
 def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: str
-        ) -> tuple[list[float], float]:
-    """Latencies over DDS of speeds[1:] (speeds[0] is the start-up request) and the start-up time."""
+        ) -> tuple[list[float], float, float]:
+    """Latencies over DDS of speeds[1:] (speeds[0] is the start-up request), the start-up time
+    (first plan) and the time from then until the start-up damper's lattice is made."""
     t0 = time.perf_counter()
     proc, log = _start(atlas, speeds[0], criterion, tmp, f'planner_{criterion}')
     bench: Bench | None = None
@@ -157,6 +168,8 @@ def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: st
         bench = Bench(context, proc)
         bench.started()
         startup = time.perf_counter() - t0
+        bench.lattice(log)
+        ahead = time.perf_counter() - t0 - startup
         latencies = []
         for speed in speeds[1:]:
             lat, reason = bench.request(speed)
@@ -164,7 +177,7 @@ def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: st
                 print(f'  refused {speed:.4f} m/s: {reason}')
             else:
                 latencies.append(lat)
-        return latencies, startup
+        return latencies, startup, ahead
     except RuntimeError:
         print(log.read_text(), file=sys.stderr)
         raise
@@ -200,8 +213,13 @@ def cold(context: Any, speed: float, tmp: Path) -> tuple[float, float, float]:
     return out[0], out[1], out[2]
 
 
-def in_process(atlas_path: Path, speeds: list[float], criterion: str) -> tuple[list[float], list[float], int]:
-    """(seconds per request by the search, by the index, answers that differ) for speeds[1:]."""
+def in_process(atlas_path: Path, speeds: list[float], criterion: str
+               ) -> tuple[list[float], list[float], list[float], int, float]:
+    """For speeds[1:]: seconds per request by the search (at the request's lattice speed), by the
+    index making its lattice points, by the index looking them up; answers that differ; the largest
+    |average speed - request| of the answered plans (m/s)."""
+    from dataclasses import replace
+
     from tdrslip_core.maps.atlas import Atlas
     from tdrslip_core.planning.planner import plan_running
     from tdrslip_core.planning.planner_index import PlannerIndex
@@ -211,23 +229,30 @@ def in_process(atlas_path: Path, speeds: list[float], criterion: str) -> tuple[l
     robot, limits = load_robot(ROBOT_YAML), load_limits(ROBOT_YAML, 1.0)
     index = PlannerIndex(robot, atlas, limits=limits)
     index.plan(speeds[0], '1M', criterion)
-    search, indexed, differ = [], [], 0
+    search, making, looking, differ, off = [], [], [], 0, 0.0
     for speed in speeds[1:]:
         t0 = time.perf_counter()
-        want = plan_running(robot, speed, '1M', atlas=atlas, limits=limits, criterion=criterion)
-        t1 = time.perf_counter()
         got = index.plan(speed, '1M', criterion)
+        t1 = time.perf_counter()
+        at = speed if got.solved_speed_mps is None else got.solved_speed_mps
+        want = plan_running(robot, at, '1M', atlas=atlas, limits=limits, criterion=criterion)
         t2 = time.perf_counter()
-        search.append(t1 - t0)
-        indexed.append(t2 - t1)
+        again = index.plan(speed, '1M', criterion)
+        t3 = time.perf_counter()
+        making.append(t1 - t0)
+        search.append(t2 - t1)
+        looking.append(t3 - t2)
+        got = replace(got, speed_mps=at, message=got.message[:len(want.message)])
         same = (got.ok, got.message, got.limits, got.feasible_intervals_mps) == \
             (want.ok, want.message, want.limits, want.feasible_intervals_mps) and \
             (got.fixed_point is None) == (want.fixed_point is None) and \
             (got.fixed_point is None or want.fixed_point is None
              or (got.fixed_point.v, got.fixed_point.alpha, got.fixed_point.beta, got.fixed_point.params)
              == (want.fixed_point.v, want.fixed_point.alpha, want.fixed_point.beta, want.fixed_point.params))
-        differ += not same
-    return search, indexed, differ
+        differ += not same or again.solved_speed_mps != got.solved_speed_mps
+        if want.ok:
+            off = max(off, abs(want.average_speed_mps - speed))
+    return search, making, looking, differ, off
 
 
 def profile(atlas_path: Path, requests: int, criteria: list[str]) -> int:
@@ -239,10 +264,10 @@ def profile(atlas_path: Path, requests: int, criteria: list[str]) -> int:
     for criterion in criteria:
         prof = cProfile.Profile()
         prof.enable()
-        search, indexed, differ = in_process(atlas_path, speeds, criterion)
+        search, making, _, differ, _ = in_process(atlas_path, speeds, criterion)
         prof.disable()
-        print(f'{criterion}: search p50 {np.median(search) * 1e3:.1f} ms, index p50 '
-              f'{np.median(indexed) * 1e3:.1f} ms, answers differing {differ}')
+        print(f'{criterion}: search p50 {np.median(search) * 1e3:.1f} ms, index (making its lattice '
+              f'points) p50 {np.median(making) * 1e3:.1f} ms, answers differing {differ}')
         pstats.Stats(prof).sort_stats('cumulative').print_stats(25)
     return 0
 
@@ -282,20 +307,25 @@ def main() -> int:
         rclpy.init(context=context, domain_id=int(os.environ['ROS_DOMAIN_ID']))
         try:
             for criterion in args.criteria:
-                dds, start = run(context, args.atlas, speeds, tmp, criterion)
-                search, indexed, differ = in_process(args.atlas, speeds, criterion)
+                dds, start, ahead = run(context, args.atlas, speeds, tmp, criterion)
+                search, making, looking, differ, off = in_process(args.atlas, speeds, criterion)
                 if not dds:
                     print(f'{criterion}: no successful requests', file=sys.stderr)
                     failed = True
                     continue
                 d50, d99 = _stats(dds)
                 s50, s99 = _stats(search)
-                i50, i99 = _stats(indexed)
+                m50, m99 = _stats(making)
+                i50, i99 = _stats(looking)
+                print(f'load average {" ".join(f"{x:.1f}" for x in os.getloadavg())}')
                 print(f'{criterion:11s} over DDS ({len(dds):2d} requests, 1M): p50 {d50 * 1e3:7.1f} ms, '
-                      f'p99 {d99 * 1e3:7.1f} ms (start-up with first plan {start:.1f} s)')
+                      f'p99 {d99 * 1e3:7.1f} ms (start-up with first plan {start:.1f} s, then the '
+                      f'lattice ahead {ahead:.1f} s)')
                 print(f'{"":11s} in process: search p50 {s50 * 1e3:7.1f} ms, p99 {s99 * 1e3:7.1f} ms; index '
-                      f'p50 {i50 * 1e3:6.1f} ms, p99 {i99 * 1e3:6.1f} ms; ratio search / DDS p99 '
-                      f'{s99 / d99:.1f}x; answers differing {differ} of {len(search)}')
+                      f'making its lattice points p50 {m50 * 1e3:6.1f} ms, p99 {m99 * 1e3:6.1f} ms; looking '
+                      f'them up p50 {i50 * 1e3:6.3f} ms, p99 {i99 * 1e3:6.3f} ms; ratio search / DDS p99 '
+                      f'{s99 / d99:.1f}x; answers differing {differ} of {len(search)}; largest |average '
+                      f'speed - request| {off * 1e3:.1f} mm/s')
                 failed |= differ > 0
             if args.cold:
                 serve, first, second = cold(context, speeds[0], tmp)

@@ -20,7 +20,8 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.nodes.plan
 - ``/plan/prediction`` std_msgs/Float64MultiArray: CoM velocity and ground force over a stride.
 - ``/plan/summary`` diagnostic_msgs/DiagnosticStatus; besides the plan's own keys (plan_id,
   period_s, stance_s, flight_s, beta_deg, tau_per_leg_nm, duty_factor, flight_fraction, ...):
-  speed_mps (requested), average_speed_mps, stability, robustness (1 - max|lambda|, for R-SLIP
+  speed_mps (requested), solved_speed_mps (the lattice speed the plan was solved for, PlannerIndex),
+  average_speed_mps, stability, robustness (1 - max|lambda|, for R-SLIP
   of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
   eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
@@ -56,10 +57,12 @@ bad params file stops the node at start-up with a one-line error naming the key,
   thread for a minute. Then the start-up request is planned and published (plan_id 1); if it or
   the build fails, the summary says so (state 'failed', level ERROR) and requests are refused
   naming why. The next start finds the atlas cached and plans at once.
-- index_ahead (bool, read-only, default true): after the first plan, a background thread makes the
+- index_ahead (bool, read-only, default false): after the first plan, a background thread makes the
   start-up damper's lattice answers over its feasible speeds, nearest the start-up speed first
   (log: 'speed lattice of damper ... ready'); a request then is a look-up. A lattice point not made
-  yet (another damper, or before the thread is done) is made by the request itself.
+  yet (another damper, before the thread is done, or without index_ahead) is made by the request
+  itself, once (one search, as plan_running's). Worth it for a node that serves requests; an
+  experiment's planner plans once (1.5 and 2.0 m/s lie on the lattice: plan_running's own plan).
 - tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
   (the model's torque profile); an atlas of another tau_rise is continued to it.
 - robot.hip_speed_limit, robot.hip_torque_limit, robot.friction, robot.leg_mass, robot.rim_mass,
@@ -237,7 +240,10 @@ class PlannerNode(Node):
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' = this robot's cached atlas, built on "
                         'first use (about a minute)'))
-        self.declare_parameter('index_ahead', True, ParameterDescriptor(
+        # Off by default: an experiment's planner gets no requests, and the thread (it holds the GIL
+        # in the compiled kernel, so it cannot be niced without stalling the parameter services)
+        # would take a core from the simulator for a minute.
+        self.declare_parameter('index_ahead', False, ParameterDescriptor(
             type=ParameterType.PARAMETER_BOOL, read_only=True,
             description="after the first plan, make the start-up damper's answers on the speed lattice "
                         '(PlannerIndex.precompute) in a background thread, so requests are look-ups'))
@@ -694,6 +700,7 @@ class PlannerNode(Node):
         extra = {
             'speed_mps': _num(plan.speed_mps),
             'average_speed_mps': _num(plan.average_speed_mps),
+            'solved_speed_mps': _num(plan.solved_speed_mps or plan.speed_mps),
             'stability': fp.stability,
             'robustness': _num(robustness(fp)),
             'eigenvalues': ' '.join(repr(complex(e)) for e in fp.eigenvalues),

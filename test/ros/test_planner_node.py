@@ -21,6 +21,7 @@ from tdrslip_core.maps.atlas import Atlas
 from tdrslip_core.model.params import ModelParams
 from tdrslip_core.model.stride import simulate_stride
 from tdrslip_core.planning.planner import plan_running
+from tdrslip_core.planning.planner_index import SPEED_STEP_MPS, lattice_index, lattice_speed
 from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -198,7 +199,10 @@ def _check_plan(traj: Any, summary: Any, pred: Any, speed: float) -> None:
                 'duty_factor', 'flight_fraction', 'average_speed_mps', 'speed_mps', 'plan_id'):
         assert key in v, key
     assert float(v['speed_mps']) == speed
-    assert float(v['average_speed_mps']) == pytest.approx(speed, rel=1e-6)
+    # Answered at the request's speed lattice point (PlannerIndex), solved there to 1e-6.
+    solved = float(v['solved_speed_mps'])
+    assert abs(solved - speed) < SPEED_STEP_MPS and lattice_speed(lattice_index(solved)) == solved
+    assert float(v['average_speed_mps']) == pytest.approx(solved, rel=1e-6)
     assert v['stability'] == 'asymptotically stable'
     eig = [complex(e) for e in v['eigenvalues'].split()]
     assert len(eig) == 2 and max(abs(e) for e in eig) < 1.0
@@ -223,7 +227,7 @@ def _check_plan(traj: Any, summary: Any, pred: Any, speed: float) -> None:
     p = parse_prediction(pred)
     period = float(v['period_s'])
     assert p.t[0] == 0.0 and p.t[-1] == pytest.approx(period, rel=1e-9)
-    assert np.trapezoid(p.vx, p.t) / period == pytest.approx(speed, rel=1e-4)
+    assert np.trapezoid(p.vx, p.t) / period == pytest.approx(solved, rel=1e-4)
     assert np.trapezoid(p.fz, p.t) / period == pytest.approx(robot.mass * robot.g, rel=1e-3)
 
 

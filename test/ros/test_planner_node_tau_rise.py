@@ -15,6 +15,7 @@ from tdrslip_core.maps.atlas import Atlas
 from tdrslip_core.model.params import ModelParams
 from tdrslip_core.model.stride import simulate_stride
 from tdrslip_core.planning.planner import plan_running
+from tdrslip_core.planning.planner_index import SPEED_STEP_MPS, lattice_index, lattice_speed
 from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -42,7 +43,10 @@ def test_tau_rise_plans_the_ramped_model(rclpy_context: Any, atlas_file: Path,  
             robot = load_robot(ROBOT_YAML)
             assert float(v['tau_rise_s']) == pytest.approx(rise, rel=1e-12)
             assert float(v['model_tau_rise']) == pytest.approx(rise / robot.time_scale, rel=1e-12)
-            assert float(v['average_speed_mps']) == pytest.approx(speed, rel=1e-6)
+            # Off the speed lattice: solved at its nearest point (PlannerIndex).
+            solved = float(v['solved_speed_mps'])
+            assert abs(solved - speed) < SPEED_STEP_MPS and lattice_speed(lattice_index(solved)) == solved
+            assert float(v['average_speed_mps']) == pytest.approx(float(v['solved_speed_mps']), rel=1e-6)
             model = ModelParams(l=float(v['model_l']), r=float(v['model_r']), phi0=float(v['model_phi0_rad']),
                                 k=float(v['model_k']), c=float(v['model_c']), tau=float(v['tau']),
                                 tau_rise=float(v['model_tau_rise']))
