@@ -167,6 +167,13 @@ class PlannerIndex:
                 got = self._lattice.setdefault(key, got)
         return got
 
+    def lattice_plans(self, damper: str | float, criterion: str = 'robust') -> list[Plan]:
+        """The lattice answers made so far for ``damper`` and ``criterion``, in speed order."""
+        label = damper_label(damper)
+        with self._cache_lock:
+            return [p for (d, c, _), p in sorted(self._lattice.items(), key=lambda kv: kv[0][2])
+                    if d == label and c == criterion]
+
     def lattice_points(self, damper: str | float) -> list[int]:
         """The lattice points of the damper's feasible intervals, one beyond each end."""
         out: set[int] = set()

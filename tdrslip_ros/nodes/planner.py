@@ -104,6 +104,7 @@ import sys
 import threading
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -134,7 +135,7 @@ from tdrslip_core.planning.planner import (
     robustness,
     similar_ics_dampers,
 )
-from tdrslip_core.planning.planner_index import PlannerIndex
+from tdrslip_core.planning.planner_index import LATTICE_CRITERIA, PlannerIndex
 from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.anchor import default_path as default_anchor_path
 from tdrslip_ros.cli.anchor import load_model as load_anchor_model
@@ -275,6 +276,10 @@ class PlannerNode(Node):
         self._atlas_path = path
         self._index: PlannerIndex | None = None
         self._ahead: threading.Thread | None = None
+        # id(fixed point) -> (the fixed point, its ModelPlan and prediction): a lattice answer's
+        # stride sampled once (plan_from_fixed_point, ~5 ms), not per request. The fixed point is
+        # kept with it, so its id is not reused.
+        self._strides: dict[int, tuple[Any, Any, Any]] = {}
         self._stopping = threading.Event()
         self._builder: subprocess.Popen[bytes] | None = None
         self._build_error = ''
@@ -341,6 +346,11 @@ class PlannerNode(Node):
         try:
             made = self._index.precompute(damper, self._criterion, near_mps=speed,
                                           stop=self._stopping.is_set)
+            for plan in self._index.lattice_plans(damper, self._criterion):
+                if self._stopping.is_set():
+                    break
+                if plan.ok:
+                    self._stride_of(plan)
         except Exception as exc:  # requests still make their lattice points themselves
             self.get_logger().error(f'speed lattice of damper {_damper_label(damper)} failed: '
                                     f'{type(exc).__name__}: {exc}')
@@ -690,11 +700,24 @@ class PlannerNode(Node):
 
     # ------------------------------------------------------------------ publishing
 
+    def _stride_of(self, plan: Plan) -> tuple[Any, Any]:
+        """The plan's ModelPlan (plan_id 0) and prediction, made once per fixed point."""
+        fp = plan.fixed_point
+        assert fp is not None
+        got = self._strides.get(id(fp))
+        if got is None or got[0] is not fp:
+            model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=0,
+                                                           recirculation_shape=plan.recirculation_shape)
+            if self._criterion not in LATTICE_CRITERIA:  # a new fixed point every request
+                return model_plan, prediction
+            got = self._strides.setdefault(id(fp), (fp, model_plan, prediction))
+        return got[1], got[2]
+
     def _publish(self, plan: Plan, damper: Any, seconds: float) -> None:
         fp = plan.fixed_point
         assert fp is not None
-        model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=self._plan_id + 1,
-                                                       recirculation_shape=plan.recirculation_shape)
+        model_plan, prediction = self._stride_of(plan)
+        model_plan = replace(model_plan, plan_id=self._plan_id + 1)
         self._plan_id += 1
         m = fp.params
         extra = {
