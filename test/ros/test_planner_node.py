@@ -71,11 +71,17 @@ def _run_to_exit(params: Path, tmp_path: Path) -> subprocess.CompletedProcess[st
 
 
 @pytest.fixture(scope='module')
-def planner(atlas_file: Path, speeds: Speeds, tmp_path_factory: pytest.TempPathFactory
-            ) -> Iterator[subprocess.Popen[bytes]]:
-    tmp = tmp_path_factory.mktemp('planner_run')
-    params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file))
-    with planner_process(params, tmp / 'planner.log', cwd=tmp) as proc:
+def planner_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp('planner_run') / 'planner.log'
+
+
+@pytest.fixture(scope='module')
+def planner(atlas_file: Path, speeds: Speeds, planner_log: Path) -> Iterator[subprocess.Popen[bytes]]:
+    tmp = planner_log.parent
+    # index_ahead: the lattice is made in the background while the tests below send requests.
+    params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file),
+                           index_ahead=True)
+    with planner_process(params, planner_log, cwd=tmp) as proc:
         yield proc
 
 
@@ -536,3 +542,17 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
                 proc.wait()
         executor.shutdown()
         node.destroy_node()
+
+
+def test_index_ahead_makes_the_lattice(client: Client, speeds: Speeds, planner_log: Path) -> None:
+    """The background thread ends with the start-up damper's lattice made (log), the node served
+    throughout (the tests above), and a request inside the feasible interval is then answered."""
+    deadline = time.monotonic() + START_TIMEOUT
+    while 'speed lattice of damper 1M ready' not in planner_log.read_text(errors='replace'):
+        assert time.monotonic() < deadline, planner_log.read_text(errors='replace')
+        client.executor.spin_once(timeout_sec=0.1)
+    speed = speeds.lo + 0.3 * (speeds.hi - speeds.lo)
+    result = client.set_atomically(speed=speed, damper='1M')
+    assert result.successful, result.reason
+    traj, summary, pred = client.latched()
+    _check_plan(traj, summary, pred, speed)
