@@ -149,6 +149,12 @@ def _start(atlas: Path | None, speed: float, criterion: str, tmp: Path, name: st
     return proc, log
 
 
+def _cpu_s(pid: int) -> float:
+    """A process's user + system CPU time so far (s), from /proc (Linux)."""
+    fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
 def _stop(proc: subprocess.Popen[bytes]) -> None:
     proc.send_signal(signal.SIGINT)
     try:
@@ -170,6 +176,7 @@ def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: st
         startup = time.perf_counter() - t0
         bench.lattice(log)
         ahead = time.perf_counter() - t0 - startup
+        cpu0 = _cpu_s(proc.pid)
         latencies = []
         for speed in speeds[1:]:
             lat, reason = bench.request(speed)
@@ -177,6 +184,8 @@ def run(context: Any, atlas: Path, speeds: list[float], tmp: Path, criterion: st
                 print(f'  refused {speed:.4f} m/s: {reason}')
             else:
                 latencies.append(lat)
+        print(f'  planner_node CPU per request (user + system, answered and refused): '
+              f'{(_cpu_s(proc.pid) - cpu0) / max(1, len(speeds) - 1) * 1e3:.1f} ms')
         return latencies, startup, ahead
     except RuntimeError:
         print(log.read_text(), file=sys.stderr)

@@ -280,6 +280,7 @@ class PlannerNode(Node):
         # stride sampled once (plan_from_fixed_point, ~5 ms), not per request. The fixed point is
         # kept with it, so its id is not reused.
         self._strides: dict[int, tuple[Any, Any, Any]] = {}
+        self._built: dict[int, tuple[Any, Any, Any, Any]] = {}  # id(fixed point) -> it and its messages
         self._stopping = threading.Event()
         self._builder: subprocess.Popen[bytes] | None = None
         self._build_error = ''
@@ -713,6 +714,28 @@ class PlannerNode(Node):
             got = self._strides.setdefault(id(fp), (fp, model_plan, prediction))
         return got[1], got[2]
 
+    def _messages(self, plan: Plan, model_plan: Any, prediction: Any, extra: dict[str, str]
+                  ) -> tuple[JointTrajectory, DiagnosticStatus, Float64MultiArray]:
+        """make_plan_messages, with a lattice answer's trajectory and prediction built once (~2 ms
+        of Python for 201 points): a later request for it gets them and a summary with its own
+        plan_id and extra values (the stamp is set by the caller)."""
+        fp = plan.fixed_point
+        got = self._built.get(id(fp))
+        if got is None or got[0] is not fp:
+            traj, summary, pred = make_plan_messages(model_plan, prediction, extra)
+            if self._criterion in LATTICE_CRITERIA:
+                self._built[id(fp)] = (fp, traj, summary, pred)
+            return traj, summary, pred
+        _, traj, old, pred = got
+        values = {kv.key: kv.value for kv in old.values}
+        values.update(extra)
+        old_id = values['plan_id']
+        values['plan_id'] = str(model_plan.plan_id)
+        text = old.message.replace(f'plan {old_id}:', f'plan {model_plan.plan_id}:', 1)
+        summary = DiagnosticStatus(level=old.level, name=old.name, message=text, hardware_id=old.hardware_id,
+                                   values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        return traj, summary, pred
+
     def _publish(self, plan: Plan, damper: Any, seconds: float) -> None:
         fp = plan.fixed_point
         assert fp is not None
@@ -749,8 +772,8 @@ class PlannerNode(Node):
             **(limits_values(plan.limits) if plan.limits is not None else {}),
             **(_anchor_values(plan) if plan.anchor is not None else {}),
         }
-        traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
-                                                 stamp=self.get_clock().now().to_msg())
+        traj, summary, pred = self._messages(plan, model_plan, prediction, extra)
+        traj.header.stamp = self.get_clock().now().to_msg()
         self._pub_traj.publish(traj)
         self._pub_pred.publish(pred)
         self._pub_summary.publish(summary)

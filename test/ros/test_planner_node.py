@@ -556,3 +556,10 @@ def test_index_ahead_makes_the_lattice(client: Client, speeds: Speeds, planner_l
     assert result.successful, result.reason
     traj, summary, pred = client.latched()
     _check_plan(traj, summary, pred, speed)
+    # Another request at the same lattice point: the messages built for it before, a new plan_id.
+    again = speed + 1e-4 * (1.0 if lattice_speed(lattice_index(speed)) > speed else -1.0)
+    assert client.set('speed', again).successful
+    traj2, summary2, pred2 = client.latched(newer_than=int(_values(summary)['plan_id']))
+    _check_plan(traj2, summary2, pred2, again)
+    assert _values(summary2)['solved_speed_mps'] == _values(summary)['solved_speed_mps']
+    assert [p.positions for p in traj2.points] == [p.positions for p in traj.points]
