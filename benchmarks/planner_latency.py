@@ -15,7 +15,7 @@ empty atlas cache: time until its parameters answer and "planning" is on /plan/s
 its first plan (the atlas build), and a second start from the cache.
 
 Usage: .venv/bin/python benchmarks/planner_latency.py [--requests 20] [--atlas results/atlas.json]
-       [--criteria robust similar_ics] [--cold] [--profile]
+       [--criteria robust similar_ics] [--cold] [--dds-only] [--profile]
 Figures: docs/decisions.md, "Issue 16: planning in milliseconds".
 """
 
@@ -293,6 +293,8 @@ def main() -> int:
                     help='the full default atlas (made with tdrslip atlas when missing)')
     ap.add_argument('--criteria', nargs='+', default=['robust', 'similar_ics'])
     ap.add_argument('--cold', action='store_true', help='also start without an atlas (builds one, ~1 min)')
+    ap.add_argument('--dds-only', action='store_true',
+                    help='only the requests over DDS (no in-process search to compare with, minutes)')
     ap.add_argument('--profile', action='store_true',
                     help='only profile (cProfile) the search and the index in process, no DDS')
     args = ap.parse_args()
@@ -317,6 +319,15 @@ def main() -> int:
         try:
             for criterion in args.criteria:
                 dds, start, ahead = run(context, args.atlas, speeds, tmp, criterion)
+                if args.dds_only:
+                    d50, d99 = _stats(dds) if dds else (math.nan, math.nan)
+                    print(f'load average {" ".join(f"{x:.1f}" for x in os.getloadavg())}')
+                    print(f'{criterion:11s} over DDS ({len(dds):2d} requests, 1M): p50 {d50 * 1e3:7.1f} ms, '
+                          f'p99 {d99 * 1e3:7.1f} ms (start-up with first plan {start:.1f} s, then the '
+                          f'lattice ahead {ahead:.1f} s); slowest '
+                          f'{" ".join(f"{x * 1e3:.1f}" for x in sorted(dds)[-4:])} ms')
+                    failed |= not dds
+                    continue
                 search, making, looking, differ, off = in_process(args.atlas, speeds, criterion)
                 if not dds:
                     print(f'{criterion}: no successful requests', file=sys.stderr)

@@ -96,6 +96,7 @@ node with exit 0 at any moment, also during a search (see `main`).
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import signal
@@ -356,6 +357,9 @@ class PlannerNode(Node):
             self.get_logger().error(f'speed lattice of damper {_damper_label(damper)} failed: '
                                     f'{type(exc).__name__}: {exc}')
             return
+        # The lattice's objects (~200k: plans, strides, messages) stay: keep them out of the
+        # garbage collector's full passes, which otherwise stall a request by tens of ms.
+        gc.freeze()
         if not self._stopping.is_set():
             self.get_logger().info(f'speed lattice of damper {_damper_label(damper)} ready: {made} '
                                    f'speeds made ahead in {time.perf_counter() - t0:.1f} s')

@@ -52,8 +52,8 @@ def _speeds(atlas: Atlas) -> list[float]:
     out = {0.3, 100.0}
     probe = plan_running(RobotParams(), 100.0, '1M', atlas=atlas)
     lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
-    out.update(float(x) for x in np.linspace(lo, hi, 4))
-    out.add(lattice_speed(lattice_index(0.5 * (lo + hi))))
+    # The edges, a lattice speed (the search's answer itself) and one off the lattice.
+    out.update((lo, hi, lattice_speed(lattice_index(lo + (hi - lo) / 3.0)), lo + 2.0 * (hi - lo) / 3.0))
     return sorted(out)
 
 
