@@ -6,7 +6,10 @@ Run: ``planner_node --ros-args --params-file config/robot.yaml -p speed:=2.0 -p 
 A request is a parameter change of ``speed`` and/or ``damper`` (``ros2 param set /planner speed
 2.0``, or /planner/set_parameters[_atomically] from any client). The on-set-parameters callback
 plans it as `tdrslip_core.planning.planner.plan_running` would, from the atlas indexed by damper
-(`tdrslip_core.planning.planner_index.PlannerIndex`: the same answers), and, if feasible, publishes
+(`tdrslip_core.planning.planner_index.PlannerIndex`: plan_running's answer at the request's speed
+lattice point, multiples of SPEED_STEP_MPS = 0.02 m/s; a request on the lattice gets exactly
+plan_running's, any other a plan running within 0.02 m/s of it; the anchor criteria at the requested
+speed itself), and, if feasible, publishes
 the new plan (new plan_id) before it accepts the change; otherwise it refuses with
 SetParametersResult(successful=False, reason=...) naming the feasible speed range(s) for the damper,
 and the plan in use stays published. The SetParameters service sets one parameter at a time (each
@@ -17,7 +20,8 @@ Publishes (RELIABLE + TRANSIENT_LOCAL, depth 1, built by `tdrslip_ros.nodes.plan
 - ``/plan/prediction`` std_msgs/Float64MultiArray: CoM velocity and ground force over a stride.
 - ``/plan/summary`` diagnostic_msgs/DiagnosticStatus; besides the plan's own keys (plan_id,
   period_s, stance_s, flight_s, beta_deg, tau_per_leg_nm, duty_factor, flight_fraction, ...):
-  speed_mps (requested), average_speed_mps, stability, robustness (1 - max|lambda|, for R-SLIP
+  speed_mps (requested), solved_speed_mps (the lattice speed the plan was solved for, PlannerIndex),
+  average_speed_mps, stability, robustness (1 - max|lambda|, for R-SLIP
   of the non-energy eigenvalue), eigenvalues (Python complex reprs, space separated),
   eigenvalue_abs, v_star and alpha_star_deg / alpha_star_rad (touchdown state, v_star
   dimensionless, v_star_mps), beta_rad, tau (the model's dimensionless hip torque), model_l,
@@ -53,6 +57,12 @@ bad params file stops the node at start-up with a one-line error naming the key,
   thread for a minute. Then the start-up request is planned and published (plan_id 1); if it or
   the build fails, the summary says so (state 'failed', level ERROR) and requests are refused
   naming why. The next start finds the atlas cached and plans at once.
+- index_ahead (bool, read-only, default false): after the first plan, a background thread makes the
+  start-up damper's lattice answers over its feasible speeds, nearest the start-up speed first
+  (log: 'speed lattice of damper ... ready'); a request then is a look-up. A lattice point not made
+  yet (another damper, before the thread is done, or without index_ahead) is made by the request
+  itself, once (one search, as plan_running's). Worth it for a node that serves requests; an
+  experiment's planner plans once (1.5 and 2.0 m/s lie on the lattice: plan_running's own plan).
 - tau_rise (double, s, >= 0, read-only; default 0): the hip torque's rise time after touchdown
   (the model's torque profile); an atlas of another tau_rise is continued to it.
 - robot.hip_speed_limit, robot.hip_torque_limit, robot.friction, robot.leg_mass, robot.rim_mass,
@@ -86,6 +96,7 @@ node with exit 0 at any moment, also during a search (see `main`).
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 import signal
@@ -94,6 +105,7 @@ import sys
 import threading
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -124,7 +136,7 @@ from tdrslip_core.planning.planner import (
     robustness,
     similar_ics_dampers,
 )
-from tdrslip_core.planning.planner_index import PlannerIndex
+from tdrslip_core.planning.planner_index import LATTICE_CRITERIA, PlannerIndex
 from tdrslip_ros.cli import CliError
 from tdrslip_ros.cli.anchor import default_path as default_anchor_path
 from tdrslip_ros.cli.anchor import load_model as load_anchor_model
@@ -230,6 +242,13 @@ class PlannerNode(Node):
             type=ParameterType.PARAMETER_STRING, read_only=True,
             description="fixed-point atlas file (tdrslip atlas); '' = this robot's cached atlas, built on "
                         'first use (about a minute)'))
+        # Off by default: an experiment's planner gets no requests, and the thread (it holds the GIL
+        # in the compiled kernel, so it cannot be niced without stalling the parameter services)
+        # would take a core from the simulator for a minute.
+        self.declare_parameter('index_ahead', False, ParameterDescriptor(
+            type=ParameterType.PARAMETER_BOOL, read_only=True,
+            description="after the first plan, make the start-up damper's answers on the speed lattice "
+                        '(PlannerIndex.precompute) in a background thread, so requests are look-ups'))
         self.declare_parameter('tau_rise', 0.0, ParameterDescriptor(
             type=ParameterType.PARAMETER_DOUBLE, read_only=True,
             description='hip torque rise time after touchdown [s], C1 smoothstep from 0 to the planned '
@@ -257,6 +276,13 @@ class PlannerNode(Node):
         path = str(self.get_parameter('atlas').value)
         self._atlas_path = path
         self._index: PlannerIndex | None = None
+        self._ahead: threading.Thread | None = None
+        # id(fixed point) -> (the fixed point, its ModelPlan and prediction): a lattice answer's
+        # stride sampled once (plan_from_fixed_point, ~5 ms), not per request. The fixed point is
+        # kept with it, so its id is not reused.
+        self._strides: dict[int, tuple[Any, Any, Any]] = {}
+        self._built: dict[int, tuple[Any, Any, Any, Any]] = {}  # id(fixed point) -> it and its messages
+        self._stopping = threading.Event()
         self._builder: subprocess.Popen[bytes] | None = None
         self._build_error = ''
         if path:
@@ -309,6 +335,39 @@ class PlannerNode(Node):
         except GaitError as exc:
             msg = f"parameter 'speed' = {speed!r} m/s: {exc}"
             raise StartupError(msg) from None
+        if self.get_parameter('index_ahead').value:
+            self._ahead = threading.Thread(target=self._precompute, args=(damper, speed),
+                                           name='planner_index_ahead', daemon=True)
+            self._ahead.start()
+
+    def _precompute(self, damper: Any, speed: float) -> None:
+        """The start-up damper's speed lattice, nearest the start-up speed first (a request meanwhile
+        makes its own lattice points: never waits for this thread)."""
+        assert self._index is not None
+        t0 = time.perf_counter()
+        try:
+            made = self._index.precompute(damper, self._criterion, near_mps=speed,
+                                          stop=self._stopping.is_set)
+            for plan in self._index.lattice_plans(damper, self._criterion):
+                if self._stopping.is_set():
+                    break
+                if plan.ok:
+                    self._stride_of(plan)
+        except Exception as exc:  # requests still make their lattice points themselves
+            self.get_logger().error(f'speed lattice of damper {_damper_label(damper)} failed: '
+                                    f'{type(exc).__name__}: {exc}')
+            return
+        # The lattice's objects (~200k: plans, strides, messages) stay: keep them out of the
+        # garbage collector's full passes, which otherwise stall a request by tens of ms.
+        gc.freeze()
+        if not self._stopping.is_set():
+            self.get_logger().info(f'speed lattice of damper {_damper_label(damper)} ready: {made} '
+                                   f'speeds made ahead in {time.perf_counter() - t0:.1f} s')
+
+    @property
+    def precomputing(self) -> bool:
+        """The background thread of index_ahead is still making lattice points."""
+        return self._ahead is not None and self._ahead.is_alive()
 
     # ------------------------------------------------------------------ no atlas: build one
 
@@ -527,7 +586,9 @@ class PlannerNode(Node):
             self._lock.release()
 
     def destroy_node(self) -> None:
-        """Also end an atlas build still running (its journal keeps the finished cells)."""
+        """Also end an atlas build still running (its journal keeps the finished cells) and the
+        index_ahead thread (after its current lattice point)."""
+        self._stopping.set()
         if self._builder is not None and self._builder.poll() is None:
             self._builder.terminate()
             try:
@@ -644,16 +705,52 @@ class PlannerNode(Node):
 
     # ------------------------------------------------------------------ publishing
 
+    def _stride_of(self, plan: Plan) -> tuple[Any, Any]:
+        """The plan's ModelPlan (plan_id 0) and prediction, made once per fixed point."""
+        fp = plan.fixed_point
+        assert fp is not None
+        got = self._strides.get(id(fp))
+        if got is None or got[0] is not fp:
+            model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=0,
+                                                           recirculation_shape=plan.recirculation_shape)
+            if self._criterion not in LATTICE_CRITERIA:  # a new fixed point every request
+                return model_plan, prediction
+            got = self._strides.setdefault(id(fp), (fp, model_plan, prediction))
+        return got[1], got[2]
+
+    def _messages(self, plan: Plan, model_plan: Any, prediction: Any, extra: dict[str, str]
+                  ) -> tuple[JointTrajectory, DiagnosticStatus, Float64MultiArray]:
+        """make_plan_messages, with a lattice answer's trajectory and prediction built once (~2 ms
+        of Python for 201 points): a later request for it gets them and a summary with its own
+        plan_id and extra values (the stamp is set by the caller)."""
+        fp = plan.fixed_point
+        got = self._built.get(id(fp))
+        if got is None or got[0] is not fp:
+            traj, summary, pred = make_plan_messages(model_plan, prediction, extra)
+            if self._criterion in LATTICE_CRITERIA:
+                self._built[id(fp)] = (fp, traj, summary, pred)
+            return traj, summary, pred
+        _, traj, old, pred = got
+        values = {kv.key: kv.value for kv in old.values}
+        values.update(extra)
+        old_id = values['plan_id']
+        values['plan_id'] = str(model_plan.plan_id)
+        text = old.message.replace(f'plan {old_id}:', f'plan {model_plan.plan_id}:', 1)
+        summary = DiagnosticStatus(level=old.level, name=old.name, message=text, hardware_id=old.hardware_id,
+                                   values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        return traj, summary, pred
+
     def _publish(self, plan: Plan, damper: Any, seconds: float) -> None:
         fp = plan.fixed_point
         assert fp is not None
-        model_plan, prediction = plan_from_fixed_point(fp, plan.robot, plan_id=self._plan_id + 1,
-                                                       recirculation_shape=plan.recirculation_shape)
+        model_plan, prediction = self._stride_of(plan)
+        model_plan = replace(model_plan, plan_id=self._plan_id + 1)
         self._plan_id += 1
         m = fp.params
         extra = {
             'speed_mps': _num(plan.speed_mps),
             'average_speed_mps': _num(plan.average_speed_mps),
+            'solved_speed_mps': _num(plan.solved_speed_mps or plan.speed_mps),
             'stability': fp.stability,
             'robustness': _num(robustness(fp)),
             'eigenvalues': ' '.join(repr(complex(e)) for e in fp.eigenvalues),
@@ -679,8 +776,8 @@ class PlannerNode(Node):
             **(limits_values(plan.limits) if plan.limits is not None else {}),
             **(_anchor_values(plan) if plan.anchor is not None else {}),
         }
-        traj, summary, pred = make_plan_messages(model_plan, prediction, extra,
-                                                 stamp=self.get_clock().now().to_msg())
+        traj, summary, pred = self._messages(plan, model_plan, prediction, extra)
+        traj.header.stamp = self.get_clock().now().to_msg()
         self._pub_traj.publish(traj)
         self._pub_pred.publish(pred)
         self._pub_summary.publish(summary)
@@ -730,12 +827,14 @@ def main(args: list[str] | None = None) -> int:
         try:
             spinning.spin(node, executor=executor)
         finally:
-            busy = node.busy
+            busy = node.busy or node.precomputing
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not interrupt the clean-up
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        if node is not None:
+            node._stopping.set()
         if node is not None and not busy:
             node.destroy_node()
         rclpy.try_shutdown()

@@ -21,6 +21,7 @@ from tdrslip_core.maps.atlas import Atlas
 from tdrslip_core.model.params import ModelParams
 from tdrslip_core.model.stride import simulate_stride
 from tdrslip_core.planning.planner import plan_running
+from tdrslip_core.planning.planner_index import SPEED_STEP_MPS, lattice_index, lattice_speed
 from tdrslip_ros.cli.plan import load_robot
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -70,11 +71,17 @@ def _run_to_exit(params: Path, tmp_path: Path) -> subprocess.CompletedProcess[st
 
 
 @pytest.fixture(scope='module')
-def planner(atlas_file: Path, speeds: Speeds, tmp_path_factory: pytest.TempPathFactory
-            ) -> Iterator[subprocess.Popen[bytes]]:
-    tmp = tmp_path_factory.mktemp('planner_run')
-    params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file))
-    with planner_process(params, tmp / 'planner.log', cwd=tmp) as proc:
+def planner_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp('planner_run') / 'planner.log'
+
+
+@pytest.fixture(scope='module')
+def planner(atlas_file: Path, speeds: Speeds, planner_log: Path) -> Iterator[subprocess.Popen[bytes]]:
+    tmp = planner_log.parent
+    # index_ahead: the lattice is made in the background while the tests below send requests.
+    params = _write_params(tmp / 'planner.yaml', speed=speeds.first, damper='1M', atlas=str(atlas_file),
+                           index_ahead=True)
+    with planner_process(params, planner_log, cwd=tmp) as proc:
         yield proc
 
 
@@ -198,7 +205,10 @@ def _check_plan(traj: Any, summary: Any, pred: Any, speed: float) -> None:
                 'duty_factor', 'flight_fraction', 'average_speed_mps', 'speed_mps', 'plan_id'):
         assert key in v, key
     assert float(v['speed_mps']) == speed
-    assert float(v['average_speed_mps']) == pytest.approx(speed, rel=1e-6)
+    # Answered at the request's speed lattice point (PlannerIndex), solved there to 1e-6.
+    solved = float(v['solved_speed_mps'])
+    assert abs(solved - speed) < SPEED_STEP_MPS and lattice_speed(lattice_index(solved)) == solved
+    assert float(v['average_speed_mps']) == pytest.approx(solved, rel=1e-6)
     assert v['stability'] == 'asymptotically stable'
     eig = [complex(e) for e in v['eigenvalues'].split()]
     assert len(eig) == 2 and max(abs(e) for e in eig) < 1.0
@@ -223,7 +233,7 @@ def _check_plan(traj: Any, summary: Any, pred: Any, speed: float) -> None:
     p = parse_prediction(pred)
     period = float(v['period_s'])
     assert p.t[0] == 0.0 and p.t[-1] == pytest.approx(period, rel=1e-9)
-    assert np.trapezoid(p.vx, p.t) / period == pytest.approx(speed, rel=1e-4)
+    assert np.trapezoid(p.vx, p.t) / period == pytest.approx(solved, rel=1e-4)
     assert np.trapezoid(p.fz, p.t) / period == pytest.approx(robot.mass * robot.g, rel=1e-3)
 
 
@@ -532,3 +542,24 @@ def test_stops_cleanly_on_signals_at_any_moment(rclpy_context: Any, atlas_file: 
                 proc.wait()
         executor.shutdown()
         node.destroy_node()
+
+
+def test_index_ahead_makes_the_lattice(client: Client, speeds: Speeds, planner_log: Path) -> None:
+    """The background thread ends with the start-up damper's lattice made (log), the node served
+    throughout (the tests above), and a request inside the feasible interval is then answered."""
+    deadline = time.monotonic() + START_TIMEOUT
+    while 'speed lattice of damper 1M ready' not in planner_log.read_text(errors='replace'):
+        assert time.monotonic() < deadline, planner_log.read_text(errors='replace')
+        client.executor.spin_once(timeout_sec=0.1)
+    speed = speeds.lo + 0.3 * (speeds.hi - speeds.lo)
+    result = client.set_atomically(speed=speed, damper='1M')
+    assert result.successful, result.reason
+    traj, summary, pred = client.latched()
+    _check_plan(traj, summary, pred, speed)
+    # Another request at the same lattice point: the messages built for it before, a new plan_id.
+    again = speed + 1e-4 * (1.0 if lattice_speed(lattice_index(speed)) > speed else -1.0)
+    assert client.set('speed', again).successful
+    traj2, summary2, pred2 = client.latched(newer_than=int(_values(summary)['plan_id']))
+    _check_plan(traj2, summary2, pred2, again)
+    assert _values(summary2)['solved_speed_mps'] == _values(summary)['solved_speed_mps']
+    assert [p.positions for p in traj2.points] == [p.positions for p in traj.points]
