@@ -25,6 +25,10 @@ EQUIVALENT; test/ros/test_campaign_warm.py).
 Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
 interrupted; it is re-raised here so the caller stops with every finished run kept.
 
+With ``scheduler`` (a Dask scheduler's address) the runs to make are made on the cluster's
+workers, in parallel, and their folders come back into OUT (tdrslip_ros.orchestration.distributed);
+skipping, run.json, salvage and the analysis are the same.
+
 Detailed progress of every run goes to OUT/campaign.log; one line per run to ``progress``.
 `analyse` runs the analysis (tdrslip_ros.reporting.experiment_report.write_report, else the ``tdrslip
 analyze`` command) over every experiment folder of OUT that holds a bag.
@@ -47,6 +51,7 @@ from tdrslip_ros.graph import NODE_NAMES
 from tdrslip_ros.orchestration.experiment import (
     ExperimentConfig,
     ExperimentConfigError,
+    RunResult,
     base_params_files,
     load_experiment,
     run_once,
@@ -307,17 +312,34 @@ def plan_runs(configs: Sequence[ExperimentConfig], runs: int | None, *, all_runs
 def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = None, all_runs: bool = False,
                  force: bool = False, retry_failed: bool = False, atlas: Path | None = None,
                  params: Sequence[str] = (), progress: Progress = _stderr,
-                 fresh_graph: bool = False) -> CampaignResult:
+                 scheduler: str | None = None, fresh_graph: bool = False) -> CampaignResult:
     """Run the campaign (see the module docstring). runs: per experiment (None: DEFAULT_RUNS, or each
     file's experiment.runs with all_runs). params: NODE:PARAM:=VALUE for every experiment, after the
-    planner's atlas. fresh_graph: every node from its executable and every planner indexing its atlas
-    (no `WarmStart`). Raises ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
+    planner's atlas. scheduler: a Dask scheduler's address; the runs to make are then made on its
+    workers, in parallel (tdrslip_ros.orchestration.distributed). fresh_graph: local runs start every
+    node from its executable and every planner indexes its atlas (no `WarmStart`). Raises
+    ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
     t0 = time.monotonic()
     loaded = [load_experiment(p) for p in config_files]
     schedule = plan_runs(loaded, runs, all_runs=all_runs)
     out = Path(out)
     for cfg, k, _ in schedule:  # before the atlas and any run: a refusal leaves everything as it was
         check_run_dir(out / cfg.name / f'run_{k}')
+    if scheduler is None:
+        return _run_campaign(loaded, schedule, out, None, force=force, retry_failed=retry_failed,
+                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph)
+    from tdrslip_ros.orchestration import distributed
+
+    with distributed.scheduler_client(scheduler) as client:  # before the atlas: a bad address fails at once
+        return _run_campaign(loaded, schedule, out, client, force=force, retry_failed=retry_failed,
+                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph)
+
+
+def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[ExperimentConfig, int, int]],
+                  out: Path, client: Any, *, force: bool, retry_failed: bool, atlas: Path | None,
+                  params: Sequence[str], progress: Progress, t0: float, fresh_graph: bool) -> CampaignResult:
+    if client is not None:
+        from tdrslip_ros.orchestration import distributed
     needs_planner = any('planner_node' in c.nodes for c in loaded)
     atlas_path = ensure_atlas(out, atlas, progress) if needs_planner else None
     extra = ([f'planner:atlas:={atlas_path.resolve()}'] if atlas_path else []) + list(params)
@@ -325,12 +347,36 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
     prints = {c.name: fingerprint(c, params) for c in loaded}
     result = CampaignResult(out=out, atlas=atlas_path, experiments=[c.name for c in loaded])
     out.mkdir(parents=True, exist_ok=True)
-    with (out / 'campaign.log').open('a') as log, _warm_start(fresh_graph, out, progress) as warm:
+    # The runs on a Dask cluster start their executables on the workers: no local zygote for them.
+    with (out / 'campaign.log').open('a') as log, \
+            _warm_start(fresh_graph or client is not None, out, progress) as warm:
         def detail(line: str) -> None:
             log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
             log.flush()
 
+        def finish(head: str, name: str, k: int, n: int, fp: str, run_dir: Path, r: RunResult,
+                   more: dict[str, Any] | None = None) -> None:
+            """Salvage a failed run's bag, write its run.json, count and report it."""
+            salvaged = salvage_bag(run_dir) if not r.ok else None
+            doc = r.to_json()
+            doc['campaign'] = {'fingerprint': fp, 'params': list(params),
+                               'graph': 'fresh' if warm is None else 'warm'}
+            doc.update(more or {})
+            if salvaged is not None:
+                doc['bag_salvage'] = salvaged
+            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
+            reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
+            o = RunOutcome(name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
+            result.outcomes.append(o)
+            extra_note = ''
+            if salvaged:
+                extra_note = (f'; bag salvaged ({salvaged["messages"]} messages)' if salvaged.get('salvaged')
+                              else f'; bag not salvageable: {salvaged.get("error")}')
+            where = f' on {more["worker"]["host"]}' if more and 'worker' in more else ''
+            progress(f'{head}: {o.status} ({o.reason}){extra_note} in {o.wall_time_s:.1f} s wall{where}')
+
         detail(f'campaign: {len(schedule)} runs of {", ".join(configs)} (force={force})')
+        remote: list[Any] = []
         for i, (cfg, k, n) in enumerate(schedule, 1):
             config = configs[cfg.name]
             exp_dir = out / config.name
@@ -354,6 +400,11 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
                 progress(f'{head}: recorded with other settings (experiment, robot or sim file, -p): rerun')
             if run_dir.exists():  # a rerun, a stale or interrupted run or one without run.json
                 shutil.rmtree(run_dir)
+            if client is not None:
+                needs = atlas_path if 'planner_node' in cfg.nodes else None
+                tag = (head, config.name, k, n, fp)
+                remote.append(distributed.job(cfg.path, k, run_dir, params, needs, tag))
+                continue
             try:
                 if warm is not None:
                     r = run_once(config, k, exp_dir, progress=detail, zygote=warm.zygote(),
@@ -363,21 +414,23 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
             except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
                 progress(f'{head}: interrupted')
                 raise
-            salvaged = salvage_bag(run_dir) if not r.ok else None
-            doc = r.to_json()
-            doc['campaign'] = {'fingerprint': fp, 'params': list(params),
-                               'graph': 'fresh' if warm is None else 'warm'}
-            if salvaged is not None:
-                doc['bag_salvage'] = salvaged
-            (run_dir / 'run.json').write_text(json.dumps(doc, indent=2) + '\n')
-            reason = r.reason if r.ok else f'{r.failure}: {r.reason}'
-            o = RunOutcome(config.name, k, n, run_dir, r.status, reason, r.wall_time_s, salvage=salvaged)
-            result.outcomes.append(o)
-            extra_note = ''
-            if salvaged:
-                extra_note = (f'; bag salvaged ({salvaged["messages"]} messages)' if salvaged.get('salvaged')
-                              else f'; bag not salvageable: {salvaged.get("error")}')
-            progress(f'{head}: {o.status} ({o.reason}){extra_note} in {o.wall_time_s:.1f} s wall')
+            finish(head, config.name, k, n, fp, run_dir, r)
+        if remote:
+            progress(f'campaign: {len(remote)} runs on the Dask cluster at {client.scheduler.address} '
+                     f'({distributed.workers_line(client)})')
+            try:
+                for done in distributed.run_remote(client, remote, atlas_path, detail=detail):
+                    head, name, k, n, fp = done.job.tag
+                    if done.result is None:
+                        o = RunOutcome(name, k, n, done.job.run_dir, 'failed', f'worker: {done.error}', 0.0)
+                        result.outcomes.append(o)
+                        progress(f'{head}: failed on the cluster, no result ({done.error}); the next '
+                                 'campaign makes it again')
+                        continue
+                    finish(head, name, k, n, fp, done.job.run_dir, done.result, {'worker': done.worker})
+            except KeyboardInterrupt:
+                progress('campaign: interrupted: the runs not finished on the cluster are cancelled')
+                raise
     result.wall_time_s = time.monotonic() - t0
     return result
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -59,12 +60,47 @@ def test_round_trip_and_bad_input_name_the_problem():
     with pytest.raises(AnchorError, match='not an anchor model'):
         AnchorModel.from_dict({'format': 'other'})
     few = fit_anchor_model(_samples()[:4])  # too few for planes: the means
-    assert few.ratio_coef[1:] == (0.0, 0.0)
-    assert few.ratio_coef[0] == pytest.approx(np.mean([s.speed_ratio for s in _samples()[:4]]))
+    assert few.ratio_features == () and few.flight_coef[1:] == (0.0, 0.0)
+    assert few.ratio_coef == (pytest.approx(np.mean([s.speed_ratio for s in _samples()[:4]])),)
     with pytest.raises(AnchorError, match='usable identification runs'):
         fit_anchor_model(_samples()[:1])
     with pytest.raises(AnchorError, match='ratio_coef'):
         AnchorModel((1.0, math.nan, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0))
+    with pytest.raises(AnchorError, match='ratio_features'):
+        AnchorModel((1.0, 0.0), FLIGHT, 0.0, 0.0, (0.0, 1.0), (0.0, 1.0), ratio_features=('slope',))
+    # A file from before the feature designs (no 'features', no 'cov') is the plane it was.
+    plane = fit_anchor_model(_samples(noise=0.01), designs=(('T_s', 'T_f'),))
+    old = plane.to_dict()
+    del old['speed_ratio']['features'], old['speed_ratio']['cov']
+    legacy = AnchorModel.from_dict(old)
+    assert legacy.ratio_features == ('T_s', 'T_f') and legacy.ratio_cov is None
+    assert legacy.predict(0.06, 0.1).speed_ratio == pytest.approx(plane.predict(0.06, 0.1).speed_ratio)
+
+
+def test_the_ratio_design_with_the_least_leave_one_out_error_is_chosen():
+    # rho depends on the template speed as well: the plane in (T_s, T_f) cannot fit it, the design
+    # with v can; the design with beta and tau needs them recorded (these runs have none).
+    rng = np.random.default_rng(3)
+    runs = []
+    for i in range(12):
+        ts, tf, v = 0.04 + 0.004 * i, 0.05 + 0.02 * ((i * 7) % 12), 1.3 + 0.1 * ((i * 5) % 11)
+        rho = 1.1 - 2.0 * ts + 0.5 * tf - 0.1 * v + 0.002 * rng.standard_normal()
+        runs.append(AnchorSample(f'p{i}', ts, tf, v, v * rho, 0.6))
+    model = fit_anchor_model(runs)
+    assert model.ratio_features == ('T_s', 'T_f', 'v')
+    assert set(model.ratio_loo_sd) == {'', 'T_s+T_f', 'T_s+T_f+v'}
+    assert model.ratio_loo_sd['T_s+T_f+v'] < 0.2 * model.ratio_loo_sd['T_s+T_f']
+    np.testing.assert_allclose(model.ratio_coef, (1.1, -2.0, 0.5, -0.1), atol=0.05)
+    with pytest.raises(AnchorError, match="needs the plan's v"):
+        model.predict(0.05, 0.1)
+    p = model.predict(0.05, 0.1, 1.6)
+    assert p.speed_ratio == pytest.approx(1.1 - 0.1 + 0.05 - 0.16, abs=0.005)
+    # The standard error grows away from the runs (covariance of the fit), and is small inside.
+    far = model.predict(0.2, 0.6, 4.0)
+    assert p.speed_ratio_se < 0.002 < far.speed_ratio_se
+    with_angles = [dataclasses.replace(r, beta_deg=80.0 + (i * 3) % 7, tau=0.1 * (i % 5)) for i, r in
+                   enumerate(runs)]
+    assert 'T_s+T_f+v+beta+tau' in fit_anchor_model(with_angles).ratio_loo_sd
 
 
 def test_template_speed_makes_the_predicted_anchor_speed_the_request():
@@ -123,7 +159,7 @@ def test_a_setting_with_enough_runs_gets_its_own_model_others_the_pooled_one():
     lone = [dataclasses.replace(_samples()[0], setting='500k')]
     models = fit_anchor_set(own + other + lone)
     assert set(models.models) == {POOLED, '1M', 'none'}
-    assert models.for_setting('none').ratio_coef[1:] == (0.0, 0.0)  # 3 runs: constants
+    assert models.for_setting('none').ratio_features == ()  # 3 runs: constants
     np.testing.assert_allclose(models.for_setting('1M').ratio_coef, RATIO, atol=1e-9)
     assert models.for_setting('500k') is models.models[POOLED]
     assert models.models[POOLED].ratio_sd > 0.01  # the 'none' runs disagree with the plane
@@ -166,6 +202,50 @@ def test_identify_runs_the_robot_and_writes_a_loadable_model(tmp_path, capsys):
 
 
 @pytest.mark.slow
+def test_identify_on_the_planners_candidates_as_the_experiment_measures(tmp_path, capsys,
+                                                                        small_1m_atlas_file):
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.planning.planner import damper_branches, search_at_speed
+    from tdrslip_ros.cli.plan import load_limits, load_robot
+
+    out = tmp_path / 'anchor.yaml'
+    experiment = str(Path(__file__).resolve().parents[2] / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml')
+
+    def args(exp: str) -> list[str]:
+        return ['anchor', 'identify', '--out', str(out), '--dampers', '1M', '--atlas',
+                str(small_1m_atlas_file), '--speeds', '2.0', '--experiment', exp, '--seeds', '5,6',
+                '--max-plans', '2', '--duration', '4.5']
+
+    assert cli_main(args(experiment)) == 0
+    samples = AnchorSet.from_dict(yaml.safe_load(out.read_text())).models[POOLED].samples
+    assert len(samples) == 4 and {s.label.rsplit(' ', 1)[1] for s in samples} == {'5', '6'}
+    # Every run is one of the planner's candidates at the request: its template speed is 2 m/s,
+    # its landing angle and torque recorded, and the plan the planner would publish for it.
+    limits = load_limits(None, 1.0)
+    search = search_at_speed(damper_branches(load_robot(None), '1M', atlas=Atlas.load(small_1m_atlas_file)),
+                             2.0, limits=limits)
+    feasible = [fp for fp, r in search.solutions if r is not None and r.feasible]
+    for s in samples:
+        assert any(abs(s.beta_deg - math.degrees(fp.beta)) < 1e-6 and abs(s.tau - fp.params.tau) < 1e-9
+                   for fp in feasible)
+    for s in samples:
+        assert s.template_speed == pytest.approx(2.0, rel=1e-6) and 84.5 < s.beta_deg < 90.0
+        assert 0.5 < s.tau < 0.9  # the small atlas' torques 0.6 and 0.8, continued to the speed
+        assert s.usable and 0.6 < s.speed_ratio < 1.6 and 0.0 < s.anchor_flight_fraction < 1.0
+    # Two seeds of one plan: the experiment's disturbances make them differ.
+    by_plan: dict[str, list[float]] = {}
+    for s in samples:
+        by_plan.setdefault(s.label.rsplit(' seed', 1)[0], []).append(s.anchor_speed)
+    assert len(by_plan) == 2 and all(v[0] != v[1] for v in by_plan.values())
+    assert f'across x = 1.7-3.31 m as {experiment}' in out.read_text()
+    bad = tmp_path / 'none.yaml'
+    bad.write_text('hexapod_sim:\n  ros__parameters:\n    seed: 1\n')
+    assert cli_main(args(str(bad))) == 2
+    err = capsys.readouterr().err
+    assert 'none.yaml' in err and 'plate_x' in err
+
+
+@pytest.mark.slow
 def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path, small_1m_atlas_file):
     import json
     import subprocess
@@ -191,3 +271,22 @@ def test_plan_cli_plans_the_template_speed_the_anchor_needs(tmp_path, small_1m_a
     d = json.loads(r.stdout)
     assert d['anchor_template_speed_mps'] == pytest.approx(template, rel=1e-3)
     assert d['average_speed_mps'] == pytest.approx(d['anchor_template_speed_mps'], rel=1e-6)
+
+
+def test_plan_for_anchor_gives_a_planner_plans_landing_angle_and_torque_to_the_model():
+    from types import SimpleNamespace
+
+    rng = np.random.default_rng(1)
+    runs = []
+    for i in range(10):
+        ts, tf, v, beta, tau = rng.uniform((0.04, 0.06, 1.4, 80.0, 0.0), (0.08, 0.2, 2.2, 90.0, 0.8))
+        rho = 0.8 + 0.01 * beta - 0.5 * tau
+        runs.append(AnchorSample(f'p{i}', ts, tf, v, v * rho, 0.6, beta_deg=beta, tau=tau))
+    model = fit_anchor_model(runs, designs=(('T_s', 'T_f', 'v', 'beta', 'tau'),))
+    fp = SimpleNamespace(beta=math.radians(85.0), params=SimpleNamespace(tau=0.2))
+    plan = SimpleNamespace(ok=True, stance_s=0.06, flight_s=0.12, fixed_point=fp)
+    _, v_t = plan_for_anchor(lambda v: plan, 2.0, model)
+    rho = 0.8 + 0.85 - 0.1  # the runs' law at beta 85 deg, tau~ 0.2
+    assert v_t == pytest.approx(2.0 / rho, rel=2e-3)
+    with pytest.raises(AnchorError, match='beta, tau'):
+        plan_for_anchor(lambda v: SimpleNamespace(ok=True, stance_s=0.06, flight_s=0.12), 2.0, model)
