@@ -111,7 +111,8 @@ def load_model(path: Path) -> Any:
     from tdrslip_ros.cli import CliError
 
     try:
-        doc = yaml.safe_load(path.read_text())
+        # libyaml's parser when the wheel has it: the identified file is large (every planner loads it).
+        doc = yaml.load(path.read_text(), Loader=getattr(yaml, 'CSafeLoader', yaml.SafeLoader))
     except (OSError, yaml.YAMLError) as exc:
         raise CliError(f'{path}: cannot read the anchor model: {exc}') from None
     return AnchorSet.from_dict(doc, source=str(path))
