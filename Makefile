@@ -20,14 +20,13 @@ $(STAMP): requirements.txt requirements-dev.txt constraints.txt setup.py setup.c
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	@touch $(STAMP)
 
-# The main job: the fixed-point atlas (fast when it exists), the paper's running campaign in
-# simulation (the default subset: 3 runs of each of the six experiments, ~3.5 min on 2 cores;
-# `tdrslip campaign run --all --out $(OUT)/campaign` adds the rest of the 5 runs each) with its
-# analysis and summary table, then the atlas report (Section II figures and findings).
+# The main job: the fixed-point atlas (fast when it exists), the paper's full running campaign in
+# simulation (all 5 runs of each of the six experiments, issue 16; nodes forked from a warm zygote)
+# with its analysis and summary table, then the atlas report (Section II figures and findings).
 # The campaign exits 3 when some runs failed (recorded with their reasons): not an error here.
 run: $(STAMP)
 	$(BIN)/tdrslip atlas --out $(OUT)/atlas.json
-	$(BIN)/tdrslip campaign run --out $(OUT)/campaign || test $$? -eq 3
+	$(BIN)/tdrslip campaign run --all --out $(OUT)/campaign || test $$? -eq 3
 	$(BIN)/tdrslip report --atlas $(OUT)/atlas.json --out $(OUT)/report
 	@echo "outputs: $(OUT)/atlas.json; campaign $(OUT)/campaign/<experiment>/run_k/ (run.json, bag, logs);"
 	@echo "         analysis $(OUT)/campaign/analysis/ (summary.md, summary.json, fig8_strides.png, fig9_pitch.png);"
