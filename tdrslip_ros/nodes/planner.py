@@ -155,7 +155,8 @@ from tdrslip_ros.io import params_files
 from tdrslip_ros.nodes import spinning
 from tdrslip_ros.nodes.plan_msgs import limits_values, make_plan_messages
 from tdrslip_ros.orchestration import atlas_cache
-from tdrslip_ros.orchestration.experiment import INDEX_CACHE_ENV, _die_with
+from tdrslip_ros.orchestration.experiment import INDEX_CACHE_ENV
+from tdrslip_ros.orchestration.zygote import die_with
 
 NODE_NAME = PLANNER_NODE
 EXIT_BAD_PARAMS = params_files.EXIT_BAD_PARAMS
@@ -410,7 +411,7 @@ class PlannerNode(Node):
         self._build_t0 = time.monotonic()
         # A session of its own: ending it ends its worker processes (orchestration.atlas_cache.main).
         self._builder = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, start_new_session=True,
-                                         preexec_fn=_die_with(os.getpid()))
+                                         preexec_fn=die_with(os.getpid()))
         self.get_logger().warning(
             f'no atlas for this robot yet: building {self._atlas_path} (about a minute on 2 cores); '
             'requests are refused until the first plan is published on ' + SUMMARY_TOPIC)

@@ -52,7 +52,6 @@ than SIGINT or exited non-zero on it), 'interrupted'. Every process started is g
 
 from __future__ import annotations
 
-import ctypes
 import fcntl
 import json
 import math
@@ -78,7 +77,7 @@ from tdrslip_ros.graph import (
     SUMMARY_TOPIC,
 )
 from tdrslip_ros.io.params_files import load_yaml
-from tdrslip_ros.orchestration.zygote import Zygote, ZygoteError, ZygoteProcess
+from tdrslip_ros.orchestration.zygote import Zygote, ZygoteError, ZygoteProcess, die_with
 
 SECTION = 'experiment'
 SIM_EXIT_OK, SIM_EXIT_FAULT = 0, 3
@@ -91,7 +90,6 @@ DDS_PROFILE = 'fastdds_loopback.xml'  # in the config dir
 LATCHED_SETTLE_S = 0.5
 #: The planners' shared atlas index (a directory; tdrslip_ros.nodes.planner reads it).
 INDEX_CACHE_ENV = 'TDRSLIP_PLANNER_INDEX_CACHE'
-_PR_SET_PDEATHSIG = 1
 
 Progress = Callable[[str], None]
 
@@ -402,22 +400,6 @@ class _Proc:
         return f'{self.exe} {how}: {_last_line(self.log)}'
 
 
-_prctl: Callable[..., int] | None
-try:
-    _prctl = ctypes.CDLL(None, use_errno=True).prctl  # resolved here: no dlopen after fork
-except (OSError, AttributeError):  # not Linux
-    _prctl = None
-
-
-def _die_with(parent: int) -> Callable[[], None]:
-    """A preexec_fn: SIGTERM this child when the thread that forked it dies (prctl
-    PR_SET_PDEATHSIG, kept across exec); if the parent is already gone, at once."""
-    def preexec() -> None:
-        if _prctl is not None:
-            _prctl(_PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
-        if os.getppid() != parent:
-            os.kill(os.getpid(), signal.SIGTERM)
-    return preexec
 
 
 def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None = None,
@@ -438,7 +420,7 @@ def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None =
     # The parent-death signal covers an orchestrator that cannot: killed, or crashed. It fires
     # when the forking *thread* ends, so run_once must run in a thread that outlives the run.
     popen = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=stream, stderr=subprocess.STDOUT,
-                             start_new_session=True, env=env, preexec_fn=_die_with(os.getpid()))
+                             start_new_session=True, env=env, preexec_fn=die_with(os.getpid()))
     return _Proc(exe, popen, log, stream)
 
 

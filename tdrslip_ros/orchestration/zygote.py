@@ -46,6 +46,29 @@ _PR_SET_PDEATHSIG = 1
 POLL_S = 0.02  # how often the zygote reaps its children while no request comes
 
 
+_prctl: Callable[..., int] | None
+try:
+    _prctl = ctypes.CDLL(None, use_errno=True).prctl  # resolved here: no dlopen after fork
+except (OSError, AttributeError):  # not Linux
+    _prctl = None
+
+
+def term_on_parent_death() -> None:
+    """SIGTERM this process when the thread that forked it dies (prctl PR_SET_PDEATHSIG, kept
+    across exec; nothing where there is no prctl)."""
+    if _prctl is not None:
+        _prctl(_PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+
+
+def die_with(parent: int) -> Callable[[], None]:
+    """A preexec_fn: term_on_parent_death, and SIGTERM at once if the parent is already gone."""
+    def preexec() -> None:
+        term_on_parent_death()
+        if os.getppid() != parent:
+            os.kill(os.getpid(), signal.SIGTERM)
+    return preexec
+
+
 class ZygoteError(RuntimeError):
     """The zygote could not start a node (one line: the executable and why)."""
 
@@ -81,8 +104,7 @@ def _child(request: dict[str, Any], proto: tuple[int, int], zygote_pid: int,
     code: Any = 1
     try:
         os.setsid()  # own session, as start_new_session: a terminal's Ctrl-C reaches only the orchestrator
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+        term_on_parent_death()
         if os.getppid() != zygote_pid:
             os._exit(143)
         for fd in proto:
@@ -211,7 +233,6 @@ class Zygote:
 
     def __init__(self, log: Path | None = None, start_timeout_s: float = 120.0) -> None:
         """log: the zygote's own stderr (import warnings, a crash); None: this process's stderr."""
-        from tdrslip_ros.orchestration.experiment import _die_with
 
         self._exits: dict[int, int] = {}
         self._answers: list[dict[str, Any]] = []
@@ -223,7 +244,7 @@ class Zygote:
         try:
             self._proc = subprocess.Popen([sys.executable, '-m', 'tdrslip_ros.orchestration.zygote'],
                                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=err,
-                                          start_new_session=True, preexec_fn=_die_with(os.getpid()))
+                                          start_new_session=True, preexec_fn=die_with(os.getpid()))
         finally:
             if err is not None:
                 err.close()
