@@ -29,7 +29,7 @@ import pytest
 from tdrslip_core.maps.atlas import Atlas, AtlasSpec
 from tdrslip_core.planning.planner import plan_running
 from tdrslip_ros.cli.plan import load_robot
-from tdrslip_ros.graph import NODE_NAMES
+from tdrslip_ros.graph import COMMAND_TOPIC, GAIT_STATUS_TOPIC, NODE_NAMES, SUMMARY_TOPIC, TRAJECTORY_TOPIC
 from tdrslip_ros.orchestration.experiment import load_experiment, node_command, with_params
 from tdrslip_ros.orchestration.sweep import run_sweep
 
@@ -40,6 +40,7 @@ EXPERIMENT = REPO / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml'
 DURATION_S = 2.0
 SIM, GAIT, REC, PLAN = 'hexapod_sim_node', 'tripod_gait_node', 'recorder_node', 'planner_node'
 ORDERS = [(SIM, GAIT, REC, PLAN), (PLAN, REC, GAIT, SIM), (GAIT, PLAN, SIM, REC)]
+LATCHED_TOPICS = (SUMMARY_TOPIC, TRAJECTORY_TOPIC, GAIT_STATUS_TOPIC, COMMAND_TOPIC)  # transient local
 
 
 @pytest.fixture(scope='module')
@@ -96,6 +97,17 @@ class Observer:
         assert count == 1, (f'{count} nodes named {name}: another graph shares ROS_DOMAIN_ID '
                             f'{os.environ.get("ROS_DOMAIN_ID")}')
 
+    def wait_for_subscriber(self, name: str, topics: tuple[str, ...], proc: subprocess.Popen[bytes],
+                            timeout: float = 60.0) -> None:
+        """Until node `name` subscribes to every one of `topics`, then 1 s for matching and delivery."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline and proc.poll() is None:
+            if all(any(info.node_name == name for info in self.node.get_subscriptions_info_by_topic(t))
+                   for t in topics):
+                break
+            self.spin(0.05)
+        self.spin(1.0)
+
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=0.0)
         self.node.destroy_node()
@@ -131,6 +143,9 @@ def _run_in_order(order: tuple[str, ...], k: int, observer: Observer, out: Path,
         observer.spin(0.5)
         if procs[SIM].poll() is None:
             failures.append('the simulator did not end within 120 s')
+        # A recorder that joined late takes the latched topics once it has subscribed to them (its
+        # graph search) and matched their writers: stop nothing before that.
+        observer.wait_for_subscriber(NODE_NAMES[REC], LATCHED_TOPICS, procs[REC])
         signals = {GAIT: (signal.SIGINT, signal.SIGTERM)[k % 2], REC: (signal.SIGTERM, signal.SIGINT)[k % 2],
                    PLAN: signal.SIGINT}
         for exe, sig in signals.items():
@@ -176,7 +191,7 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     assert abs(float(final['distance_y_m'])) < float(final['distance_x_m']), final
     moved = [xs[-1] - xs[0] for xs in (observer.x, bag_x) if len(xs) >= 250 * DURATION_S * 0.99]
     assert all(m == pytest.approx(float(final['distance_x_m']), abs=0.1) for m in moved), (moved, final)
-    for topic in ('/plan/summary', '/plan/trajectory', '/gait/status', '/hip_trajectory'):  # latched
+    for topic in LATCHED_TOPICS:
         assert counts.get(topic, 0) > 0, (topic, counts)
     # A recorder started after the simulator may find the (2 s) run over; started before it, it
     # has the simulator's topics, and all of them when the simulator waited at t = 0 for the plan
