@@ -18,7 +18,7 @@ Parameters (all read-only; bad values stop the node at start-up with a one-line 
                                 every ``discovery_period_s`` so late publishers are caught
   exclude             string[]  topics never recorded when ``topics`` is empty
   output              string    bag directory, must not exist; '' = results/bags/<timestamp>
-  discovery_period_s  double    how often the graph is searched for new topics
+  discovery_period_s  double    how often the graph is searched for new topics (0.1 s, as rosbag2)
   chunk_size          int       MCAP chunk size in bytes (uncompressed records)
   flush_period_s      double    close the open chunk at least this often; 0 = only when full
   compression         string    chunk compression: none, lz4 or zstd
@@ -142,7 +142,9 @@ class RecorderNode(Node):
             description='topics not recorded when topics is empty', **ro))
         self.declare_parameter('output', '', ParameterDescriptor(
             description="bag directory (must not exist); '' = results/bags/<timestamp>", **ro))
-        self.declare_parameter('discovery_period_s', 1.0, ParameterDescriptor(
+        # 0.1 s as rosbag2's --polling-interval: a publisher that lives a few seconds (a short
+        # run started after the recorder) is subscribed to early in its life, latched data too.
+        self.declare_parameter('discovery_period_s', 0.1, ParameterDescriptor(
             description='period of the search for new topics and publishers [s]',
             floating_point_range=[FloatingPointRange(from_value=0.05, to_value=60.0)], **ro))
         self.declare_parameter('chunk_size', 1 << 20, ParameterDescriptor(

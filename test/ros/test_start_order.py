@@ -136,7 +136,7 @@ def _run_in_order(order: tuple[str, ...], k: int, observer: Observer, out: Path,
                                               stderr=subprocess.STDOUT)
             observer.wait_for_node(NODE_NAMES[exe], procs[exe])
             if exe == REC:
-                observer.spin(1.5)  # its graph search (1 s) subscribes the topics already there
+                observer.spin(1.5)  # its graph search (every 0.1 s) subscribes the topics already there
         deadline = time.monotonic() + 120.0
         while procs[SIM].poll() is None and time.monotonic() < deadline:
             observer.spin(0.1)
@@ -198,7 +198,7 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     # (the recorder on the graph before the planner, as in `tdrslip experiment run`).
     if order.index(REC) < order.index(SIM):
         for topic in ('/robot_description', '/force_plates', '/diagnostics', '/odom', '/tf', '/tf_static'):
-            assert counts.get(topic, 0) > 0, (topic, counts)
+            assert counts.get(topic, 0) > 0, f'{topic} not in the bag: {counts}\n{texts[REC][-3000:]}'
         if order.index(REC) < order.index(PLAN):
             assert counts['/odom'] >= 250 * DURATION_S * 0.99, counts
     if k == 0:
