@@ -9,10 +9,12 @@ its tolerance:
 
     goal_ratio = max(|rho v_plan / v_request - 1| / SPEED_TOLERANCE, |flight_gap| / FLIGHT_TOLERANCE)
 
-(<= 1: the model predicts both goals met). rho is ``AnchorPrediction.significant_ratio``: 1 where
-the identified ratio is within two standard errors (of the fit, at that plan) of 1, as for the
-template-speed correction (a setting identified on a few scattered runs would otherwise rank every
-candidate by a speed error it cannot resolve and lose the flight goal).
+(<= 1: the model predicts both goals met; the planner's template-speed search goes on while the
+predicted speed error is above SPEED_AIM of its tolerance, and prefers such "aimed" points).
+rho is ``AnchorPrediction.significant_ratio``: 1 where the identified ratio is within two standard
+errors (of the fit, at that plan) of 1, as for the template-speed correction (a setting identified
+on a few scattered runs would otherwise rank every candidate by a speed error it cannot resolve
+and lose the flight goal).
 v_plan is the plan's template speed: the request, or the request / rho of a template-corrected
 candidate. The criterion picks the least goal ratio, ties to the more robust candidate. Pure
 numbers: the candidates come from the planner.
@@ -30,6 +32,11 @@ from tdrslip_core.planning.anchor import AnchorModel
 #: Issue 11's goals: robot speed within 5 % of the request, flight fraction within 7 points of the plan's.
 SPEED_TOLERANCE = 0.05
 FLIGHT_TOLERANCE = 0.07
+#: The share of SPEED_TOLERANCE a plan's predicted speed error may use when a template speed can
+#: bring it closer: the mean of a few runs scatters around even an exact prediction by about half
+#: the tolerance (seed-to-seed s.d. ~0.07 of the ratio), so a plan predicted at the tolerance's edge
+#: meets the goal about half the time and one predicted on the request most often.
+SPEED_AIM = 0.5
 
 C = TypeVar('C')
 
@@ -56,6 +63,16 @@ class AnchorScore:
     @property
     def goal_ratio(self) -> float:
         return max(abs(self.speed_error) / SPEED_TOLERANCE, abs(self.flight_gap) / FLIGHT_TOLERANCE)
+
+    @property
+    def speed_aimed(self) -> bool:
+        """The predicted speed error within SPEED_AIM of its tolerance."""
+        return abs(self.speed_error) <= SPEED_AIM * SPEED_TOLERANCE
+
+    @property
+    def aimed(self) -> bool:
+        """Both goals predicted met, the speed with SPEED_AIM's margin."""
+        return self.goal_ratio <= 1.0 and self.speed_aimed
 
 
 def anchor_score(model: AnchorModel, stance_s: float, flight_s: float, plan_speed_mps: float,

@@ -57,7 +57,6 @@ from tdrslip_core.maps.return_map import (
 from tdrslip_core.model.params import ModelParams, RobotParams
 from tdrslip_core.planning.anchor import AnchorModel, AnchorSet
 from tdrslip_core.planning.anchor_selection import (
-    SPEED_TOLERANCE,
     AnchorScore,
     anchor_score,
     choose_for_anchor,
@@ -749,8 +748,8 @@ def _finish(search: _Search, speed_mps: float, fp: FixedPoint, report: LimitsRep
 def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet, again: Any
                 ) -> tuple[_Search, tuple[FixedPoint, LimitsReport | None], AnchorScore]:
     """The least predicted goal ratio among the feasible points at the request and, while the
-    best predicts the speed goal missed, at the template speed request / rho(best) (``again(v)``:
-    the search at v), up to ANCHOR_TEMPLATE_STEPS such speeds."""
+    best's predicted speed error is above SPEED_AIM of the tolerance, at the template speed
+    request / rho(best) (``again(v)``: the search at v), up to ANCHOR_TEMPLATE_STEPS such speeds."""
     model = anchor.for_setting(search.label)
     ts = search.base.time_scale
 
@@ -766,7 +765,7 @@ def _for_anchor(search: _Search, speed_mps: float, anchor: AnchorSet, again: Any
     best, sc = choose_for_anchor(pool, score, lambda o: robustness(o[1][0]))
     tried = [speed_mps]
     for _ in range(ANCHOR_TEMPLATE_STEPS):
-        if abs(sc.speed_error) <= SPEED_TOLERANCE:
+        if sc.speed_aimed:
             break
         v_t = sc.request_mps / (sc.robot_speed_mps / (best[1][0].average_speed * search.base.speed_scale))
         if any(abs(v_t - v) <= 1e-3 * speed_mps for v in tried):
@@ -896,9 +895,12 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
     """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels).
 
     With ``anchor`` and ``again(label, v)`` (that setting's search at template speed v): a setting
-    with no anchor-good point at the request also takes the points at the template speed request /
-    rho of its least-goal-ratio point, as the 'anchor' criterion does (up to ANCHOR_TEMPLATE_STEPS
-    speeds, until one is anchor-good); the plan's ``speed_mps`` stays the request."""
+    with no aimed point at the request (``AnchorScore.aimed``: both goals predicted met, the speed
+    with SPEED_AIM's margin) also takes the points at the template speed request / rho of its
+    least-goal-ratio point, as the 'anchor' criterion does (up to ANCHOR_TEMPLATE_STEPS speeds,
+    until one is aimed). The similar-ICs choice is then among the aimed points, else the
+    anchor-good ones (goal ratio <= 1), else the least goal ratio; the plan's ``speed_mps`` stays
+    the request."""
     options: dict[str, list[tuple[FixedPoint, LimitsReport | None, _Search]]] = {
         k: [(fp, r, srch) for fp, r in _feasible(srch)]
         for k, srch in searches.items() if srch.refusal is None}
@@ -922,11 +924,11 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
                 scores[id(o[0])] = score_of(o)
             tried = [speed_mps]
             for _ in range(ANCHOR_TEMPLATE_STEPS if again is not None else 0):
-                if any(scores[id(o[0])].goal_ratio <= 1.0 for o in opts):
+                if any(scores[id(o[0])].aimed for o in opts):
                     break
                 least = min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))
                 sc = scores[id(least[0])]
-                if abs(sc.speed_error) <= SPEED_TOLERANCE:
+                if sc.speed_aimed:
                     break  # the flight goal is what it misses: another speed does not help
                 plan_speed = least[0].average_speed * least[2].base.speed_scale
                 v_t = sc.request_mps * plan_speed / sc.robot_speed_mps
@@ -939,7 +941,8 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
                     for fp, r in _feasible(more):
                         opts.append((fp, r, more))
                         scores[id(fp)] = score_of(opts[-1])
-            good = [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
+            aimed = [o for o in opts if scores[id(o[0])].aimed]
+            good = aimed or [o for o in opts if scores[id(o[0])].goal_ratio <= 1.0]
             options[k] = good or [min(opts, key=lambda o: (scores[id(o[0])].goal_ratio, -robustness(o[0])))]
     out: dict[str, Plan] = {k: replace(srch.refusal, criterion=criterion)
                             for k, srch in searches.items() if srch.refusal is not None}

@@ -42,7 +42,8 @@ def register(subparsers: Any) -> None:
                         'states closest to those of the other leg settings (none, 500k, 1M) at the speed; '
                         'anchor: the plan whose robot run the anchor model predicts closest to the '
                         'request and to its own flight fraction; anchor_similar_ics: similar_ics among '
-                        'the points the anchor model predicts meet both goals')
+                        'the points the anchor model predicts meet both goals, the speed well inside '
+                        'its tolerance (at a template speed if needed)')
     p.add_argument('--ground-friction', type=float, default=DEFAULT_GROUND_FRICTION,
                    help="the ground's friction factor (config/sim.yaml ground_friction); the available "
                         "friction coefficient is robot.friction times it")

@@ -159,6 +159,18 @@ def test_anchor_similar_ics_plans_the_template_speed_a_slow_robot_needs(small_1m
     same = PlannerIndex(robot, atlas).plan(v, '1M', 'anchor_similar_ics', anchor=slow)
     assert same.fixed_point is not None and plan.fixed_point is not None
     assert same.fixed_point.beta == plan.fixed_point.beta and same.average_speed_mps == plan.average_speed_mps
+    # Predicted 3 % slow: the goal is met at the request already, but the criterion aims inside
+    # it (SPEED_AIM): the template at request / 0.97.
+    ff_near = (lambda p: p.flight_s / p.period_s)(plan_running(robot, v / 0.97, '1M', atlas=atlas))
+    near = AnchorSet({POOLED: AnchorModel(ratio_coef=(0.97,), ratio_features=(),
+                                          flight_coef=(ff_near, 0.0, 0.0), ratio_sd=0.0, flight_sd=0.0,
+                                          stance_range_s=(0.0, 1.0), flight_range_s=(0.0, 1.0))})
+    robust = plan_running(robot, v, '1M', atlas=atlas)
+    at_request = anchor_score(near.for_setting('1M'), robust.stance_s, robust.flight_s, v, v)
+    assert at_request.goal_ratio <= 1.0 and not at_request.speed_aimed
+    aimed = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor_similar_ics', anchor=near)
+    assert aimed.anchor is not None and aimed.anchor.aimed, aimed.anchor
+    assert aimed.average_speed_mps == pytest.approx(v / 0.97, rel=2e-3)
     # A robot that runs as planned: the request itself, as before.
     exact = AnchorSet({POOLED: AnchorModel(ratio_coef=(1.0,), ratio_features=(), flight_coef=(ff, 0.0, 0.0),
                                            ratio_sd=0.0, flight_sd=0.0, stance_range_s=(0.0, 1.0),
