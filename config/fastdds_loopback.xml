@@ -41,5 +41,15 @@
         </builtin>
       </rtps>
     </participant>
+    <!-- Every writer repeats its heartbeat every 50 ms instead of Fast DDS's 3 s while samples
+         are unacknowledged: the simulator waits for its subscribers' acknowledgements before it
+         exits (so the recorder has the run's last messages), and the final /diagnostics status
+         was acknowledged only at a later heartbeat (docs/decisions.md, Issue 16: the end of a
+         run). -->
+    <data_writer profile_name="tdrslip_writer" is_default_profile="true">
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
   </profiles>
 </dds>
