@@ -761,7 +761,8 @@ def course_figure(summary: dict[str, dict[str, Any]], out: Path) -> Path:
     ax_v.set_ylabel('stride speed (m/s); band: requested +- 5 %')
     ax_h.set_xlabel('sim time (s)')
     ax_h.set_ylabel('heading - heading at t = 0 (deg)')
-    ax_h.legend(fontsize=7)
+    if ax_h.get_legend_handles_labels()[1]:  # no legend without a heading trace to name
+        ax_h.legend(fontsize=7)
     fig.tight_layout()
     path = out / 'course.png'
     fig.savefig(path, dpi=100)
