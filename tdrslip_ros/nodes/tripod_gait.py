@@ -84,6 +84,7 @@ from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -198,6 +199,7 @@ class TripodGaitNode(Node):
         self.create_subscription(JointTrajectory, TRAJECTORY_TOPIC, self._on_trajectory, LATCHED_QOS)
         self.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, self._on_summary, LATCHED_QOS)
         period = min(p['lead_s'], p['window_s']) / 2.0
+        self._timer_ns = round(period * 1e9)
         self.create_timer(period, self._on_timer)
         # Wall time: what the node waits for (a plan, or /clock) may be exactly what stops sim time.
         self._waited_at_ns: int | None = None
@@ -353,10 +355,17 @@ class TripodGaitNode(Node):
     # ------------------------------------------------------------------ commands
 
     def _on_timer(self) -> None:
+        # The timer's own grid time (its period from sim time 0), not the clock's latest value: the
+        # event-driven executor may fire it after the next /clock message, and the windows and
+        # statuses sent must not depend on that.
+        now = self._now_ns()
+        self._on_time(now - now % self._timer_ns)
+
+    def _on_time(self, now: int) -> None:
         if self._gait is None:
             return
-        self._publish_due(self._now_ns() + self._lead_ns)
-        self._publish_status()
+        self._publish_due(now + self._lead_ns)
+        self._publish_status(now)
 
     def _publish_due(self, horizon_ns: int) -> None:
         """Publish every window that starts at or before horizon_ns."""
@@ -387,18 +396,18 @@ class TripodGaitNode(Node):
     def _on_odom(self, msg: Any) -> None:
         if self._feedback is not None:
             self._feedback.on_odom(msg)
-            self._on_timer()  # a window may have waited for this sample
+            self._on_time(self._now_ns())  # a window may have waited for this sample
 
     # ------------------------------------------------------------------ status
 
-    def _publish_status(self) -> None:
+    def _publish_status(self, now_ns: int | None = None) -> None:
         gait = self._gait
         if gait is None:
             key: tuple[Any, ...] = ('waiting for plan',)
             values = {'phase': 'waiting for plan', 'plan_id': ''}
             text = 'waiting for a plan'
         else:
-            now = self._now_ns() * 1e-9
+            now = (self._now_ns() if now_ns is None else now_ns) * 1e-9
             phase = gait.phase(now)
             in_use = gait.plan_at(now)
             switches = gait.switch_times
@@ -438,7 +447,10 @@ def main(args: list[str] | None = None) -> int:
         except (rclpy.exceptions.ParameterException, ValueError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        spinning.spin(node)
+        # The event-driven executor: a third of the CPU a /clock message costs the default one,
+        # whose wait-set rebuild per wake-up was most of this node's load (docs/decisions.md, Issue 16,
+        # item 5); sim-time and steady timers fire with it in this rclpy.
+        spinning.spin(node, executor=EventsExecutor(context=node.context))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
