@@ -14,7 +14,7 @@ profiler slows the Python threads, so the CPU table of that run is not comparabl
 profile with `python -m pstats DIR/hexapod_sim_node.prof`.
 
     .venv/bin/python benchmarks/graph_cpu.py [--experiment config/experiments/tdr_1m_2p0mps.yaml]
-        [--repeat 1] [--cprofile DIR]
+        [--repeat 1] [-p NODE:PARAM:=VALUE ...] [--timing DIR | --cprofile DIR]
 """
 
 from __future__ import annotations
@@ -162,13 +162,14 @@ def _profile_prefix(directory: Path, out: Path, timing: bool) -> Path:
     return prefix
 
 
-def one_run(config: Path, atlas: Path, env: dict[str, str]) -> dict[str, object]:
+def one_run(config: Path, atlas: Path, env: dict[str, str], params: list[str]) -> dict[str, object]:
     tmp = Path(tempfile.mkdtemp(prefix='graph_cpu_'))
     try:
         out = tmp / 'out'
         tdrslip = str(Path(sys.executable).parent / 'tdrslip')
         proc = subprocess.Popen([tdrslip, 'experiment', 'run', str(config), '--runs', '1', '--out', str(out),
-                                 '-p', f'planner:atlas:={atlas}', '-p', 'hexapod_sim:real_time_factor:=0.0'],
+                                 '-p', f'planner:atlas:={atlas}', '-p', 'hexapod_sim:real_time_factor:=0.0',
+                                 *(x for a in params for x in ('-p', a))],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
         sampler = Sampler(proc.pid)
         sampler.start()
@@ -215,6 +216,8 @@ def main() -> int:
     parser.add_argument('--experiment', type=Path,
                         default=REPO / 'config' / 'experiments' / 'tdr_1m_2p0mps.yaml')
     parser.add_argument('--repeat', type=int, default=1)
+    parser.add_argument('-p', '--param', action='append', default=[], metavar='NODE:PARAM:=VALUE',
+                        help='extra parameter of the run (tdrslip experiment run -p); repeatable')
     parser.add_argument('--cprofile', type=Path, default=None,
                         help='also write a cProfile of every node into this directory')
     parser.add_argument('--timing', type=Path, default=None,
@@ -231,7 +234,7 @@ def main() -> int:
             prefix = _profile_prefix(work, wrapped.resolve(), timing=args.cprofile is None)
             env['AMENT_PREFIX_PATH'] = os.pathsep.join([str(prefix), env.get('AMENT_PREFIX_PATH', '')])
         for k in range(max(1, args.repeat)):
-            r = one_run(args.experiment, atlas, env)
+            r = one_run(args.experiment, atlas, env, args.param)
             window, sim_s = float(r['window_s']), float(r['sim_s'])  # type: ignore[arg-type]
             print(f'run {k + 1}: {sim_s:g} s of sim time in {window:.2f} s wall (log), real-time factor '
                   f'{r["rtf"]}; CPU in that window:')

@@ -23,6 +23,7 @@ from typing import Any
 HOT: dict[str, list[tuple[str, str, str]]] = {
     'hexapod_sim_node': [
         ('hexapod_sim_node.node', 'HexapodSimNode.run', 'run loop (all)'),
+        ('hexapod_sim_node.node', 'HexapodSimNode._wait_for_window', 'waiting for windows (in run loop)'),
         ('hexapod_sim_node.world', 'World.step', 'physics: World.step'),
         ('hexapod_sim_node.world', 'World.plate_wrenches', 'physics: plate_wrenches'),
         ('hexapod_sim_node.world', 'World.set_hip_targets', 'physics: set_hip_targets'),
@@ -31,6 +32,8 @@ HOT: dict[str, list[tuple[str, str, str]]] = {
         ('hexapod_sim_node.node', 'HexapodSimNode._take_commands', 'commands: take /hip_trajectory'),
         ('hexapod_sim_node.node', 'HexapodSimNode._publish_diagnostics', 'publishing: diagnostics'),
         ('rclpy.executors', 'SingleThreadedExecutor.spin_once', 'executor: spin_once'),
+        ('hexapod_sim_node.world', 'World.rotation_matrix', 'publishing: odom rotation_matrix'),
+        ('hexapod_sim_node.world', 'World.fault', 'faults: World.fault'),
     ],
     'tripod_gait_node': [
         ('rclpy.executors', 'SingleThreadedExecutor.spin_once', 'executor: spin_once (all)'),

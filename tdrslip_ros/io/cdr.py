@@ -1,6 +1,7 @@
 """The CDR layout of the messages the simulator publishes: written (templates) and read (offsets).
 
-Writing: pre-serialized messages that the sim loop updates in place and publishes as bytes.
+Writing: pre-serialized messages that the sim loop updates in place and publishes as bytes (and
+the gait node's /hip_trajectory windows, whose point layout is the same in every window).
 
 Publishing a Python message from rclpy converts it field by field (~11 us for a WrenchStamped
 here); publishing ready CDR bytes costs ~4 us. Each template is laid out once (little-endian
@@ -15,6 +16,7 @@ same layout.
 
 from __future__ import annotations
 
+import itertools
 import struct
 
 import numpy as np
@@ -130,3 +132,24 @@ def odometry_template(frame_id: str, child_frame_id: str) -> tuple[CdrTemplate, 
     t.doubles(7).doubles(36).doubles(6).doubles(36)
     pose, _, twist, _ = t.finish()
     return t, pose, twist
+
+
+def joint_trajectory_template(names: list[str], rel_ns: list[int]
+                              ) -> tuple[CdrTemplate, np.ndarray, np.ndarray, np.ndarray]:
+    """trajectory_msgs/JointTrajectory, empty frame_id, one point per time_from_start in `rel_ns`
+    (>= 0, ns), each with positions, velocities and effort of len(names) and no accelerations.
+    Views (n_points, n_joints): positions, velocities, effort. Building the message in Python and
+    converting it cost the gait node ~5 ms a 126-point window; filling these views, microseconds."""
+    n = len(names)
+    t = CdrTemplate().stamp().string('').strings(names).u32(len(rel_ns))
+    for ns in rel_ns:
+        t.doubles(n, sequence=True).doubles(n, sequence=True).u32(0).doubles(n, sequence=True)
+        t.u32(ns // 1_000_000_000).u32(ns % 1_000_000_000)  # builtin_interfaces/Duration: int32, uint32
+    blocks = []
+    for k in range(3):
+        offsets = [off for off, _ in t._views[k::3]]
+        stride = offsets[1] - offsets[0] if len(offsets) > 1 else 8 * n
+        assert all(b - a == stride for a, b in itertools.pairwise(offsets)), 'uneven point layout'
+        blocks.append(np.ndarray((len(rel_ns), n), dtype='<f8', buffer=t.buf, offset=offsets[0],
+                                 strides=(stride, 8)))
+    return t, blocks[0], blocks[1], blocks[2]

@@ -79,7 +79,6 @@ from typing import Any
 
 import rclpy
 import rclpy.exceptions
-from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
@@ -87,7 +86,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from trajectory_msgs.msg import JointTrajectory
 
 from tdrslip_core.planning.gait import (
     WALK_START_DUTY,
@@ -109,6 +108,7 @@ from tdrslip_ros.graph import (
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
 )
+from tdrslip_ros.io.cdr import joint_trajectory_template
 from tdrslip_ros.nodes import stride_feedback
 from tdrslip_ros.nodes.plan_msgs import (
     PlanMessageError,
@@ -194,6 +194,10 @@ class TripodGaitNode(Node):
         self._status_key: tuple[Any, ...] = ()
         self._rejected: tuple[int, str] | None = None
 
+        # Every window has the same points relative to its start: one pre-serialized message, filled
+        # per window (the Python message and its conversion cost ~5 ms a window).
+        self._window_cdr = joint_trajectory_template(
+            list(HIP_JOINTS), [j * self._dt_ns for j in range(self._steps + 1)])
         self._pub = self.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
         self._pub_status = self.create_publisher(DiagnosticStatus, GAIT_STATUS_TOPIC, LATCHED_QOS)
         self.create_subscription(JointTrajectory, TRAJECTORY_TOPIC, self._on_trajectory, LATCHED_QOS)
@@ -377,21 +381,19 @@ class TripodGaitNode(Node):
             self._next_window += 1
             self._windows += 1
 
-    def _window(self, i: int) -> JointTrajectory:
+    def _window(self, i: int) -> bytes:
+        """Window i as the CDR bytes of its JointTrajectory (`_window_cdr`: header.stamp = its start,
+        points every command_dt_s from there, each with positions, velocities and effort)."""
         assert self._gait is not None
         n0 = i * self._steps
         ns = [(n0 + j) * self._dt_ns for j in range(self._steps + 1)]
         cmd = self._gait.command([t * 1e-9 for t in ns])
         if self._feedback is not None:
             cmd = self._feedback.shape(cmd, self._gait)
-        msg = JointTrajectory(joint_names=list(HIP_JOINTS))
-        msg.header.stamp = Time(sec=ns[0] // 1_000_000_000, nanosec=ns[0] % 1_000_000_000)
-        for j in range(self._steps + 1):
-            rel = ns[j] - ns[0]
-            msg.points.append(JointTrajectoryPoint(
-                positions=cmd.q[j].tolist(), velocities=cmd.qdot[j].tolist(), effort=cmd.effort[j].tolist(),
-                time_from_start=Duration(sec=rel // 1_000_000_000, nanosec=rel % 1_000_000_000)))
-        return msg
+        template, q, qdot, effort = self._window_cdr
+        template.set_stamp(ns[0])
+        q[:], qdot[:], effort[:] = cmd.q, cmd.qdot, cmd.effort
+        return template.data()
 
     def _on_odom(self, msg: Any) -> None:
         if self._feedback is not None:

@@ -67,3 +67,26 @@ def test_odometry():
     assert m.child_frame_id == 'base_link' and m.pose.pose.orientation.w == 0.8
     assert m.twist.twist.angular.z == 0.6
     _same(t.data(), m)
+
+
+def test_joint_trajectory():
+    from builtin_interfaces.msg import Duration
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    from tdrslip_ros.io.cdr import joint_trajectory_template
+
+    rel = [j * 2_000_000 for j in range(126)] + [1_500_000_000]  # one point past a whole second
+    t, q, v, e = joint_trajectory_template(list(HIP_JOINTS), rel)
+    t.set_stamp(NS)
+    rng = np.random.default_rng(1)
+    values = rng.normal(size=(3, len(rel), 6))
+    q[:], v[:], e[:] = values
+    m = JointTrajectory(joint_names=list(HIP_JOINTS))
+    m.header.stamp.sec, m.header.stamp.nanosec = 12, 345_678_000
+    for j, ns in enumerate(rel):
+        m.points.append(JointTrajectoryPoint(
+            positions=values[0, j].tolist(), velocities=values[1, j].tolist(), effort=values[2, j].tolist(),
+            time_from_start=Duration(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)))
+    # rclpy's serialize_message pads its buffer beyond the message here, so decode both and compare.
+    assert deserialize_message(t.data(), JointTrajectory) == m
+    assert deserialize_message(serialize_message(m), JointTrajectory) == m
