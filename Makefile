@@ -44,7 +44,7 @@ pytest: $(STAMP)
 test: lint typecheck pytest
 
 # Benchmarks that compare given inputs (bags, run folders, another tree) run by hand, not here.
-BENCH_NEED_INPUT := analysis.py bag_identity.py kernel_ab.py yaw_per_stride.py
+BENCH_NEED_INPUT := analysis.py bag_identity.py kernel_ab.py node_timing.py yaw_per_stride.py
 
 bench: $(STAMP)
 	@for b in benchmarks/*.py; do \

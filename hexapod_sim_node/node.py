@@ -154,6 +154,9 @@ FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
 SENSOR_HISTORY_DEPTH = 10000  # KEEP_LAST depth of the sensor topics: 10 s at 1 kHz (see __init__)
 PACKAGE_MESH_URI = 'package://tdrslip_hexapod/meshes/rim.obj'
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
+# Unpaced, the messages of this many physics steps are published together, in their order: the
+# first delivery after a physics step cost ~2.5x the others (the reader woke, caches were cold).
+PUBLISH_BATCH_STEPS = 10
 _BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
 _KEY_LINE = re.compile(r'^(\s*)([A-Za-z_][\w.]*):\s*(.*?)\s*(?:#\s?(.*))?$')
 _COMMENT_LINE = re.compile(r'^(\s*)#\s?(.*)$')
@@ -287,6 +290,8 @@ class HexapodSimNode(Node):
         self._cdr_joints, self._v_pos, self._v_vel, self._v_eff = joints
         self._cdr_odom, self._v_pose, self._v_twist = odometry_template(ODOM_FRAME, BASE_FRAME)
         self._cdr_wrench = [wrench_stamped_template(p.name) for p in self.world.plates]
+        self._batch_steps = PUBLISH_BATCH_STEPS if s.real_time_factor == 0.0 else 1
+        self._outbox: list[tuple[Any, bytes]] = []  # (publisher, CDR) not yet published, in order
         self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
                                                      COMMAND_QOS)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
@@ -358,26 +363,35 @@ class HexapodSimNode(Node):
 
     # ------------------------------------------------------------------ publishing
 
+    def _flush(self) -> None:
+        """Publish what `_publish` queued, in its order."""
+        for pub, data in self._outbox:
+            pub.publish(data)
+        self._outbox.clear()
+
     def _publish(self, steps: int) -> None:
+        """Queue what is due after `steps` physics steps; published every PUBLISH_BATCH_STEPS steps,
+        before /diagnostics and before any wait (the gait node follows /clock)."""
+        out = self._outbox
         ns = steps * self._step_ns
         div = self._div
         w = self.world
         if steps % div['clock_rate'] == 0:
             self._cdr_clock.set_stamp(ns)
-            self.pub_clock.publish(self._cdr_clock.data())
+            out.append((self.pub_clock, self._cdr_clock.data()))
         if steps % div['wrench_rate'] == 0:
             wrenches = w.plate_wrenches()
             for pub, (cdr, view), row in zip(self.pub_plates, self._cdr_wrench, wrenches, strict=True):
                 cdr.set_stamp(ns)
                 view[:] = row
-                pub.publish(cdr.data())
+                out.append((pub, cdr.data()))
         if steps % div['joint_state_rate'] == 0:
             cdr = self._cdr_joints
             cdr.set_stamp(ns)
             self._v_pos[:6], self._v_pos[6:] = w.hip_position, w.knee_position
             self._v_vel[:6], self._v_vel[6:] = w.hip_velocity, w.knee_velocity
             self._v_eff[:6], self._v_eff[6:] = w.hip_effort, w.knee_effort
-            self.pub_joints.publish(cdr.data())
+            out.append((self.pub_joints, cdr.data()))
         if steps % div['odom_rate'] == 0:
             cdr = self._cdr_odom
             cdr.set_stamp(ns)
@@ -386,9 +400,11 @@ class HexapodSimNode(Node):
             rot = w.rotation_matrix()
             self._v_twist[:3] = rot.T @ np.asarray(w.base_linear_velocity)
             self._v_twist[3:] = rot.T @ np.asarray(w.base_angular_velocity)
-            self.pub_odom.publish(cdr.data())
+            out.append((self.pub_odom, cdr.data()))
         if steps % div['diagnostics_rate'] == 0:
             self._publish_diagnostics(DiagnosticStatus.OK, 'running', steps)
+        elif steps % self._batch_steps == 0:
+            self._flush()
 
     def _take_commands(self) -> None:
         """Take queued /hip_trajectory messages directly (an executor's wait costs ~0.1-0.5 ms)."""
@@ -401,6 +417,7 @@ class HexapodSimNode(Node):
             self._on_trajectory(taken[0])
 
     def _publish_diagnostics(self, level: bytes, message: str, steps: int, end_reason: str = '') -> None:
+        self._flush()  # after every sensor message of the steps before
         wall = self.wall_elapsed
         sim_t = steps * self._step_ns * 1e-9
         status = DiagnosticStatus(level=level, name='hexapod_sim', message=message, hardware_id='hexapod_sim')
@@ -434,6 +451,7 @@ class HexapodSimNode(Node):
 
     def _wait_for_window(self, executor: SingleThreadedExecutor, timeout: float) -> None:
         """Spin until a window covers the current sim time or `timeout` s of wall time pass."""
+        self._flush()  # the gait node sends the next window when /clock reaches its lead
         start = time.monotonic()
         deadline = start + timeout
         last_clock = 0.0
