@@ -8,7 +8,8 @@ parameter, exit code 2).
 
 The node is a thin loop around `world.World` and `trajectory.HipCommander`: it steps the physics
 as fast as it can (or at ``real_time_factor`` x wall time), publishes what is due at each step
-straight from the loop, and processes incoming messages every ``spin_period_steps`` steps.
+straight from the loop (unpaced, the messages of every PUBLISH_BATCH_STEPS steps together, in order),
+and processes incoming messages every ``spin_period_steps`` steps.
 
 Command contract (for the tripod gait node)
 -------------------------------------------
