@@ -191,6 +191,7 @@ class TripodGaitNode(Node):
         self._gait: TripodGait | None = None
         self._next_window = 0
         self._windows = 0
+        self._owed_ns = 0  # windows through this time are due but not yet sent (see _publish_due)
         self._status_key: tuple[Any, ...] = ()
         self._rejected: tuple[int, str] | None = None
 
@@ -372,8 +373,14 @@ class TripodGaitNode(Node):
         self._publish_status(now)
 
     def _publish_due(self, horizon_ns: int) -> None:
-        """Publish every window that starts at or before horizon_ns."""
-        while self._next_window * self._window_ns <= horizon_ns:
+        """Publish every window that starts at or before horizon_ns, at most COMMAND_QOS.depth - 1 in
+        one call (the rest at the next timer call): the windows through the gait start, sent at once
+        when the first plan arrives, are 26 with 0.02 s windows, and a burst deeper than the
+        KEEP_LAST history loses its first windows when they are made in microseconds."""
+        horizon_ns = self._owed_ns = max(horizon_ns, self._owed_ns)
+        for _ in range(COMMAND_QOS.depth - 1):
+            if self._next_window * self._window_ns > horizon_ns:
+                return
             if self._feedback is not None and self._gait is not None and not self._feedback.ready(
                     self._next_window * self._window_ns - self._lead_ns, self._gait):
                 return  # /odom has not reached a touchdown this window depends on; the timer retries
