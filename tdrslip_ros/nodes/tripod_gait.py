@@ -27,7 +27,7 @@ Publishes
   one window per window_s of sim time: 4 Hz of sim time with the defaults (500 Hz points).
   When the first plan arrives the node at once publishes every window from the one holding
   the current time through the one holding the gait start (the simulator waits at t = 0
-  for a window covering it).
+  for a window covering it), at most 9 (the /hip_trajectory history depth - 1) per timer call.
 - ``/gait/status`` diagnostic_msgs/DiagnosticStatus (RELIABLE + TRANSIENT_LOCAL, depth 1),
   name 'tripod_gait': plan_id in use, phase (waiting for plan / standing / ramp / running),
   gait start, ramp end, switch times, published horizon, recirculation speed range; sent when
