@@ -155,8 +155,8 @@ FAULT_CHECK_STEPS = 10  # physics steps between fall-over / non-finite checks
 SENSOR_HISTORY_DEPTH = 10000  # KEEP_LAST depth of the sensor topics: 10 s at 1 kHz (see __init__)
 PACKAGE_MESH_URI = 'package://tdrslip_hexapod/meshes/rim.obj'
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for ..." log lines
-# Unpaced, the messages of this many physics steps are published together, in their order: the
-# first delivery after a physics step cost ~2.5x the others (the reader woke, caches were cold).
+# Unpaced, the messages of this many physics steps are published together, in their order: in
+# bursts the simulator and the recorder spend less CPU a message (docs/decisions.md, Issue 16, item 5).
 PUBLISH_BATCH_STEPS = 10
 _BIG = 1.7976931348623157e308  # open upper end of an advertised range (a range needs two numbers)
 _KEY_LINE = re.compile(r'^(\s*)([A-Za-z_][\w.]*):\s*(.*?)\s*(?:#\s?(.*))?$')

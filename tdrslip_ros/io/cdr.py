@@ -138,8 +138,8 @@ def joint_trajectory_template(names: list[str], rel_ns: list[int]
                               ) -> tuple[CdrTemplate, np.ndarray, np.ndarray, np.ndarray]:
     """trajectory_msgs/JointTrajectory, empty frame_id, one point per time_from_start in `rel_ns`
     (>= 0, ns), each with positions, velocities and effort of len(names) and no accelerations.
-    Views (n_points, n_joints): positions, velocities, effort. Building the message in Python and
-    converting it cost the gait node ~5 ms a 126-point window; filling these views, microseconds."""
+    Views (n_points, n_joints): positions, velocities, effort (the gait node's windows: filling
+    them replaces a Python message of every point that rclpy then converts)."""
     n = len(names)
     t = CdrTemplate().stamp().string('').strings(names).u32(len(rel_ns))
     for ns in rel_ns:

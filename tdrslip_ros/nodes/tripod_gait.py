@@ -196,7 +196,7 @@ class TripodGaitNode(Node):
         self._rejected: tuple[int, str] | None = None
 
         # Every window has the same points relative to its start: one pre-serialized message, filled
-        # per window (the Python message and its conversion cost ~5 ms a window).
+        # per window instead of a Python message of 126 points converted by rclpy.
         self._window_cdr = joint_trajectory_template(
             list(HIP_JOINTS), [j * self._dt_ns for j in range(self._steps + 1)])
         self._pub = self.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
@@ -456,9 +456,9 @@ def main(args: list[str] | None = None) -> int:
         except (rclpy.exceptions.ParameterException, ValueError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        # The event-driven executor: a third of the CPU a /clock message costs the default one,
-        # whose wait-set rebuild per wake-up was most of this node's load (docs/decisions.md, Issue 16,
-        # item 5); sim-time and steady timers fire with it in this rclpy.
+        # The event-driven executor: the default one rebuilds its wait set in Python at every /clock
+        # wake-up, most of this node's load (docs/decisions.md, Issue 16, item 5); sim-time and
+        # steady timers fire with it in this rclpy.
         spinning.spin(node, executor=EventsExecutor(context=node.context))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
