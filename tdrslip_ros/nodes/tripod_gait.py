@@ -27,7 +27,7 @@ Publishes
   one window per window_s of sim time: 4 Hz of sim time with the defaults (500 Hz points).
   When the first plan arrives the node at once publishes every window from the one holding
   the current time through the one holding the gait start (the simulator waits at t = 0
-  for a window covering it).
+  for a window covering it), at most 9 (the /hip_trajectory history depth - 1) per timer call.
 - ``/gait/status`` diagnostic_msgs/DiagnosticStatus (RELIABLE + TRANSIENT_LOCAL, depth 1),
   name 'tripod_gait': plan_id in use, phase (waiting for plan / standing / ramp / running),
   gait start, ramp end, switch times, published horizon, recirculation speed range; sent when
@@ -79,14 +79,14 @@ from typing import Any
 
 import rclpy
 import rclpy.exceptions
-from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from trajectory_msgs.msg import JointTrajectory
 
 from tdrslip_core.planning.gait import (
     WALK_START_DUTY,
@@ -108,6 +108,7 @@ from tdrslip_ros.graph import (
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
 )
+from tdrslip_ros.io.cdr import joint_trajectory_template
 from tdrslip_ros.nodes import stride_feedback
 from tdrslip_ros.nodes.plan_msgs import (
     PlanMessageError,
@@ -190,14 +191,20 @@ class TripodGaitNode(Node):
         self._gait: TripodGait | None = None
         self._next_window = 0
         self._windows = 0
+        self._owed_ns = 0  # windows through this time are due but not yet sent (see _publish_due)
         self._status_key: tuple[Any, ...] = ()
         self._rejected: tuple[int, str] | None = None
 
+        # Every window has the same points relative to its start: one pre-serialized message, filled
+        # per window instead of a Python message of 126 points converted by rclpy.
+        self._window_cdr = joint_trajectory_template(
+            list(HIP_JOINTS), [j * self._dt_ns for j in range(self._steps + 1)])
         self._pub = self.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
         self._pub_status = self.create_publisher(DiagnosticStatus, GAIT_STATUS_TOPIC, LATCHED_QOS)
         self.create_subscription(JointTrajectory, TRAJECTORY_TOPIC, self._on_trajectory, LATCHED_QOS)
         self.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, self._on_summary, LATCHED_QOS)
         period = min(p['lead_s'], p['window_s']) / 2.0
+        self._timer_ns = round(period * 1e9)
         self.create_timer(period, self._on_timer)
         # Wall time: what the node waits for (a plan, or /clock) may be exactly what stops sim time.
         self._waited_at_ns: int | None = None
@@ -353,14 +360,27 @@ class TripodGaitNode(Node):
     # ------------------------------------------------------------------ commands
 
     def _on_timer(self) -> None:
+        # The timer's own grid time (its period from sim time 0), not the clock's latest value: the
+        # event-driven executor may fire it after the next /clock message, and the windows and
+        # statuses sent must not depend on that.
+        now = self._now_ns()
+        self._on_time(now - now % self._timer_ns)
+
+    def _on_time(self, now: int) -> None:
         if self._gait is None:
             return
-        self._publish_due(self._now_ns() + self._lead_ns)
-        self._publish_status()
+        self._publish_due(now + self._lead_ns)
+        self._publish_status(now)
 
     def _publish_due(self, horizon_ns: int) -> None:
-        """Publish every window that starts at or before horizon_ns."""
-        while self._next_window * self._window_ns <= horizon_ns:
+        """Publish every window that starts at or before horizon_ns, at most COMMAND_QOS.depth - 1 in
+        one call (the rest at the next timer call): the windows through the gait start, sent at once
+        when the first plan arrives, are 26 with 0.02 s windows, and a burst deeper than the
+        KEEP_LAST history loses its first windows when they are made in microseconds."""
+        horizon_ns = self._owed_ns = max(horizon_ns, self._owed_ns)
+        for _ in range(COMMAND_QOS.depth - 1):
+            if self._next_window * self._window_ns > horizon_ns:
+                return
             if self._feedback is not None and self._gait is not None and not self._feedback.ready(
                     self._next_window * self._window_ns - self._lead_ns, self._gait):
                 return  # /odom has not reached a touchdown this window depends on; the timer retries
@@ -368,37 +388,35 @@ class TripodGaitNode(Node):
             self._next_window += 1
             self._windows += 1
 
-    def _window(self, i: int) -> JointTrajectory:
+    def _window(self, i: int) -> bytes:
+        """Window i as the CDR bytes of its JointTrajectory (`_window_cdr`: header.stamp = its start,
+        points every command_dt_s from there, each with positions, velocities and effort)."""
         assert self._gait is not None
         n0 = i * self._steps
         ns = [(n0 + j) * self._dt_ns for j in range(self._steps + 1)]
         cmd = self._gait.command([t * 1e-9 for t in ns])
         if self._feedback is not None:
             cmd = self._feedback.shape(cmd, self._gait)
-        msg = JointTrajectory(joint_names=list(HIP_JOINTS))
-        msg.header.stamp = Time(sec=ns[0] // 1_000_000_000, nanosec=ns[0] % 1_000_000_000)
-        for j in range(self._steps + 1):
-            rel = ns[j] - ns[0]
-            msg.points.append(JointTrajectoryPoint(
-                positions=cmd.q[j].tolist(), velocities=cmd.qdot[j].tolist(), effort=cmd.effort[j].tolist(),
-                time_from_start=Duration(sec=rel // 1_000_000_000, nanosec=rel % 1_000_000_000)))
-        return msg
+        template, q, qdot, effort = self._window_cdr
+        template.set_stamp(ns[0])
+        q[:], qdot[:], effort[:] = cmd.q, cmd.qdot, cmd.effort
+        return template.data()
 
     def _on_odom(self, msg: Any) -> None:
         if self._feedback is not None:
             self._feedback.on_odom(msg)
-            self._on_timer()  # a window may have waited for this sample
+            self._on_time(self._now_ns())  # a window may have waited for this sample
 
     # ------------------------------------------------------------------ status
 
-    def _publish_status(self) -> None:
+    def _publish_status(self, now_ns: int | None = None) -> None:
         gait = self._gait
         if gait is None:
             key: tuple[Any, ...] = ('waiting for plan',)
             values = {'phase': 'waiting for plan', 'plan_id': ''}
             text = 'waiting for a plan'
         else:
-            now = self._now_ns() * 1e-9
+            now = (self._now_ns() if now_ns is None else now_ns) * 1e-9
             phase = gait.phase(now)
             in_use = gait.plan_at(now)
             switches = gait.switch_times
@@ -438,7 +456,10 @@ def main(args: list[str] | None = None) -> int:
         except (rclpy.exceptions.ParameterException, ValueError) as exc:
             print(f'{NODE_NAME}: error: {exc}', file=sys.stderr)
             return EXIT_BAD_PARAMS
-        spinning.spin(node)
+        # The event-driven executor: the default one rebuilds its wait set in Python at every /clock
+        # wake-up, most of this node's load (docs/decisions.md, Issue 16, item 5); sim-time and
+        # steady timers fire with it in this rclpy.
+        spinning.spin(node, executor=EventsExecutor(context=node.context))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
