@@ -5,13 +5,17 @@ Two parts, both printed with a RATIO:
    tdrslip_ros.io.bags.BagWriter (mcap's Writer) and into rosbags' Writer (the baseline).
 2. End to end, in separate processes: one recorder_node subprocess records everything; for each
    step of a rate ramp a publisher subprocess publishes JointState (12 joints) and WrenchStamped
-   (half each, reliable, depth 10, the usual `create_publisher(T, topic, 10)`) at R msg/s for a few
-   seconds on fresh topics; the bag is read back and the step's drops are published - recorded.
-   The ramp stops at the first step with drops or when the publisher cannot reach its rate.
+   (half each, reliable, depth `--depth`, default 10: the usual `create_publisher(T, topic, 10)`,
+   which cannot repair a loss, where the simulator's depth would) at R msg/s for a few seconds on
+   fresh topics; the bag is read back and the step's drops are published - recorded. Both processes
+   use an experiment's Fast DDS profile (config/fastdds_loopback.xml, `--dds-profile ''`: Fast DDS's
+   defaults). The ramp stops at the first step with drops or when the publisher cannot reach its
+   rate. Per step the CPU per message of the recorder's threads (Python, Fast DDS's shared-memory
+   receive) and of the publisher: the figures that stay put when the shared machine's load moves.
    Baseline: the experiment's load, /joint_states 500 Hz + /odom 250 Hz + 2 x WrenchStamped
    1 kHz + /clock 1 kHz = 3.75k msg/s of sim time, times a real-time factor of ~3 = 11.25k msg/s.
 
-Run: .venv/bin/python benchmarks/recorder.py [--rates 1000,2000,...] [--step-s 3]
+Run: .venv/bin/python benchmarks/recorder.py [--rates 1000,2000,...] [--step-s 3] [--depth 10]
 (about 1-2 minutes; the machine is shared and noisy, so read the numbers as +-20 %).
 """
 
@@ -83,7 +87,7 @@ def bench_writers(n: int = 30_000) -> tuple[float, float]:
     return mcap_rate, rosbags_rate
 
 
-def publisher(prefix: str, rate: float, duration: float) -> None:
+def publisher(prefix: str, rate: float, duration: float, depth: int) -> None:
     """Child process: publish at `rate` msg/s for `duration` s, print what was sent as JSON."""
     import rclpy
     from geometry_msgs.msg import WrenchStamped
@@ -92,8 +96,8 @@ def publisher(prefix: str, rate: float, duration: float) -> None:
 
     rclpy.init()
     node = rclpy.create_node('bench_publisher')
-    pubs = [node.create_publisher(JointState, f'{prefix}/joint_states', 10),
-            node.create_publisher(WrenchStamped, f'{prefix}/wrench', 10)]
+    pubs = [node.create_publisher(JointState, f'{prefix}/joint_states', depth),
+            node.create_publisher(WrenchStamped, f'{prefix}/wrench', depth)]
     pools = [[_joint_state_cdr(i) for i in range(64)], [_wrench_cdr(i) for i in range(64)]]
     deadline = time.monotonic() + 20.0
     while any(p.get_subscription_count() == 0 for p in pubs):
@@ -104,6 +108,7 @@ def publisher(prefix: str, rate: float, duration: float) -> None:
     time.sleep(0.3)  # let the recorder's subscriptions finish matching both ways
     sent = [0, 0]
     total = 0
+    cpu0 = time.process_time()
     t0 = time.perf_counter()
     while (elapsed := time.perf_counter() - t0) < duration:
         due = int(rate * elapsed)
@@ -114,19 +119,39 @@ def publisher(prefix: str, rate: float, duration: float) -> None:
             total += 1
         time.sleep(0.0005)
     elapsed = time.perf_counter() - t0
+    cpu = time.process_time() - cpu0
     for p in pubs:
         p.wait_for_all_acked(Duration(seconds=5))
-    print(json.dumps({'joint_states': sent[0], 'wrench': sent[1], 'achieved': total / elapsed}))
+    print(json.dumps({'joint_states': sent[0], 'wrench': sent[1], 'achieved': total / elapsed, 'cpu_s': cpu}))
     node.destroy_node()
     rclpy.try_shutdown()
 
 
-def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
-    from tdrslip_ros.io.bags import bag_info
+def _thread_cpu(pid: int) -> dict[str, float]:
+    """CPU seconds per thread name of a process (/proc; Fast DDS names its threads dds.*)."""
+    out: dict[str, float] = {}
+    tick = os.sysconf('SC_CLK_TCK')
+    for tid in os.listdir(f'/proc/{pid}/task'):
+        try:
+            raw = Path(f'/proc/{pid}/task/{tid}/stat').read_text()
+        except OSError:
+            continue
+        name = raw[raw.index('(') + 1 : raw.rindex(')')]
+        name = 'dds.shm' if name.startswith('dds.shm') else name  # one per port: dds.shm.<port>
+        fields = raw[raw.rindex(')') + 2 :].split()
+        out[name] = out.get(name, 0.0) + (int(fields[11]) + int(fields[12])) / tick
+    return out
 
-    env = dict(os.environ)
-    env.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
-    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+
+def ramp(rates: list[float], step_s: float, depth: int, profile: str) -> list[dict[str, float]]:
+    from tdrslip_ros.io.bags import bag_info
+    from tdrslip_ros.orchestration.experiment import DomainLease, dds_env
+
+    lease = DomainLease()
+    os.environ['TDRSLIP_DDS_PROFILE'] = profile  # '' = Fast DDS's defaults (dds_env)
+    env = dds_env(dict(os.environ), lease.domain_id)
+    if not profile:
+        env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     env.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
     env.setdefault('AMENT_PREFIX_PATH', sys.prefix)
     exe = shutil.which('recorder_node', path=os.path.join(sys.prefix, 'bin'))
@@ -140,8 +165,10 @@ def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
         sent: list[dict[str, float]] = []
         try:
             for i, rate in enumerate(rates):
+                cpu0 = _thread_cpu(rec.pid)
                 out = subprocess.run(
-                    [sys.executable, __file__, '--publisher', f'/bench{i}', str(rate), str(step_s)],
+                    [sys.executable, __file__, '--publisher', f'/bench{i}', str(rate), str(step_s),
+                     str(depth)],
                     env=env, capture_output=True, text=True, timeout=120,
                 )
                 lines = out.stdout.strip().splitlines()
@@ -153,6 +180,11 @@ def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
                 print(f'  step {i}: asked {rate:7.0f} msg/s, published {result["achieved"]:7.0f} msg/s',
                       flush=True)
                 time.sleep(1.0)  # let the recorder drain its queues before the next step
+                cpu1 = _thread_cpu(rec.pid)
+                # the recorder's CPU over the step (and the publisher's start-up, discovery, drain)
+                result['rec_main_s'] = cpu1.get('recorder_node', 0.0) - cpu0.get('recorder_node', 0.0)
+                result['rec_dds_s'] = sum(v - cpu0.get(k, 0.0) for k, v in cpu1.items()
+                                          if k.startswith('dds'))
                 if result['achieved'] < 0.95 * rate:
                     print('  publisher cannot keep this rate; ramp ends')
                     break
@@ -161,12 +193,16 @@ def ramp(rates: list[float], step_s: float) -> list[dict[str, float]]:
         finally:
             rec.send_signal(signal.SIGINT)
             rec.wait(timeout=60)
+            lease.release()
         counts = {t.name: t.count for t in bag_info(bag).topics}
     for i, result in enumerate(sent):
         recorded = counts.get(f'/bench{i}/joint_states', 0) + counts.get(f'/bench{i}/wrench', 0)
         published = result['joint_states'] + result['wrench']
         steps.append({'rate': result['rate'], 'achieved': result['achieved'],
-                      'published': published, 'recorded': recorded, 'drops': published - recorded})
+                      'published': published, 'recorded': recorded, 'drops': published - recorded,
+                      'rec_main_us': 1e6 * result['rec_main_s'] / published,
+                      'rec_dds_us': 1e6 * result['rec_dds_s'] / published,
+                      'pub_us': 1e6 * result['cpu_s'] / published})
     return steps
 
 
@@ -186,11 +222,15 @@ def main() -> None:
     parser.add_argument('--rates', default='2000,5000,8000,11250,15000,20000,25000,30000,40000',
                         help='comma-separated publish rates to ramp through [msg/s]')
     parser.add_argument('--step-s', type=float, default=3.0, help='seconds of publishing per step')
-    parser.add_argument('--publisher', nargs=3, metavar=('PREFIX', 'RATE', 'DURATION'),
+    parser.add_argument('--depth', type=int, default=10, help="the publisher's KEEP_LAST depth (reliable)")
+    parser.add_argument('--dds-profile', default=None,
+                        help="Fast DDS XML profile of both processes; default an experiment's, '' = none")
+    parser.add_argument('--publisher', nargs=4, metavar=('PREFIX', 'RATE', 'DURATION', 'DEPTH'),
                         help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.publisher:
-        publisher(args.publisher[0], float(args.publisher[1]), float(args.publisher[2]))
+        prefix, rate, duration, depth = args.publisher
+        publisher(prefix, float(rate), float(duration), int(depth))
         return
 
     mcap_rate, rosbags_rate = bench_writers()
@@ -200,12 +240,20 @@ def main() -> None:
     print(f'  RATIO mcap/rosbags = {mcap_rate / rosbags_rate:.2f}; '
           f'mcap writer vs experiment rate = {mcap_rate / EXPERIMENT_RATE:.1f}x')
 
-    print('recorder_node end to end (publisher and recorder in separate processes):', flush=True)
+    if args.dds_profile is None:
+        from tdrslip_ros.io.share import config_dir
+        from tdrslip_ros.orchestration.experiment import DDS_PROFILE
+
+        args.dds_profile = str(config_dir() / DDS_PROFILE)
+    print(f'recorder_node end to end (publisher and recorder in separate processes, publisher depth '
+          f'{args.depth}, Fast DDS profile {args.dds_profile or "none"}):', flush=True)
     rates = [float(r) for r in args.rates.split(',')]
-    steps = ramp(rates, args.step_s)
+    steps = ramp(rates, args.step_s, args.depth, args.dds_profile)
+    print('  CPU per message published [us]: recorder Python thread, recorder DDS threads, publisher')
     for s in steps:
         print(f'  {s["achieved"]:7.0f} msg/s: published {s["published"]:6.0f}, '
-              f'recorded {s["recorded"]:6.0f}, drops {s["drops"]:5.0f}')
+              f'recorded {s["recorded"]:6.0f}, drops {s["drops"]:5.0f}; CPU/msg {s["rec_main_us"]:5.1f} '
+              f'{s["rec_dds_us"]:5.1f} {s["pub_us"]:5.1f} us')
     clean = [s['achieved'] for s in steps if s['drops'] == 0]
     best = max(clean, default=0.0)
     print(f'max zero-drop rate: {best:.0f} msg/s; experiment needs {EXPERIMENT_RATE:.0f} msg/s '

@@ -15,9 +15,17 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
+      <!-- Shared memory with room for a busy reader: a sender's messages wait in its segment and
+           their descriptors in the reader's port until the reader's receive thread runs. With
+           Fast DDS's 512 kB segment and 512-descriptor port, a recorder descheduled for a few tens
+           of ms at 15-20k msg/s lost messages (a depth-10 publisher cannot repair them; the
+           simulator's deep history resends them, at a CPU cost); with both larger: none lost
+           (docs/decisions.md, Issue 16, item 6). Both are needed. -->
       <transport_descriptor>
         <transport_id>shm</transport_id>
         <type>SHM</type>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>8192</port_queue_capacity>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="tdrslip_loopback" is_default_profile="true">

@@ -28,8 +28,9 @@ from typing import Any, Final, Self
 
 import yaml
 from mcap.exceptions import McapError
+from mcap.opcode import Opcode
 from mcap.reader import make_reader
-from mcap.records import Channel, Chunk, Footer, Message, Schema
+from mcap.records import Channel, Chunk, Footer, Message, MessageIndex, Schema
 from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap.writer import CompressionType, Writer
 
@@ -42,6 +43,10 @@ _COMPRESSION_TYPES: Final = {
     'lz4': CompressionType.LZ4,
     'zstd': CompressionType.ZSTD,
 }
+# A Message record's opcode, length and fixed fields (channel id, sequence, log and publish time),
+# as mcap's Message.write lays them out field by field.
+_MESSAGE_HEAD: Final = struct.Struct('<BQHIQQ')
+_MESSAGE_FIELDS: Final = 2 + 4 + 8 + 8
 _INFINITE_S: Final = 9223372036  # rosbag2's infinite duration: 2**63 - 1 ns as sec + nsec
 _INFINITE_NS: Final = 854775807
 
@@ -253,6 +258,11 @@ class BagWriter(_Closing):
             compression=_COMPRESSION_TYPES[compression],
         )
         self._writer.start(profile=ROS2_PROFILE, library='tdrslip_hexapod')
+        # mcap's own state, for write()'s fast path (mcap is pinned: constraints.txt)
+        self._stats = self._writer._Writer__statistics  # type: ignore[attr-defined]
+        self._chunk = self._writer._Writer__chunk_builder  # type: ignore[attr-defined]
+        self._finalize_chunk = self._writer._Writer__finalize_chunk  # type: ignore[attr-defined]
+        self._chunk_size = chunk_size
         self._schemas: dict[str, int] = {}
         self._topics: dict[int, _TopicState] = {}
         self._start = 2**63 - 1
@@ -280,13 +290,38 @@ class BagWriter(_Closing):
         return channel_id
 
     def write(self, channel_id: int, log_time: int, data: bytes, publish_time: int | None = None) -> None:
-        """Append one message (CDR bytes) with its log time in nanoseconds."""
-        self._writer.add_message(
-            channel_id=channel_id,
-            log_time=log_time,
-            data=data,
-            publish_time=log_time if publish_time is None else publish_time,
-        )
+        """Append one message (CDR bytes) with its log time in nanoseconds.
+
+        Writes the same bytes as mcap's ``Writer.add_message`` (test/ros/test_bag_writer.py compares
+        them) without its per-message Message object and field-by-field packing, which cost a
+        quarter of the recorder's CPU (docs/decisions.md, Issue 16, item 6).
+        """
+        if publish_time is None:
+            publish_time = log_time
+        stats = self._stats
+        if stats.message_count == 0 or log_time < stats.message_start_time:
+            stats.message_start_time = log_time
+        if log_time > stats.message_end_time:
+            stats.message_end_time = log_time
+        stats.channel_message_counts[channel_id] += 1
+        stats.message_count += 1
+        chunk = self._chunk
+        if chunk.num_messages == 0 or log_time < chunk.message_start_time:
+            chunk.message_start_time = log_time
+        if log_time > chunk.message_end_time:
+            chunk.message_end_time = log_time
+        buffer = chunk.record_writer._buffer  # a new BytesIO after every chunk
+        index = chunk.message_indices.get(channel_id)
+        if index is None:
+            index = chunk.message_indices[channel_id] = MessageIndex(channel_id=channel_id, records=[])
+        offset = buffer.tell()
+        index.records.append((log_time, offset))
+        chunk.num_messages += 1
+        buffer.write(_MESSAGE_HEAD.pack(Opcode.MESSAGE, _MESSAGE_FIELDS + len(data), channel_id, 0,
+                                        log_time, publish_time))
+        buffer.write(data)
+        if offset + _MESSAGE_HEAD.size + len(data) > self._chunk_size:
+            self._finalize_chunk()
         self._topics[channel_id].count += 1
         if log_time < self._start:
             self._start = log_time

@@ -198,7 +198,9 @@ class RecorderNode(Node):
         self._tf_channels: tuple[int, int] | None = None
         self._skipped: set[str] = set()
         self._last_wait_log = -WAIT_LOG_PERIOD_S
-        self._sim_clock = self.get_clock()
+        # The node clock's rcl handle: its get_now() is Clock.now() without the Time object built
+        # around it, which cost as much as the bag write per message (same value, also in sim time).
+        self._clock_handle = self.get_clock().handle
         # Discovery and flushing run on wall time: under use_sim_time a paused or not yet
         # started /clock must not stop them.
         wall = Clock(clock_type=ClockType.STEADY_TIME)
@@ -270,12 +272,13 @@ class RecorderNode(Node):
         channel = self._writer.add_topic(spec)
         qos = subscription_qos(offered, self._depth)
         write = self._writer.write
-        clock = self._sim_clock
+        clock = self._clock_handle
         self._add_tf_hook(topic, msg_class, channel)
         hooks = self._hooks
 
         def on_message(data: bytes) -> None:
-            now = clock.now().nanoseconds
+            with clock:
+                now = clock.get_now().nanoseconds
             write(channel, now, data)
             hook = hooks.get(channel)
             if hook is not None:
@@ -295,25 +298,28 @@ class RecorderNode(Node):
         per message (its wait-set rebuild and coroutine wrapping cost ~3x the write; the sensor
         topics arrive interleaved, so draining only the woken topic still cost a wake-up each)."""
         write = self._writer.write
-        clock = self._sim_clock
+        clock = self._clock_handle
         hooks = self._hooks
-        for _ in range(DRAIN_ROUNDS):
-            taken_any = False
-            for subscription, msg_class, channel in self._recording.values():
-                handle = subscription.handle
-                hook = hooks.get(channel)
-                with handle:
-                    for _ in range(DRAIN_MAX):
-                        taken = handle.take_message(msg_class, True)
-                        if taken is None:
-                            break
-                        taken_any = True
-                        now = clock.now().nanoseconds
-                        write(channel, now, taken[0])
-                        if hook is not None:
-                            hook(taken[0], now)
-            if not taken_any:
-                return
+        with clock:
+            now = clock.get_now
+            for _ in range(DRAIN_ROUNDS):
+                taken_any = False
+                for subscription, msg_class, channel in self._recording.values():
+                    handle = subscription.handle
+                    hook = hooks.get(channel)
+                    with handle:
+                        take = handle.take_message
+                        for _ in range(DRAIN_MAX):
+                            taken = take(msg_class, True)
+                            if taken is None:
+                                break
+                            taken_any = True
+                            t = now().nanoseconds
+                            write(channel, t, taken[0])
+                            if hook is not None:
+                                hook(taken[0], t)
+                if not taken_any:
+                    return
 
     # ------------------------------------------------------------------ /tf and /tf_static
 

@@ -375,3 +375,47 @@ def test_writer_salvage_roundtrip_without_ros(tmp_path: Path, capsys: pytest.Cap
         assert len(got) >= previous
         previous = len(got)
     assert previous == 400
+
+
+@pytest.mark.parametrize('compression', ['zstd', 'none'])
+def test_writer_fast_path_writes_what_mcap_writes(tmp_path: Path, compression: str) -> None:
+    """BagWriter.write packs message records itself: the file is byte for byte what mcap's own
+    Writer.add_message gives for the same messages (two channels interleaved, log times out of
+    order, chunks closed by size and by flush, an empty message), and both readers read it."""
+    import random
+
+    from mcap.reader import make_reader
+    from mcap.writer import Writer
+
+    msgdef, rihs01 = bags.message_definition('std_msgs/msg/String')
+    rnd = random.Random(7)
+    messages = [(1 + rnd.randrange(2), 5000 + 3 * i - rnd.randrange(40), rnd.randbytes(rnd.randrange(0, 600)))
+                for i in range(3000)]
+
+    def write(name: str, fast: bool) -> bytes:
+        with bags.BagWriter(tmp_path / name, chunk_size=16 * 1024, compression=compression) as writer:
+            channels = [writer.add_topic(bags.TopicSpec(t, 'std_msgs/msg/String', msgdef, rihs01))
+                        for t in ('/a', '/b')]
+            mcap_writer: Writer = writer._writer
+            for i, (channel, log_time, data) in enumerate(messages):
+                if fast:
+                    writer.write(channels[channel - 1], log_time, data)
+                else:
+                    mcap_writer.add_message(channel_id=channel, log_time=log_time, data=data,
+                                            publish_time=log_time)
+                    writer._topics[channel].count += 1
+                    writer._start, writer._end = min(writer._start, log_time), max(writer._end, log_time)
+                if i % 1000 == 999:
+                    writer.flush()
+        return (tmp_path / name / f'{name}_0.mcap').read_bytes()
+
+    fast, reference = write('fast', True), write('reference', False)
+    assert fast == reference
+    assert (tmp_path / 'fast' / 'metadata.yaml').read_text() == (
+        (tmp_path / 'reference' / 'metadata.yaml').read_text().replace('reference_0.mcap', 'fast_0.mcap'))
+    info = bags.bag_info(tmp_path / 'fast')
+    assert info.complete and info.message_count == len(messages)
+    with (tmp_path / 'fast' / 'fast_0.mcap').open('rb') as f:
+        got = [(m.channel_id, m.log_time, m.data)
+               for _, _, m in make_reader(f).iter_messages(log_time_order=False)]
+    assert got == messages
