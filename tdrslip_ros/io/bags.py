@@ -22,6 +22,7 @@ import os
 import struct
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from itertools import chain
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Final, Self
@@ -47,6 +48,7 @@ _COMPRESSION_TYPES: Final = {
 # as mcap's Message.write lays them out field by field.
 _MESSAGE_HEAD: Final = struct.Struct('<BQHIQQ')
 _MESSAGE_FIELDS: Final = 2 + 4 + 8 + 8
+_INDEX_HEAD: Final = struct.Struct('<BQHI')  # MessageIndex: opcode, length, channel id, records' length
 _INFINITE_S: Final = 9223372036  # rosbag2's infinite duration: 2**63 - 1 ns as sec + nsec
 _INFINITE_NS: Final = 854775807
 
@@ -224,6 +226,15 @@ class _TopicState:
     count: int = 0
 
 
+class _MessageIndex(MessageIndex):
+    """mcap's MessageIndex record, written with one pack instead of two calls per message."""
+
+    def write(self, stream: Any) -> None:
+        n = len(self.records)
+        stream.write(_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 2 + 4 + 16 * n, self.channel_id, 16 * n))
+        stream.write(struct.pack(f'<{2 * n}Q', *chain.from_iterable(self.records)))
+
+
 class BagWriter(_Closing):
     """Writes one rosbag2 bag (MCAP storage) from already-serialized CDR messages.
 
@@ -313,7 +324,7 @@ class BagWriter(_Closing):
         buffer = chunk.record_writer._buffer  # a new BytesIO after every chunk
         index = chunk.message_indices.get(channel_id)
         if index is None:
-            index = chunk.message_indices[channel_id] = MessageIndex(channel_id=channel_id, records=[])
+            index = chunk.message_indices[channel_id] = _MessageIndex(channel_id=channel_id, records=[])
         offset = buffer.tell()
         index.records.append((log_time, offset))
         chunk.num_messages += 1

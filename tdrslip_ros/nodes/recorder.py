@@ -10,8 +10,11 @@ are simulation times (discovery and flushing run on wall time, so they go on whi
 
 Throughput: each subscription callback drains the queues of every recorded topic (up to
 DRAIN_MAX messages a topic, DRAIN_ROUNDS rounds) with take_message instead of returning to the
-executor per message; benchmarks/recorder.py records 25-40k msg/s (JointState + WrenchStamped)
-with zero drops, against ~6k msg/s one per callback.
+executor per message, reads the clock's handle instead of building a Time per message, and the
+bag writer packs records itself. What loses messages at high rates is the transport, not this
+loop: a reader whose receive thread waits for the CPU overflows Fast DDS's shared-memory queues
+(config/fastdds_loopback.xml sizes them). Figures: docs/decisions.md, Issue 16, item 6
+(benchmarks/recorder.py).
 
 Parameters (all read-only; bad values stop the node at start-up with a one-line error):
   topics              string[]  topics to record; empty = every topic of the graph, re-discovered
