@@ -11,7 +11,8 @@ Two parts, both printed with a RATIO:
    use an experiment's Fast DDS profile (config/fastdds_loopback.xml, `--dds-profile ''`: Fast DDS's
    defaults). The ramp stops at the first step with drops or when the publisher cannot reach its
    rate. Per step the CPU per message of the recorder's threads (Python, Fast DDS's shared-memory
-   receive) and of the publisher: the figures that stay put when the shared machine's load moves.
+   receive) and of the publisher: the figures that stay put when the shared machine's load moves;
+   and the runs of consecutive messages lost (the publisher numbers them in header.stamp.sec).
    Baseline: the experiment's load, /joint_states 500 Hz + /odom 250 Hz + 2 x WrenchStamped
    1 kHz + /clock 1 kHz = 3.75k msg/s of sim time, times a real-time factor of ~3 = 11.25k msg/s.
 
@@ -26,13 +27,16 @@ import json
 import os
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
 import time
+from itertools import pairwise
 from pathlib import Path
 
 EXPERIMENT_RATE = (500 + 250 + 2 * 1000 + 1000) * 3.0  # msg/s of wall time at real-time factor 3
+_COUNT = struct.Struct('<i')  # the publisher numbers its messages in header.stamp.sec
 N_JOINTS = 12
 
 
@@ -114,7 +118,8 @@ def publisher(prefix: str, rate: float, duration: float, depth: int) -> None:
         due = int(rate * elapsed)
         while total < due:
             k = total & 1
-            pubs[k].publish(pools[k][sent[k] & 63])
+            cdr = pools[k][sent[k] & 63]  # header.stamp.sec (after the CDR header) = the count
+            pubs[k].publish(cdr[:4] + _COUNT.pack(sent[k] & 0x7FFFFFFF) + cdr[8:])
             sent[k] += 1
             total += 1
         time.sleep(0.0005)
@@ -195,6 +200,7 @@ def ramp(rates: list[float], step_s: float, depth: int, profile: str) -> list[di
             rec.wait(timeout=60)
             lease.release()
         counts = {t.name: t.count for t in bag_info(bag).topics}
+        gaps = _gaps(bag)
     for i, result in enumerate(sent):
         recorded = counts.get(f'/bench{i}/joint_states', 0) + counts.get(f'/bench{i}/wrench', 0)
         published = result['joint_states'] + result['wrench']
@@ -202,8 +208,29 @@ def ramp(rates: list[float], step_s: float, depth: int, profile: str) -> list[di
                       'published': published, 'recorded': recorded, 'drops': published - recorded,
                       'rec_main_us': 1e6 * result['rec_main_s'] / published,
                       'rec_dds_us': 1e6 * result['rec_dds_s'] / published,
-                      'pub_us': 1e6 * result['cpu_s'] / published})
+                      'pub_us': 1e6 * result['cpu_s'] / published,
+                      'gaps': gaps.get(i, (0, 0))[0], 'longest_gap': gaps.get(i, (0, 0))[1]})
     return steps
+
+
+def _gaps(bag: Path) -> dict[int, tuple[int, int]]:
+    """Per step: how many runs of consecutive messages are missing, and the longest (both topics)."""
+    from mcap.reader import make_reader
+
+    from tdrslip_ros.io.bags import find_storage
+
+    seen: dict[str, list[int]] = {}
+    with find_storage(bag).open('rb') as f:
+        for _, channel, message in make_reader(f).iter_messages(log_time_order=False):
+            if channel.topic.startswith('/bench'):
+                seen.setdefault(channel.topic, []).append(_COUNT.unpack_from(message.data, 4)[0])
+    out: dict[int, tuple[int, int]] = {}
+    for topic, numbers in seen.items():
+        step = int(topic.split('/')[1][len('bench'):])
+        runs = [b - a - 1 for a, b in pairwise([-1, *sorted(numbers)]) if b - a > 1]
+        n, longest = out.get(step, (0, 0))
+        out[step] = (n + len(runs), max([longest, *runs]))
+    return out
 
 
 def _drops_so_far(rec: subprocess.Popen[bytes], bag: Path, sent: list[dict[str, float]]) -> bool:
@@ -253,7 +280,8 @@ def main() -> None:
     for s in steps:
         print(f'  {s["achieved"]:7.0f} msg/s: published {s["published"]:6.0f}, '
               f'recorded {s["recorded"]:6.0f}, drops {s["drops"]:5.0f}; CPU/msg {s["rec_main_us"]:5.1f} '
-              f'{s["rec_dds_us"]:5.1f} {s["pub_us"]:5.1f} us')
+              f'{s["rec_dds_us"]:5.1f} {s["pub_us"]:5.1f} us; '
+              f'gaps {s["gaps"]:.0f} (longest {s["longest_gap"]:.0f})')
     clean = [s['achieved'] for s in steps if s['drops'] == 0]
     best = max(clean, default=0.0)
     print(f'max zero-drop rate: {best:.0f} msg/s; experiment needs {EXPERIMENT_RATE:.0f} msg/s '
