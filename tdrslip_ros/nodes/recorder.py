@@ -33,7 +33,8 @@ Parameters (all read-only; bad values stop the node at start-up with a one-line 
   tf                  bool      write /tf and /tf_static into the bag (default true), derived from
                                 /robot_description, /odom, /joint_states and /force_plates, which are
                                 then recorded too (`tdrslip_ros.io.tf_frames`: no tf2_msgs type support
-                                is installable, so nothing publishes tf over DDS)
+                                is installable, so nothing publishes tf over DDS); /joint_states taken
+                                before the URDF get their /tf when it comes
 
 Stopping: SIGINT and SIGTERM close the bag cleanly (MCAP summary and footer, metadata.yaml,
 exit code 0). A SIGKILL cannot be caught: the MCAP file is left without summary or footer
@@ -94,6 +95,7 @@ DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for publishers" log lines
 TF_SOURCES = (DESCRIPTION_TOPIC, ODOM_TOPIC, JOINT_STATES_TOPIC, PLATES_TOPIC)  # what /tf is derived from
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
+TF_PENDING_MAX = 10_000  # /joint_states kept for /tf while no URDF has come (20 s at 500 Hz)
 DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
 
 
@@ -199,6 +201,9 @@ class RecorderNode(Node):
         self._recording: dict[str, tuple[Any, Any, Any]] = {}
         self._hooks: dict[int, Any] = {}  # channel -> what derives /tf from its messages
         self._tf_channels: tuple[int, int] | None = None
+        # /joint_states taken before /robot_description (the two are subscribed and matched in
+        # either order): (stamp, names, positions), turned into /tf when the URDF arrives
+        self._tf_pending: list[tuple[int, list[str], list[float]]] = []
         self._skipped: set[str] = set()
         self._last_wait_log = -WAIT_LOG_PERIOD_S
         # The node clock's rcl handle: its get_now() is Clock.now() without the Time object built
@@ -348,9 +353,16 @@ class RecorderNode(Node):
         def stamp_ns(msg: Any) -> int:
             return int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
 
+        pending = self._tf_pending
+
         def on_description(data: bytes, now: int) -> None:
             tf.set_urdf(deserialize_message(data, msg_class).data)
             write(self._tf_channel(True), now, tf.static(now))
+            for stamp, names, positions in pending:
+                out = tf.joints(stamp, names, positions)
+                if out is not None:
+                    write(self._tf_channel(False), now, out)
+            pending.clear()
 
         def on_plates(data: bytes, now: int) -> None:
             tf.set_plates(deserialize_message(data, msg_class).data)
@@ -369,6 +381,10 @@ class RecorderNode(Node):
 
         def on_joints(data: bytes, now: int) -> None:
             msg = deserialize_message(data, msg_class)
+            if not tf.moving:  # before the (latched) URDF: its /tf once the URDF is here
+                if len(pending) < TF_PENDING_MAX:
+                    pending.append((stamp_ns(msg), list(msg.name), list(msg.position)))
+                return
             out = tf.joints(stamp_ns(msg), msg.name, msg.position)
             if out is not None:
                 write(self._tf_channel(False), now, out)

@@ -419,3 +419,49 @@ def test_writer_fast_path_writes_what_mcap_writes(tmp_path: Path, compression: s
         got = [(m.channel_id, m.log_time, m.data)
                for _, _, m in make_reader(f).iter_messages(log_time_order=False)]
     assert got == messages
+
+
+@pytest.mark.ros
+def test_joint_states_before_the_urdf_still_get_their_tf(tmp_path: Path, pub_node: Any) -> None:
+    """/joint_states taken before the latched /robot_description (either can match first) are
+    turned into /tf when the URDF comes: every recorded joint state has its /tf, in either order."""
+    from builtin_interfaces.msg import Time
+    from rclpy.duration import Duration
+    from rclpy.qos import QoSProfile
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import String
+
+    from hexapod_sim_node.robot_model import generate_urdf, load_robot_config
+    from tdrslip_ros.graph import HIP_JOINTS, KNEE_JOINTS, LATCHED_QOS
+
+    joints = pub_node.create_publisher(JointState, '/joint_states', QoSProfile(depth=100))
+    names = [*HIP_JOINTS, *KNEE_JOINTS]
+
+    def send(i: int) -> None:
+        msg = JointState(name=names, position=[0.01 * i] * len(names))
+        msg.header.stamp = Time(sec=i)
+        joints.publish(msg)
+
+    out = tmp_path / 'bag'
+    proc = start_recorder(out, 'topics:=[/joint_states]', 'discovery_period_s:=0.2', log=tmp_path / 'rec.log')
+    try:
+        wait_until(lambda: joints.get_subscription_count() > 0, 'the recorder to subscribe to /joint_states')
+        for i in range(20):
+            send(i)
+        assert joints.wait_for_all_acked(Duration(seconds=20))
+        description = pub_node.create_publisher(String, '/robot_description', LATCHED_QOS)
+        description.publish(String(data=generate_urdf(load_robot_config(), 'x.obj')))
+        wait_until(lambda: description.get_subscription_count() > 0, 'the recorder to subscribe to the URDF')
+        assert description.wait_for_all_acked(Duration(seconds=20))
+        for i in range(20, 30):
+            send(i)
+        assert joints.wait_for_all_acked(Duration(seconds=20))
+        time.sleep(1.0)
+    finally:
+        status = stop(proc)
+    assert status == 0, (tmp_path / 'rec.log').read_text()
+    got = read_any(out)
+    assert [m.header.stamp.sec for _, m in got['/joint_states']] == list(range(30))
+    beams = {t.header.stamp.sec for _, m in got['/tf'] for t in m.transforms
+             if t.child_frame_id.endswith('_beam')}
+    assert beams == set(range(30)), sorted(beams)
