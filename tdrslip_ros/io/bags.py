@@ -355,6 +355,10 @@ class BagWriter(_Closing):
     def message_count(self) -> int:
         return sum(s.count for s in self._topics.values())
 
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
     def close(self) -> None:
         """Write the MCAP summary and footer, then ``metadata.yaml``. Idempotent."""
         if self._closed:

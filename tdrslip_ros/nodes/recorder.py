@@ -95,6 +95,7 @@ DEFAULT_EXCLUDE = ['/rosout', '/parameter_events']
 WAIT_LOG_PERIOD_S = 5.0  # wall seconds between "waiting for publishers" log lines
 TF_SOURCES = (DESCRIPTION_TOPIC, ODOM_TOPIC, JOINT_STATES_TOPIC, PLATES_TOPIC)  # what /tf is derived from
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
+FINAL_DRAIN_S = 5.0  # at most this long writing what is still queued when the recorder stops
 TF_PENDING_MAX = 10_000  # /joint_states kept for /tf while no URDF has come (20 s at 500 Hz)
 DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
 
@@ -301,13 +302,15 @@ class RecorderNode(Node):
             f'recording {topic} [{msgtype}] {qos.reliability.name.lower()} {qos.durability.name.lower()}'
         )
 
-    def _drain(self) -> None:
+    def _drain(self) -> bool:
         """Write what else is queued on every recorded topic, without a trip through the executor
         per message (its wait-set rebuild and coroutine wrapping cost ~3x the write; the sensor
-        topics arrive interleaved, so draining only the woken topic still cost a wake-up each)."""
+        topics arrive interleaved, so draining only the woken topic still cost a wake-up each).
+        True if it took anything."""
         write = self._writer.write
         clock = self._clock_handle
         hooks = self._hooks
+        took = False
         with clock:
             now = clock.get_now
             for _ in range(DRAIN_ROUNDS):
@@ -327,7 +330,9 @@ class RecorderNode(Node):
                             if hook is not None:
                                 hook(taken[0], t)
                 if not taken_any:
-                    return
+                    return took
+                took = True
+        return took
 
     # ------------------------------------------------------------------ /tf and /tf_static
 
@@ -394,7 +399,14 @@ class RecorderNode(Node):
         self._hooks[channel] = hooks[topic]
 
     def close(self) -> None:
-        """Close the bag (summary, footer, metadata.yaml). Idempotent."""
+        """Write what the subscriptions still hold, then close the bag (summary, footer,
+        metadata.yaml). Idempotent."""
+        # A stop signal ends the spin between callbacks: the messages that came in since (a
+        # simulator's last ones, acknowledged by this node's DDS reader before it exited) are
+        # still queued here.
+        deadline = time.monotonic() + FINAL_DRAIN_S
+        while not self._writer.closed and self.context.ok() and time.monotonic() < deadline and self._drain():
+            pass
         self._writer.close()
         counts = self._writer.counts
         print(

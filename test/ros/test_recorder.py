@@ -465,3 +465,29 @@ def test_joint_states_before_the_urdf_still_get_their_tf(tmp_path: Path, pub_nod
     beams = {t.header.stamp.sec for _, m in got['/tf'] for t in m.transforms
              if t.child_frame_id.endswith('_beam')}
     assert beams == set(range(30)), sorted(beams)
+
+
+@pytest.mark.ros
+def test_stop_writes_what_is_still_queued(tmp_path: Path, pub_node: Any) -> None:
+    """SIGINT right after the last message is acknowledged (as after a simulator's end): the
+    recorder writes what its subscription still holds before it closes the bag. 5000 latched
+    messages reach it at once on matching, more than one callback's drain (DRAIN_ROUNDS x DRAIN_MAX)."""
+    from rclpy.duration import Duration
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+    from sensor_msgs.msg import JointState
+
+    n = 5000
+    joints = pub_node.create_publisher(JointState, '/joint_states',
+                                       QoSProfile(depth=n, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    for i in range(n):
+        joints.publish(joint_state(i))
+    out = tmp_path / 'bag'
+    proc = start_recorder(out, 'topics:=[/joint_states]', 'discovery_period_s:=0.05', log=tmp_path / 'rec.log')
+    try:
+        wait_until(lambda: joints.get_subscription_count() > 0, 'the recorder to subscribe')
+        assert joints.wait_for_all_acked(Duration(seconds=20))
+    finally:
+        status = stop(proc)
+    assert status == 0, (tmp_path / 'rec.log').read_text()
+    got = read_any(out)
+    assert [m.position[0] for _, m in got['/joint_states']] == list(range(n))
