@@ -482,7 +482,8 @@ def test_stop_writes_what_is_still_queued(tmp_path: Path, pub_node: Any) -> None
     for i in range(n):
         joints.publish(joint_state(i))
     out = tmp_path / 'bag'
-    proc = start_recorder(out, 'topics:=[/joint_states]', 'discovery_period_s:=0.05', log=tmp_path / 'rec.log')
+    proc = start_recorder(out, 'topics:=[/joint_states]', 'discovery_period_s:=0.05',
+                          log=tmp_path / 'rec.log')
     try:
         wait_until(lambda: joints.get_subscription_count() > 0, 'the recorder to subscribe')
         assert joints.wait_for_all_acked(Duration(seconds=20))
