@@ -421,8 +421,9 @@ def main(args: list[str] | None = None) -> int:
     status = 0
     try:
         node = RecorderNode()
-        # rclpy.experimental.EventsExecutor would be ~3x faster, but in this rclpy (7.1.x) it
-        # busy-waits, never fires timers and ignores SIGINT; the default executor is used.
+        # The default executor. rclpy.experimental.EventsExecutor (the gait node's; it fires
+        # sim-time and steady timers in this rclpy) is not tried here: _drain takes messages
+        # outside the executor, whose events count on one take each.
         spinning.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
