@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import yaml
+from campaign_configs import infeasible_config
 
 from tdrslip_ros.orchestration.campaign import DEFAULT_RUNS, finished, plan_runs, salvage_bag, summary_table
 from tdrslip_ros.orchestration.experiment import ExperimentConfigError, load_experiment
@@ -47,14 +47,6 @@ def atlas_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     plan = plan_running(RobotParams(), 2.0, '1M', atlas=Atlas.load(out))
     assert plan.ok, plan.reason
     return out
-
-
-def infeasible_config(tmp: Path) -> Path:
-    doc = yaml.safe_load((EXPERIMENTS / f'{EXP}.yaml').read_text())
-    doc['planner']['ros__parameters']['speed'] = 50.0
-    path = tmp / 'infeasible_50mps.yaml'
-    path.write_text(yaml.safe_dump(doc))
-    return path
 
 
 def campaign(out: Path, atlas: Path, *configs: Path, extra: tuple[str, ...] = (),
@@ -118,7 +110,7 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     from rosbags.highlevel import AnyReader
 
     out = tmp_path / 'campaign'
-    bad = infeasible_config(tmp_path)
+    bad = infeasible_config(EXPERIMENTS / f'{EXP}.yaml', tmp_path)
     good = EXPERIMENTS / f'{EXP}.yaml'
 
     # 1. The failing experiment first: it is recorded and the campaign goes on to the next one.

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import yaml
+from campaign_configs import infeasible_config
 
 from tdrslip_ros.orchestration.campaign import run_campaign
 from tdrslip_ros.orchestration.experiment import load_experiment, run_once, with_params
@@ -28,14 +28,6 @@ DURATION = '1.5'
 sys.path.insert(0, str(REPO / 'benchmarks'))
 
 from bag_identity import _mcap_contents, compare_bag_dirs  # noqa: E402
-
-
-def infeasible_config(tmp: Path) -> Path:
-    doc = yaml.safe_load((EXPERIMENTS / f'{EXP}.yaml').read_text())
-    doc['planner']['ros__parameters']['speed'] = 50.0
-    path = tmp / 'infeasible_50mps.yaml'
-    path.write_text(yaml.safe_dump(doc))
-    return path
 
 
 def record(run_dir: Path) -> dict[str, Any]:
@@ -76,7 +68,8 @@ def test_warm_campaign_bags_equal_a_fresh_graphs_and_a_failed_run_does_not_poiso
     lines: list[str] = []
     out = tmp_path / 'warm'
     params = [f'experiment:duration_s:={DURATION}']
-    result = run_campaign([infeasible_config(tmp_path), EXPERIMENTS / f'{EXP}.yaml'], out, runs=1,
+    good_file = EXPERIMENTS / f'{EXP}.yaml'
+    result = run_campaign([infeasible_config(good_file, tmp_path), good_file], out, runs=1,
                           atlas=small_1m_atlas_file, params=params, progress=lines.append)
     assert [o.experiment for o in result.outcomes] == ['infeasible_50mps', EXP], lines
 
