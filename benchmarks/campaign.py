@@ -39,7 +39,7 @@ from hexapod_sim_node.trajectory import HipCommander  # noqa: E402
 from hexapod_sim_node.world import SimConfig, World, sim_config_from_params  # noqa: E402
 from tdrslip_ros.graph import COMMAND_TOPIC, HIP_JOINTS, ODOM_TOPIC, SIM_NODE  # noqa: E402
 from tdrslip_ros.orchestration.campaign import default_configs, run_campaign  # noqa: E402
-from tdrslip_ros.orchestration.experiment import base_params_files  # noqa: E402
+from tdrslip_ros.orchestration.experiment import base_params_files, confine_this_process  # noqa: E402
 
 
 def _section(path: Path, node: str, key: str | None = None) -> dict[str, Any]:
@@ -132,6 +132,7 @@ def main(argv: list[str] | None = None) -> int:
     out = args.existing or args.out or Path(tempfile.mkdtemp(prefix='bench_campaign_'))
     t0 = time.perf_counter()
     if args.existing is None:
+        confine_this_process()  # the observer on the runs' DDS profile, as `tdrslip campaign run` does
         result = run_campaign(configs, out, runs=None if args.all else args.runs, all_runs=args.all,
                               atlas=args.atlas, fresh_graph=args.fresh_graph,
                               progress=lambda s: print(s, file=sys.stderr))

@@ -31,7 +31,12 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from tdrslip_ros.orchestration.experiment import load_experiment, run_once, with_params  # noqa: E402
+from tdrslip_ros.orchestration.experiment import (  # noqa: E402
+    confine_this_process,
+    load_experiment,
+    run_once,
+    with_params,
+)
 from tdrslip_ros.orchestration.zygote import Zygote  # noqa: E402
 
 MODULES = {'hexapod_sim_node': 'hexapod_sim_node.node', 'tripod_gait_node': 'tdrslip_ros.nodes.tripod_gait',
@@ -95,6 +100,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--no-imports', action='store_true', help='skip the per-module import timing')
     parser.add_argument('--warm', action='store_true', help="the campaign's fast path (zygote, shared index)")
     args = parser.parse_args(argv)
+    confine_this_process()  # the observer on the runs' DDS profile, as the CLIs do
     zygote = Zygote() if args.warm else None
     index_cache = Path(tempfile.mkdtemp(prefix='run_phases_index_')) if args.warm else None
     config = with_params(load_experiment(args.config), [f'planner:atlas:={args.atlas.resolve()}'])

@@ -10,7 +10,8 @@ its tolerance:
     goal_ratio = max(|rho v_plan / v_request - 1| / SPEED_TOLERANCE, |flight_gap| / FLIGHT_TOLERANCE)
 
 (<= 1: the model predicts both goals met; the planner's template-speed search goes on while the
-predicted speed error is above SPEED_AIM of its tolerance, and prefers such "aimed" points).
+predicted speed error is above SPEED_AIM of its tolerance, and anchor_similar_ics prefers "aimed"
+points, whose speed error and flight gap are within SPEED_AIM and FLIGHT_AIM of their tolerances).
 rho is ``AnchorPrediction.significant_ratio``: 1 where the identified ratio is within two standard
 errors (of the fit, at that plan) of 1, as for the template-speed correction (a setting identified
 on a few scattered runs would otherwise rank every candidate by a speed error it cannot resolve
@@ -37,6 +38,9 @@ FLIGHT_TOLERANCE = 0.07
 #: the tolerance (seed-to-seed s.d. ~0.07 of the ratio), so a plan predicted at the tolerance's edge
 #: meets the goal about half the time and one predicted on the request most often.
 SPEED_AIM = 0.5
+#: The same for the flight fraction, when another candidate can bring it closer: the flight
+#: planes' residual s.d. is 0.02-0.06 a run, so a plan predicted 6 points off often lands over 7.
+FLIGHT_AIM = 0.5
 
 C = TypeVar('C')
 
@@ -70,9 +74,14 @@ class AnchorScore:
         return abs(self.speed_error) <= SPEED_AIM * SPEED_TOLERANCE
 
     @property
+    def flight_aimed(self) -> bool:
+        """The predicted flight gap within FLIGHT_AIM of its tolerance."""
+        return abs(self.flight_gap) <= FLIGHT_AIM * FLIGHT_TOLERANCE
+
+    @property
     def aimed(self) -> bool:
-        """Both goals predicted met, the speed with SPEED_AIM's margin."""
-        return self.goal_ratio <= 1.0 and self.speed_aimed
+        """Both goals predicted met with SPEED_AIM's and FLIGHT_AIM's margins."""
+        return self.goal_ratio <= 1.0 and self.speed_aimed and self.flight_aimed
 
 
 def anchor_score(model: AnchorModel, stance_s: float, flight_s: float, plan_speed_mps: float,

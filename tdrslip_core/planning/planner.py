@@ -895,8 +895,8 @@ def similar_ics_plans(searches: Mapping[str, _Search], speed_mps: float,
     """``plan_similar_ics``'s choice from one search per leg setting at ``speed_mps`` (keys: labels).
 
     With ``anchor`` and ``again(label, v)`` (that setting's search at template speed v): a setting
-    with no aimed point at the request (``AnchorScore.aimed``: both goals predicted met, the speed
-    with SPEED_AIM's margin) also takes the points at the template speed request / rho of its
+    with no aimed point at the request (``AnchorScore.aimed``: both goals predicted met with
+    SPEED_AIM's and FLIGHT_AIM's margins) also takes the points at the template speed request / rho of its
     least-goal-ratio point, as the 'anchor' criterion does (up to ANCHOR_TEMPLATE_STEPS speeds,
     until one is aimed). The similar-ICs choice is then among the aimed points, else the
     anchor-good ones (goal ratio <= 1), else the least goal ratio; the plan's ``speed_mps`` stays

@@ -530,7 +530,9 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     directory already exists or an executable is missing; every other problem is a failed run.
     zygote: fork the nodes from it instead of starting their executables (the same graph without
     the imports; tdrslip_ros.orchestration.zygote); index_cache: a private directory where the
-    planners of successive runs share their atlas index (the same index without re-making it)."""
+    planners of successive runs share their atlas index (the same index without re-making it).
+    Call `confine_this_process` first, as the CLIs do: without it the observer uses Fast DDS's
+    defaults and sees the nodes and their last messages seconds later."""
     if seed is None:
         if not 1 <= run <= len(config.seeds):
             msg = f'{config.path}: {SECTION}.seeds: no seed for run {run} ({len(config.seeds)} seeds)'

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from tdrslip_core.planning.anchor import POOLED, AnchorModel, AnchorSample, AnchorSet, fit_anchor_set
@@ -177,3 +179,51 @@ def test_anchor_similar_ics_plans_the_template_speed_a_slow_robot_needs(small_1m
                                            flight_range_s=(0.0, 1.0))})
     plain = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor_similar_ics', anchor=exact)
     assert plain.average_speed_mps == pytest.approx(v, rel=1e-5)
+
+
+def test_anchor_similar_ics_aims_inside_the_flight_tolerance(small_1m_atlas_file):
+    """A robot that runs at the plan's speed and flies FF0 whatever the plan: FF0 is set 6 points
+    from the most robust candidate's flight fraction (goal met, but at the tolerance's edge) and
+    within FLIGHT_AIM of another candidate's; anchor_similar_ics plans the latter."""
+    from tdrslip_core.maps.atlas import Atlas
+    from tdrslip_core.model.params import RobotParams
+    from tdrslip_core.planning.anchor_selection import FLIGHT_AIM
+    from tdrslip_core.planning.planner import _feasible, _search, plan_running, robustness
+
+    atlas = Atlas.load(small_1m_atlas_file)
+    robot = RobotParams()
+    probe = plan_running(robot, 100.0, '1M', atlas=atlas)
+    lo, hi = max(probe.feasible_intervals_mps, key=lambda iv: iv[1] - iv[0])
+    edge = 0.06
+    assert FLIGHT_AIM * FLIGHT_TOLERANCE < edge - 0.02 and edge < FLIGHT_TOLERANCE
+    for share in (0.3, 0.5, 0.7, 0.2, 0.8):
+        v = lo + share * (hi - lo)
+        search = _search(robot, v, '1M', atlas=atlas, taus=None, betas=None, limits=None)
+        cands = [fp for fp, _ in _feasible(search)]
+        ff = {id(fp): fp.stride.flight_time / (fp.stride.flight_time + fp.stride.stance_time) for fp in cands}
+        top = max(cands, key=robustness)
+        others = [fp for fp in cands if 0.03 <= abs(ff[id(fp)] - ff[id(top)]) <= 0.09]
+        if others:
+            break
+    else:
+        pytest.skip('no speed of the small atlas has two candidates 3-9 flight points apart')
+    other = others[0]
+    ff0 = ff[id(top)] + edge * math.copysign(1.0, ff[id(other)] - ff[id(top)])
+    model = AnchorSet({POOLED: AnchorModel(ratio_coef=(1.0,), ratio_features=(), flight_coef=(ff0, 0.0, 0.0),
+                                           ratio_sd=0.0, flight_sd=0.0, stance_range_s=(0.0, 1.0),
+                                           flight_range_s=(0.0, 1.0))})
+    robust = plan_running(robot, v, '1M', atlas=atlas)
+    at_robust = anchor_score(model.for_setting('1M'), robust.stance_s, robust.flight_s, v, v)
+    assert at_robust.goal_ratio <= 1.0 and not at_robust.flight_aimed  # acceptable, not aimed
+    plan = plan_running(robot, v, '1M', atlas=atlas, criterion='anchor_similar_ics', anchor=model)
+    assert plan.ok and plan.anchor is not None and plan.anchor.aimed, plan.anchor
+    assert abs(plan.anchor.flight_gap) <= FLIGHT_AIM * FLIGHT_TOLERANCE
+    assert plan.fixed_point is not None and robust.fixed_point is not None
+    chosen, most_robust = plan.fixed_point, robust.fixed_point
+    assert (chosen.beta, chosen.params.tau) != (most_robust.beta, most_robust.params.tau)
+    assert plan.average_speed_mps == pytest.approx(v, rel=1e-5)
+    from tdrslip_core.planning.planner_index import PlannerIndex
+
+    same = PlannerIndex(robot, atlas).plan(v, '1M', 'anchor_similar_ics', anchor=model)
+    assert same.fixed_point is not None
+    assert (same.fixed_point.beta, same.fixed_point.params.tau) == (chosen.beta, chosen.params.tau)
