@@ -20,7 +20,7 @@ DEFAULT_OUT = Path('results/campaign')
 
 
 def register(subparsers: Any) -> None:
-    from tdrslip_ros.orchestration.campaign import DEFAULT_RUNS
+    from tdrslip_ros.orchestration.campaign import DEFAULT_JOBS, DEFAULT_RUNS
 
     p = subparsers.add_parser(
         'campaign', help="the paper's running experiments: every run, resumable, then the analysis",
@@ -29,7 +29,7 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=lambda args: (p.print_help(), 0)[1])
     r = sub.add_parser(
         'run', help='run the experiments into OUT/<experiment>/run_k/, skip finished runs, analyse',
-        description='Runs each experiment (tdrslip experiment run, one run at a time, run 1 of every '
+        description='Runs each experiment (tdrslip experiment run; --jobs runs at once, run 1 of every '
                     'experiment first) with one atlas for the planner (OUT/atlas.json; a copy of '
                     'results/atlas.json or computed if missing). Finished runs (run.json with status ok '
                     'or failed) are skipped unless --force; a failed run keeps its reason and its bag is '
@@ -61,7 +61,22 @@ def register(subparsers: Any) -> None:
                    help='start every node from its executable and let every planner index its atlas (by '
                         'default the nodes are forked from one warm process and the planners share their '
                         'index: the same bags, without the start-up cost)')
+    r.add_argument('--jobs', type=_positive_int, default=DEFAULT_JOBS, metavar='N',
+                   help=f'local runs made at once, each its own graph in its own ROS domain (default '
+                        f'{DEFAULT_JOBS}: one run simulates while the next starts; 1: one at a time, as '
+                        '--fresh-graph always does)')
     r.set_defaults(func=cmd_run)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        msg = f'--jobs {text!r}: must be a whole number >= 1'
+        raise argparse.ArgumentTypeError(msg)
+    return value
 
 
 def _interrupt(signum: int, frame: Any) -> None:
@@ -86,7 +101,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     try:
         result = run_campaign(configs, out, runs=args.runs, all_runs=args.all, force=args.force,
                               retry_failed=args.retry_failed, atlas=args.atlas, params=args.param,
-                              scheduler=args.scheduler, fresh_graph=args.fresh_graph)
+                              scheduler=args.scheduler, fresh_graph=args.fresh_graph, jobs=args.jobs)
     except KeyboardInterrupt:
         print(f'tdrslip campaign: interrupted; finished runs are kept in {out} - run the same command '
               f'again to continue', file=sys.stderr)

@@ -1,7 +1,8 @@
 """The paper's running campaign: every experiment's runs, resumable, then the analysis of the bags.
 
 `run_campaign` runs the requested runs of each experiment file (tdrslip_ros.orchestration.experiment.run_once,
-one run at a time, run 1 of every experiment first, then run 2, ...) into ``OUT/<experiment>/run_k/``
+run 1 of every experiment first, then run 2, ...; on the fast path up to ``jobs`` at once after the
+first, each its own graph in its own domain) into ``OUT/<experiment>/run_k/``
 with one atlas for the planner (`ensure_atlas`: OUT/atlas.json, else a copy of results/atlas.json
 if that is the default sweep, else the default sweep computed into OUT/atlas.json).
 
@@ -23,7 +24,8 @@ processes in a domain of its own, so its bag is what a fresh graph records (benc
 EQUIVALENT; test/ros/test_campaign_warm.py).
 
 Ctrl-C (KeyboardInterrupt) reaches `run_once`, which stops that run's nodes and records it as
-interrupted; it is re-raised here so the caller stops with every finished run kept.
+interrupted (runs in worker threads through their stop event); it is re-raised here so the caller
+stops with every finished run kept.
 
 With ``scheduler`` (a Dask scheduler's address) the runs to make are made on the cluster's
 workers, in parallel, and their folders come back into OUT (tdrslip_ros.orchestration.distributed);
@@ -36,11 +38,13 @@ analyze`` command) over every experiment folder of OUT that holds a bag.
 
 from __future__ import annotations
 
+import concurrent.futures
 import contextlib
 import json
 import shutil
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -63,6 +67,10 @@ from tdrslip_ros.orchestration.zygote import Zygote, ZygoteError
 #: shared cores (9-19 s a run, 4.5 s of sim time each), the analysis ~4 s: under ~5 min with margin
 #: for a loaded machine (4 runs would be ~4.6 min); --all runs each file's experiment.runs (5).
 DEFAULT_RUNS = 3
+#: Local runs made at once on the fast path. Each run's graph is CPU-bound only while it simulates;
+#: its start (forks, rclpy, discovery) and end (acknowledgements, shutdown) mostly wait, and a
+#: second run fills those waits (figures: docs/decisions.md, issue 16, "Two runs at once").
+DEFAULT_JOBS = 2
 SHARED_ATLAS = Path('results/atlas.json')  # where `make run` / `tdrslip atlas` put the default atlas
 ANALYSIS = 'analysis'
 NOT_FINAL = ('interrupted',)  # failure kinds that do not count as a finished run
@@ -312,12 +320,14 @@ def plan_runs(configs: Sequence[ExperimentConfig], runs: int | None, *, all_runs
 def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = None, all_runs: bool = False,
                  force: bool = False, retry_failed: bool = False, atlas: Path | None = None,
                  params: Sequence[str] = (), progress: Progress = _stderr,
-                 scheduler: str | None = None, fresh_graph: bool = False) -> CampaignResult:
+                 scheduler: str | None = None, fresh_graph: bool = False,
+                 jobs: int = DEFAULT_JOBS) -> CampaignResult:
     """Run the campaign (see the module docstring). runs: per experiment (None: DEFAULT_RUNS, or each
     file's experiment.runs with all_runs). params: NODE:PARAM:=VALUE for every experiment, after the
     planner's atlas. scheduler: a Dask scheduler's address; the runs to make are then made on its
     workers, in parallel (tdrslip_ros.orchestration.distributed). fresh_graph: local runs start every
-    node from its executable and every planner indexes its atlas (no `WarmStart`). Raises
+    node from its executable and every planner indexes its atlas (no `WarmStart`). jobs: local
+    runs on the fast path made at once (`_run_local`; fresh graphs are made one at a time). Raises
     ExperimentConfigError for a bad request, KeyboardInterrupt on Ctrl-C."""
     t0 = time.monotonic()
     loaded = [load_experiment(p) for p in config_files]
@@ -327,17 +337,20 @@ def run_campaign(config_files: Sequence[Path], out: Path, *, runs: int | None = 
         check_run_dir(out / cfg.name / f'run_{k}')
     if scheduler is None:
         return _run_campaign(loaded, schedule, out, None, force=force, retry_failed=retry_failed,
-                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph)
+                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph,
+                             jobs=jobs)
     from tdrslip_ros.orchestration import distributed
 
     with distributed.scheduler_client(scheduler) as client:  # before the atlas: a bad address fails at once
         return _run_campaign(loaded, schedule, out, client, force=force, retry_failed=retry_failed,
-                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph)
+                             atlas=atlas, params=params, progress=progress, t0=t0, fresh_graph=fresh_graph,
+                             jobs=jobs)
 
 
 def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[ExperimentConfig, int, int]],
                   out: Path, client: Any, *, force: bool, retry_failed: bool, atlas: Path | None,
-                  params: Sequence[str], progress: Progress, t0: float, fresh_graph: bool) -> CampaignResult:
+                  params: Sequence[str], progress: Progress, t0: float, fresh_graph: bool,
+                  jobs: int = 1) -> CampaignResult:
     if client is not None:
         from tdrslip_ros.orchestration import distributed
     needs_planner = any('planner_node' in c.nodes for c in loaded)
@@ -350,9 +363,12 @@ def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[E
     # The runs on a Dask cluster start their executables on the workers: no local zygote for them.
     with (out / 'campaign.log').open('a') as log, \
             _warm_start(fresh_graph or client is not None, out, progress) as warm:
+        log_lock = threading.Lock()
+
         def detail(line: str) -> None:
-            log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
-            log.flush()
+            with log_lock:  # runs in parallel threads log here too
+                log.write(f'{time.strftime("%H:%M:%S")} {line}\n')
+                log.flush()
 
         def finish(head: str, name: str, k: int, n: int, fp: str, run_dir: Path, r: RunResult,
                    more: dict[str, Any] | None = None) -> None:
@@ -377,6 +393,7 @@ def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[E
 
         detail(f'campaign: {len(schedule)} runs of {", ".join(configs)} (force={force})')
         remote: list[Any] = []
+        local: list[_LocalRun] = []
         for i, (cfg, k, n) in enumerate(schedule, 1):
             config = configs[cfg.name]
             exp_dir = out / config.name
@@ -405,16 +422,8 @@ def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[E
                 tag = (head, config.name, k, n, fp)
                 remote.append(distributed.job(cfg.path, k, run_dir, params, needs, tag))
                 continue
-            try:
-                if warm is not None:
-                    r = run_once(config, k, exp_dir, progress=detail, zygote=warm.zygote(),
-                                 index_cache=warm.index_cache)
-                else:
-                    r = run_once(config, k, exp_dir, progress=detail)
-            except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
-                progress(f'{head}: interrupted')
-                raise
-            finish(head, config.name, k, n, fp, run_dir, r)
+            local.append(_LocalRun(head, config, k, n, fp, run_dir))
+        _run_local(local, warm, 1 if warm is None else jobs, detail, progress, finish)
         if remote:
             progress(f'campaign: {len(remote)} runs on the Dask cluster at {client.scheduler.address} '
                      f'({distributed.workers_line(client)})')
@@ -433,6 +442,63 @@ def _run_campaign(loaded: Sequence[ExperimentConfig], schedule: Sequence[tuple[E
                 raise
     result.wall_time_s = time.monotonic() - t0
     return result
+
+
+@dataclass(frozen=True)
+class _LocalRun:
+    head: str
+    config: ExperimentConfig
+    run: int
+    runs: int
+    fingerprint: str
+    run_dir: Path
+
+
+def _run_local(todo: Sequence[_LocalRun], warm: WarmStart | None, jobs: int, detail: Progress,
+               progress: Progress, finish: Callable[..., None]) -> None:
+    """Make the local runs, up to `jobs` at once (each in a thread of its own, its own graph and
+    domain) after the first one alone (whose planner makes the index the others load). Results
+    are recorded here, in this thread, as the runs end. Ctrl-C: the running runs are stopped
+    (recorded 'interrupted'), no other starts, and KeyboardInterrupt is raised again."""
+    stop = threading.Event()
+
+    def one(job: _LocalRun, zygote: Zygote | None) -> RunResult:
+        exp_dir = job.run_dir.parent
+        if warm is None:
+            return run_once(job.config, job.run, exp_dir, progress=detail)
+        return run_once(job.config, job.run, exp_dir, progress=detail, zygote=zygote,
+                        index_cache=warm.index_cache, stop=stop)
+
+    def done(job: _LocalRun, r: RunResult) -> None:
+        finish(job.head, job.config.name, job.run, job.runs, job.fingerprint, job.run_dir, r)
+
+    queue = list(todo)
+    if jobs <= 1 or len(queue) <= 1:
+        for job in queue:
+            try:
+                done(job, one(job, warm.zygote() if warm is not None else None))
+            except KeyboardInterrupt:  # run_once stopped the nodes and recorded 'interrupted'
+                progress(f'{job.head}: interrupted')
+                raise
+        return
+    _run_local([queue.pop(0)], warm, 1, detail, progress, finish)
+    running: dict[concurrent.futures.Future[RunResult], _LocalRun] = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs, thread_name_prefix='run') as pool:
+        try:
+            while queue or running:
+                while queue and len(running) < jobs:
+                    job = queue.pop(0)  # the zygote (re)started here, in the main thread
+                    running[pool.submit(one, job, warm.zygote() if warm is not None else None)] = job
+                ended, _ = concurrent.futures.wait(running, return_when=concurrent.futures.FIRST_COMPLETED)
+                for fut in sorted(ended, key=lambda f: todo.index(running[f])):
+                    done(running.pop(fut), fut.result())
+        except KeyboardInterrupt:
+            stop.set()
+            for fut, job in running.items():
+                with contextlib.suppress(KeyboardInterrupt):
+                    fut.result()
+                progress(f'{job.head}: interrupted')
+            raise
 
 
 # ---------------------------------------------------------------------- analysis

@@ -60,6 +60,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
@@ -455,7 +456,7 @@ def stop_processes(procs: Sequence[_Proc], timeout_s: float) -> dict[str, str]:
 class _Observer:
     """An rclpy node in its own context: sees the graph, the simulator's final status and the plan."""
 
-    def __init__(self, domain_id: int) -> None:
+    def __init__(self, domain_id: int, stop: threading.Event | None = None) -> None:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
         from rclpy.context import Context
@@ -465,6 +466,7 @@ class _Observer:
         from tdrslip_ros.graph import DIAGNOSTICS_QOS, LATCHED_QOS  # rclpy's: only with an observer
 
         self._rclpy = rclpy
+        self._stop = stop
         self.context = Context()
         # No rclpy signal handlers: Ctrl-C raises KeyboardInterrupt here and the run cleans up.
         rclpy.init(args=['tdrslip_experiment'], context=self.context, domain_id=domain_id,
@@ -488,6 +490,10 @@ class _Observer:
         self.plan = {kv.key: kv.value for kv in msg.values}
 
     def spin(self, seconds: float) -> None:
+        """Take what arrived within `seconds`; KeyboardInterrupt once the run's stop event is set
+        (a run in a campaign's worker thread, which Ctrl-C does not reach)."""
+        if self._stop is not None and self._stop.is_set():
+            raise KeyboardInterrupt
         self.executor.spin_once(timeout_sec=seconds)
 
     def missing(self, node_names: Sequence[str], recorded_topics: Sequence[str]) -> list[str]:
@@ -524,15 +530,16 @@ class _RunFailed(Exception):
 
 def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: int | None = None,
              progress: Progress = _stderr_progress, zygote: Zygote | None = None,
-             index_cache: Path | None = None) -> RunResult:
+             index_cache: Path | None = None, stop: threading.Event | None = None) -> RunResult:
     """Run number `run` (1-based) of the experiment into out_dir/run_<run>; writes run.json.
     The seed defaults to config.seeds[run - 1]. Raises ExperimentConfigError if the run
     directory already exists or an executable is missing; every other problem is a failed run.
     zygote: fork the nodes from it instead of starting their executables (the same graph without
     the imports; tdrslip_ros.orchestration.zygote); index_cache: a private directory where the
-    planners of successive runs share their atlas index (the same index without re-making it).
-    Call `confine_this_process` first, as the CLIs do: without it the observer uses Fast DDS's
-    defaults and sees the nodes and their last messages seconds later."""
+    planners of successive runs share their atlas index (the same index without re-making it);
+    stop: set by another thread, the run stops as on Ctrl-C (recorded 'interrupted', then
+    KeyboardInterrupt). Call `confine_this_process` first, as the CLIs do: without it the
+    observer uses Fast DDS's defaults and sees the nodes and their last messages seconds later."""
     if seed is None:
         if not 1 <= run <= len(config.seeds):
             msg = f'{config.path}: {SECTION}.seeds: no seed for run {run} ({len(config.seeds)} seeds)'
@@ -560,7 +567,7 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
         env[INDEX_CACHE_ENV] = str(index_cache)
     result.ros_domain_id = lease.domain_id
     try:
-        observer = _Observer(lease.domain_id)
+        observer = _Observer(lease.domain_id, stop)
         say: Progress = lambda m: progress(f'{tag}: {m}')  # noqa: E731
         _start_graph(config, commands, run_dir, env, observer, procs, say, wall0, zygote)
         result.pids = {p.exe: p.popen.pid for p in procs}

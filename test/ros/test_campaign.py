@@ -208,3 +208,47 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     with AnyReader([run_dir / 'bag']) as reader:
         assert sum(1 for _ in reader.messages()) == report['messages']
     assert salvage_bag(run_dir) is None  # complete now: left alone
+
+
+@pytest.mark.ros
+@pytest.mark.slow
+def test_two_runs_at_once_interrupted_stop_both(tmp_path: Path, atlas_file: Path) -> None:
+    """--jobs 2: after the first run (alone: it makes the planners' shared index), runs are made two
+    at once; Ctrl-C while two are up stops both, records both as interrupted and leaves no node."""
+    out = tmp_path / 'campaign'
+    bad = infeasible_config(EXPERIMENTS / f'{EXP}.yaml', tmp_path)
+    good = EXPERIMENTS / f'{EXP}.yaml'
+    # Schedule: bad 1 (alone, fails at once), then good 1 and bad 2 at once, then good 2 beside good 1.
+    cmd = [str(BIN / 'tdrslip'), 'campaign', 'run', str(bad), str(good), '--runs', '2', '--jobs', '2',
+           '--out', str(out), '--atlas', str(atlas_file), '-p', 'experiment:duration_s:=60', '--no-analysis']
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = out / 'campaign.log'
+    try:
+        deadline = time.monotonic() + 180
+
+        def both_up() -> bool:
+            text = log.read_text() if log.exists() else ''
+            return all(f'{EXP} run {k} (seed {s}): all 4 nodes up' in text
+                       for k, s in ((1, 1), (2, 2)))
+
+        while not both_up():
+            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 130, err
+    for k in (1, 2):
+        rec = json.loads((out / EXP / f'run_{k}' / 'run.json').read_text())
+        assert rec['status'] == 'failed' and rec['failure'] == 'interrupted', rec
+        assert_processes_gone(rec)
+        assert f'{EXP} run {k}/2: interrupted' in err, err
+    # The two ran at the same time, in domains of their own.
+    recs = [json.loads((out / EXP / f'run_{k}' / 'run.json').read_text()) for k in (1, 2)]
+    assert recs[0]['ros_domain_id'] != recs[1]['ros_domain_id']
+    for name in ('run_1', 'run_2'):
+        bad_run = json.loads((out / 'infeasible_50mps' / name / 'run.json').read_text())
+        assert bad_run['failure'] == 'node_died', bad_run
