@@ -10,7 +10,9 @@
    seed and duration) and the run's own /hip_trajectory windows read from its bag, stepped for the
    run's duration with the plate wrenches computed every step, as the node does, but nothing
    published. The body's final x is compared with the bag's last /odom (the same run: equal).
-Printed: per run both times, then the ratio of the medians (goal < 3) and of the sums.
+Printed: per run both times, then the ratio of the medians (goal < 3) and of the sums, and the
+campaign's wall time per run against the physics alone (with --jobs > 1 the runs overlap, so a
+run's own time is longer and the campaign's shorter).
 --existing DIR: no campaign; step 2 for the runs of a campaign folder made before (then the two
 times come from different moments of a shared machine: say so when quoting the ratio).
 """
@@ -38,7 +40,7 @@ from hexapod_sim_node.robot_model import _flatten, robot_config_from_params  # n
 from hexapod_sim_node.trajectory import HipCommander  # noqa: E402
 from hexapod_sim_node.world import SimConfig, World, sim_config_from_params  # noqa: E402
 from tdrslip_ros.graph import COMMAND_TOPIC, HIP_JOINTS, ODOM_TOPIC, SIM_NODE  # noqa: E402
-from tdrslip_ros.orchestration.campaign import default_configs, run_campaign  # noqa: E402
+from tdrslip_ros.orchestration.campaign import DEFAULT_JOBS, default_configs, run_campaign  # noqa: E402
 from tdrslip_ros.orchestration.experiment import base_params_files, confine_this_process  # noqa: E402
 
 
@@ -127,6 +129,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--atlas', type=Path, default=REPO / 'results/atlas.json')
     parser.add_argument('--out', type=Path, default=None, help='campaign folder (default: a temporary one)')
     parser.add_argument('--existing', type=Path, default=None, help='a finished campaign folder: no campaign')
+    parser.add_argument('--jobs', type=int, default=DEFAULT_JOBS,
+                        help=f'runs at once on the fast path (default {DEFAULT_JOBS}, as the CLI)')
     args = parser.parse_args(argv)
     configs = args.configs or default_configs()
     out = args.existing or args.out or Path(tempfile.mkdtemp(prefix='bench_campaign_'))
@@ -134,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.existing is None:
         confine_this_process()  # the observer on the runs' DDS profile, as `tdrslip campaign run` does
         result = run_campaign(configs, out, runs=None if args.all else args.runs, all_runs=args.all,
-                              atlas=args.atlas, fresh_graph=args.fresh_graph,
+                              atlas=args.atlas, fresh_graph=args.fresh_graph, jobs=args.jobs,
                               progress=lambda s: print(s, file=sys.stderr))
         outcomes = [(o.run_dir, o.experiment, o.run, o.status, o.wall_time_s) for o in result.outcomes]
     else:
@@ -162,6 +166,9 @@ def main(argv: list[str] | None = None) -> int:
           f'{mp:.2f} s: ratio of medians {mr / mp:.2f}'
           f' (goal < 3), of sums {sum(runs) / sum(phys):.2f}; campaign wall {campaign_wall:.1f} s '
           f'(atlas given, no analysis)')
+    if args.existing is None:  # with runs at once a run's own wall time is longer, the campaign shorter
+        print(f'campaign wall per run {campaign_wall / len(rows):.2f} s ({args.jobs} at once): '
+              f'ratio to the physics alone {campaign_wall / sum(phys):.2f}')
     if args.out is None and args.existing is None:
         shutil.rmtree(out, ignore_errors=True)
     return 0
