@@ -89,6 +89,9 @@ DDS_PROFILE = 'fastdds_loopback.xml'  # in the config dir
 #: s the recorder gets to take the last nodes' latched messages (transient local: delivered on
 #: matching, within milliseconds) when the simulator ended before those nodes were discovered.
 LATCHED_SETTLE_S = 0.5
+#: s each stop signal gets once the user interrupts again while a run is being stopped: the
+#: recorder closes its bag well within it (it needs < 1 s unless its subscriptions hold a backlog).
+HURRY_S = 2.0
 #: The planners' shared atlas index (a directory; tdrslip_ros.nodes.planner reads it).
 INDEX_CACHE_ENV = 'TDRSLIP_PLANNER_INDEX_CACHE'
 
@@ -425,8 +428,10 @@ def _start(exe: str, cmd: list[str], run_dir: Path, env: dict[str, str] | None =
     return _Proc(exe, popen, log, stream)
 
 
-def stop_processes(procs: Sequence[_Proc], timeout_s: float) -> dict[str, str]:
+def stop_processes(procs: Sequence[_Proc], timeout_s: float,
+                   hurry: Callable[[], bool] | None = None) -> dict[str, str]:
     """SIGINT every live process, then SIGTERM, then SIGKILL, timeout_s apart; waits for all.
+    Once `hurry()` is true (the user asked again) each signal gets at most HURRY_S.
     Returns how each one ended: 'exited' (before we asked), 'SIGINT', 'SIGTERM' or 'SIGKILL'."""
     how = {p.exe: 'exited' for p in procs if p.popen.poll() is not None}
     for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
@@ -441,10 +446,16 @@ def stop_processes(procs: Sequence[_Proc], timeout_s: float) -> dict[str, str]:
             how[p.exe] = sig.name
         deadline = time.monotonic() + (timeout_s if sig != signal.SIGKILL else 30.0)
         for p in live:
-            try:
-                p.popen.wait(timeout=max(0.0, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                pass
+            while p.popen.poll() is None:
+                if hurry is not None and hurry():
+                    deadline = min(deadline, time.monotonic() + HURRY_S)
+                left = deadline - time.monotonic()
+                if left <= 0.0:
+                    break
+                try:
+                    p.popen.wait(timeout=min(left, 0.1))
+                except subprocess.TimeoutExpired:
+                    pass
     for p in procs:
         p.stream.close()
     return how
@@ -566,35 +577,72 @@ def run_once(config: ExperimentConfig, run: int, out_dir: str | Path, *, seed: i
     if index_cache is not None:
         env[INDEX_CACHE_ENV] = str(index_cache)
     result.ros_domain_id = lease.domain_id
-    try:
-        observer = _Observer(lease.domain_id, stop)
-        say: Progress = lambda m: progress(f'{tag}: {m}')  # noqa: E731
-        _start_graph(config, commands, run_dir, env, observer, procs, say, wall0, zygote)
-        result.pids = {p.exe: p.popen.pid for p in procs}
-        progress(f'{tag}: all {len(procs)} nodes up after {time.monotonic() - wall0:.1f} s; running '
-                 f'{config.duration_s:g} s of sim time')
-        sim = next(p for p in procs if p.exe == CLOCK_SOURCE)
-        code = _wait_for_sim(config, sim, procs, observer, say, wall0)
-        _end_of_run(result, sim, code, procs, observer)
-    except _RunFailed as exc:
-        result.status, result.reason = 'failed', exc.reason
-        result.failure, result.failed_node = exc.failure, exc.node
-    except KeyboardInterrupt:
-        interrupted = True
-        result.status, result.reason, result.failure = 'failed', 'interrupted', 'interrupted'
-    finally:
-        stop_timeout = config.stop_timeout_s if not interrupted else min(config.stop_timeout_s, 5.0)
-        _stop_and_record(result, procs, observer, stop_timeout)
-        lease.release()
-        result.wall_time_s = round(time.monotonic() - wall0, 3)
-        if result.ok:
-            _check_stopped(result, procs)
-        (run_dir / 'run.json').write_text(json.dumps(result.to_json(), indent=2) + '\n')
+    signals = _RunSignals()
+    with signals:
+        try:
+            observer = _Observer(lease.domain_id, stop)
+            say: Progress = lambda m: progress(f'{tag}: {m}')  # noqa: E731
+            _start_graph(config, commands, run_dir, env, observer, procs, say, wall0, zygote)
+            result.pids = {p.exe: p.popen.pid for p in procs}
+            progress(f'{tag}: all {len(procs)} nodes up after {time.monotonic() - wall0:.1f} s; running '
+                     f'{config.duration_s:g} s of sim time')
+            sim = next(p for p in procs if p.exe == CLOCK_SOURCE)
+            code = _wait_for_sim(config, sim, procs, observer, say, wall0)
+            _end_of_run(result, sim, code, procs, observer)
+        except _RunFailed as exc:
+            result.status, result.reason = 'failed', exc.reason
+            result.failure, result.failed_node = exc.failure, exc.node
+        except KeyboardInterrupt:
+            interrupted = True
+            result.status, result.reason, result.failure = 'failed', 'interrupted', 'interrupted'
+        finally:
+            signals.stopping = True  # from here a signal is noted, so run.json is always written
+            stop_timeout = config.stop_timeout_s if not interrupted else min(config.stop_timeout_s, 5.0)
+            _stop_and_record(result, procs, observer, stop_timeout, hurry=signals.asked_again)
+            lease.release()
+            result.wall_time_s = round(time.monotonic() - wall0, 3)
+            if result.ok:
+                _check_stopped(result, procs)
+            (run_dir / 'run.json').write_text(json.dumps(result.to_json(), indent=2) + '\n')
+    interrupted = interrupted or signals.count > 0
     if interrupted:
         raise KeyboardInterrupt
     detail = result.reason if result.ok else f'{result.failure}: {result.reason}'
     progress(f'{tag}: {result.status} ({detail}) in {result.wall_time_s:.1f} s wall')
     return result
+
+
+class _RunSignals:
+    """SIGINT and SIGTERM while a run is made in the main thread (other threads get no signals):
+    the first one raises KeyboardInterrupt (the run stops), later ones, and any once the run is
+    being stopped, are only counted, so the stop is never cut short before run.json is written;
+    `asked_again` then hurries the stop. The previous handlers come back on exit."""
+
+    def __init__(self) -> None:
+        self.count = 0
+        self.raised = False
+        self.stopping = False
+        self._previous: dict[int, Any] = {}
+
+    def _on_signal(self, signum: int, frame: Any) -> None:
+        self.count += 1
+        if not self.raised and not self.stopping:
+            self.raised = True
+            raise KeyboardInterrupt
+
+    def asked_again(self) -> bool:
+        """A signal beyond the one that stopped the run."""
+        return self.count > int(self.raised)
+
+    def __enter__(self) -> _RunSignals:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._on_signal)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
 
 
 def _start_graph(config: ExperimentConfig, commands: dict[str, list[str]], run_dir: Path,
@@ -651,9 +699,9 @@ def _end_of_run(result: RunResult, sim: _Proc, code: int, procs: Sequence[_Proc]
 
 
 def _stop_and_record(result: RunResult, procs: Sequence[_Proc], observer: _Observer | None,
-                     stop_timeout: float) -> None:
+                     stop_timeout: float, hurry: Callable[[], bool] | None = None) -> None:
     """Stop every node; record how each stopped, the sim time reached and the plan."""
-    result.stopped_by = stop_processes(procs, stop_timeout)
+    result.stopped_by = stop_processes(procs, stop_timeout, hurry=hurry)
     result.exit_codes = {p.exe: p.popen.returncode for p in procs}
     result.pids = {p.exe: p.popen.pid for p in procs}
     if observer is None:

@@ -150,7 +150,9 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     assert record(out, EXP)['pids'] == rec['pids']
 
     # 3. --force reruns the finished run; Ctrl-C in the middle stops every node and keeps it resumable.
-    cmd = campaign(out, atlas_file, good, extra=('--force', '--no-analysis'), duration='60')
+    # Paced at real time: unpaced, the short plan can end (leave the runway) before the run is seen up.
+    paced = ('-p', 'hexapod_sim:real_time_factor:=1.0')
+    cmd = campaign(out, atlas_file, good, extra=('--force', '--no-analysis', *paced), duration='60')
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 120
@@ -220,7 +222,8 @@ def test_two_runs_at_once_interrupted_stop_both(tmp_path: Path, atlas_file: Path
     good = EXPERIMENTS / f'{EXP}.yaml'
     # Schedule: bad 1 (alone, fails at once), then good 1 and bad 2 at once, then good 2 beside good 1.
     cmd = [str(BIN / 'tdrslip'), 'campaign', 'run', str(bad), str(good), '--runs', '2', '--jobs', '2',
-           '--out', str(out), '--atlas', str(atlas_file), '-p', 'experiment:duration_s:=60', '--no-analysis']
+           '--out', str(out), '--atlas', str(atlas_file), '-p', 'experiment:duration_s:=60', '--no-analysis',
+           '-p', 'hexapod_sim:real_time_factor:=1.0']  # paced: both still running when seen up
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     log = out / 'campaign.log'
     try:

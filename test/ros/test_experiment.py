@@ -247,11 +247,16 @@ def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file
 @pytest.mark.ros
 @pytest.mark.slow
 def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> None:
+    """SIGTERM mid-run, then again while the nodes are being stopped (an impatient user): every
+    node stops, the run is recorded interrupted and its bag closed. The simulator is paced at real
+    time so the run is still going when the orchestrator reports it running (unpaced, on an idle
+    machine, this small atlas's plan leaves the runway at t = 8 s within ~1 s of wall time)."""
     out = tmp_path / 'out'
     config = EXPERIMENTS / 'tdr_1m_2p0mps.yaml'
     proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config),
                              '--out', str(out), '-p', f'planner:atlas:={atlas_file}',
-                             '-p', 'experiment:duration_s:=60'], stderr=subprocess.PIPE, text=True)
+                             '-p', 'experiment:duration_s:=60', '-p', 'hexapod_sim:real_time_factor:=1.0'],
+                            stderr=subprocess.PIPE, text=True)
     assert proc.stderr is not None
     seen = []
     try:
@@ -259,6 +264,8 @@ def test_sigterm_mid_run_stops_every_node(tmp_path: Path, atlas_file: Path) -> N
             seen.append(line)
             if 'running 60 s of sim time' in line:
                 break
+        proc.terminate()
+        time.sleep(0.1)
         proc.terminate()
         _, rest = proc.communicate(timeout=120)
     finally:
@@ -328,7 +335,8 @@ def test_sigkilled_orchestrator_leaves_no_node_and_dds_stays_on_loopback(tmp_pat
     out = tmp_path / 'out'
     config = EXPERIMENTS / 'tdr_1m_2p0mps.yaml'
     proc = subprocess.Popen([str(BIN / 'tdrslip'), 'experiment', 'run', str(config), '--out', str(out),
-                             '-p', f'planner:atlas:={atlas_file}', '-p', 'experiment:duration_s:=60'],
+                             '-p', f'planner:atlas:={atlas_file}', '-p', 'experiment:duration_s:=60',
+                             '-p', 'hexapod_sim:real_time_factor:=1.0'],  # paced: still running when seen up
                             stderr=subprocess.PIPE, text=True)
     assert proc.stderr is not None
     seen: list[str] = []
