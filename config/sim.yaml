@@ -50,6 +50,10 @@ hexapod_sim:
     require_commands: true          # false: hips hold their initial positions, no timeout fault
     hold_torque_limit: 1.5          # N m, hip torque limit while holding position without commands
     wait_for_first_command_s: 10.0  # s of wall time to wait at t = 0 for the first command
+    # A node (e.g. recorder) that must subscribe to /odom, /joint_states and the plates' wrenches
+    # before the run leaves t = 0, so its bag has them from the start whatever the start order; ''
+    # none. Waits up to wait_for_first_command_s, then runs anyway.
+    wait_for_subscriber: ''
     command_wait_wall_s: 1.0        # s of wall time to wait for a new window when the stored one ends
     command_horizon_s: 2.0          # s: windows starting further ahead of sim time are refused (a far-future
                                     # window would count as covering the time until then)

@@ -33,7 +33,10 @@ points from its first point's time on. When the stored points end, the simulator
 gait node that keeps one window ahead) and then continues without: the hips hold where they are
 with at most ``hold_torque_limit``; after ``command_timeout_s`` of sim time without a covering
 window the run ends with a 'command timeout' fault. At t = 0 the simulator waits up to
-``wait_for_first_command_s`` (wall) for the first window, publishing /clock at 0.
+``wait_for_first_command_s`` (wall) for the first window, publishing /clock at 0; with
+``wait_for_subscriber`` (a node name, e.g. 'recorder') it first waits, as long at most, until that
+node has subscribed to /odom, /joint_states and the plates' wrenches (and this node's writers have
+matched it), so a recorder started in any order records the run from t = 0.
 With ``require_commands: false`` there is no waiting and no timeout (hips hold their initial
 angles: a standing robot). Hips track with PD + feedforward within the motor's torque-speed
 envelope (robot.hip_*). Refused, with the stored windows kept (`HipCommander.accept`): malformed
@@ -476,10 +479,41 @@ class HexapodSimNode(Node):
         self.command_waits += 1
         self.command_wait_s += time.monotonic() - start
 
+    def _wait_for_subscriber(self, executor: SingleThreadedExecutor, name: str, timeout: float) -> None:
+        """Spin (publishing /clock at 0) until node `name` subscribes to every streamed topic
+        (parameter wait_for_subscriber) or `timeout` s of wall time pass."""
+        pubs = [self.pub_odom, self.pub_joints, *self.pub_plates]
+        deadline = time.monotonic() + timeout
+        logged = False
+        last_clock = 0.0
+
+        def ready(pub: Any) -> bool:  # on the graph and matched by this writer (else its first samples go)
+            infos = self.get_subscriptions_info_by_topic(pub.topic_name)
+            return any(i.node_name == name for i in infos) and pub.get_subscription_count() >= len(infos)
+
+        while not spinning.stop_requested():
+            missing = [pub.topic_name for pub in pubs if not ready(pub)]
+            if not missing:
+                return
+            if time.monotonic() > deadline:
+                self.get_logger().warning(f'{name} did not subscribe to {", ".join(missing)} within '
+                                          f'wait_for_first_command_s = {timeout:g} s: running without it')
+                return
+            if not logged:
+                self.get_logger().info(f'waiting for {name} to subscribe to {", ".join(missing)}')
+                logged = True
+            if time.monotonic() - last_clock > 0.1:
+                self._cdr_clock.set_stamp(0)
+                self.pub_clock.publish(self._cdr_clock.data())
+                last_clock = time.monotonic()
+            executor.spin_once(timeout_sec=0.01)
+
     def run(self, executor: SingleThreadedExecutor) -> int:
         s, w, cmd = self.sim_cfg, self.world, self.commander
         spin_every = s.spin_period_steps
         end_steps = round(s.duration_s / s.physics_step_s) if s.duration_s > 0 else -1
+        if s.wait_for_subscriber:
+            self._wait_for_subscriber(executor, s.wait_for_subscriber, s.wait_for_first_command_s)
         if s.require_commands and s.wait_for_first_command_s > 0:
             self._wait_for_window(executor, s.wait_for_first_command_s)
         self.command_waits, self.command_wait_s = 0, 0.0  # count waits inside the run only

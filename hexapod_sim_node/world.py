@@ -103,6 +103,7 @@ class SimConfig:
     require_commands: bool
     hold_torque_limit: float
     wait_for_first_command_s: float
+    wait_for_subscriber: str
     command_wait_wall_s: float
     command_horizon_s: float
     spin_period_steps: int

@@ -5,20 +5,19 @@ for every key). Its ``experiment:`` section says how long a run lasts in sim tim
 runs there are, the simulator seed of each run and which executables to start. Per run,
 `run_once`:
 
-1. starts every executable of ``experiment.nodes`` except the planner as its own process (the
+1. starts every executable of ``experiment.nodes`` at once, each as its own process (the
    file ``ros2 run tdrslip_hexapod <exe>`` resolves: ``<prefix>/lib/tdrslip_hexapod/<exe>`` of
    an ament prefix, else the console script next to this interpreter) with
    ``--ros-args --params-file config/robot.yaml --params-file config/sim.yaml --params-file
    CONFIG`` and per-run overrides scoped to their node (``-p hexapod_sim:seed:=S``: an
    unscoped ``-p`` loses against a node's own section of a params file, e.g. sim.yaml's
    ``hexapod_sim: seed: 0``); ``use_sim_time:=true`` for the gait node and the recorder
-   (`SIM_TIME_NODES`), false for the simulator (it owns /clock) and the planner;
+   (`SIM_TIME_NODES`), false for the simulator (it owns /clock) and the planner; with a recorder
+   in the graph, ``hexapod_sim:wait_for_subscriber:=recorder``: the simulator holds sim time at 0
+   until the recorder has subscribed to its streamed topics (and until the first window, up to its
+   ``wait_for_first_command_s``), so the bag starts at t = 0 whichever node comes up first;
 2. waits (with an rclpy node of its own) until every node is on the graph and the recorder
-   has subscribed to each recorded topic that has a publisher, then starts the planner and
-   waits for it. The planner comes last because the gait node publishes its first windows
-   as soon as a plan arrives and /hip_trajectory is not latched: the simulator must be
-   listening by then (it holds sim time at 0 until the first window, up to its
-   ``wait_for_first_command_s``);
+   has subscribed to each recorded topic that has a publisher;
 3. runs until the simulator exits (0: duration reached, 3: fault such as falling over);
 4. stops the other nodes with SIGINT (then SIGTERM, then SIGKILL, ``stop_timeout_s`` apart);
 5. writes ``DIR/run_k/run.json`` (status, reason, exit codes, the simulator's final
@@ -74,7 +73,6 @@ from tdrslip_ros.graph import (
     PACKAGE,
     SIM_STATUS,
     SIM_TIME_NODES,
-    START_LAST,
     SUMMARY_TOPIC,
 )
 from tdrslip_ros.io.params_files import load_yaml
@@ -364,6 +362,8 @@ def node_command(config: ExperimentConfig, exe: str, *, seed: int, bag: Path,
     overrides: dict[str, str] = {}
     if exe == CLOCK_SOURCE:
         overrides = {'use_sim_time': 'false', 'seed': str(seed), 'duration_s': repr(config.duration_s)}
+        if 'recorder_node' in config.nodes:
+            overrides['wait_for_subscriber'] = NODE_NAMES['recorder_node']
     else:
         overrides = {'use_sim_time': 'true' if exe in SIM_TIME_NODES else 'false'}
     if exe == 'recorder_node':
@@ -648,19 +648,13 @@ class _RunSignals:
 def _start_graph(config: ExperimentConfig, commands: dict[str, list[str]], run_dir: Path,
                  env: dict[str, str], observer: _Observer, procs: list[_Proc], progress: Progress,
                  wall0: float, zygote: Zygote | None = None) -> None:
-    """Start the nodes (into `procs`), the START_LAST ones once the others are on the graph."""
-    first = [exe for exe in config.nodes if exe not in START_LAST]
-    last = [exe for exe in config.nodes if exe in START_LAST]
-    progress(f'starting {", ".join(first)}')
-    for exe in first:
+    """Start the nodes (into `procs`) at once and wait until they are on the graph (the
+    simulator waits for the recorder itself: `node_command`)."""
+    progress(f'starting {", ".join(config.nodes)}')
+    for exe in config.nodes:
         procs.append(_start(exe, commands[exe], run_dir, env, zygote))
-    _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in first], config, wall0)
-    if last:
-        progress(f'graph up after {time.monotonic() - wall0:.1f} s; starting {", ".join(last)}')
-        for exe in last:
-            procs.append(_start(exe, commands[exe], run_dir, env, zygote))
-        _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, time.monotonic(),
-                        sim_may_end=True)
+    _wait_for_graph(observer, procs, [NODE_NAMES[e] for e in config.nodes], config, wall0,
+                    sim_may_end=True)
 
 
 def _wait_for_sim(config: ExperimentConfig, sim: _Proc, procs: Sequence[_Proc], observer: _Observer,
@@ -728,8 +722,8 @@ def _check_alive(procs: Sequence[_Proc], exclude: str = '') -> None:
 def _wait_for_graph(observer: _Observer, procs: Sequence[_Proc], names: Sequence[str],
                     config: ExperimentConfig, t0: float, sim_may_end: bool = False) -> None:
     """Until every node of `names` is on the graph and the recorder subscribed to what is published.
-    sim_may_end (the START_LAST nodes' wait): a simulator that already ended its run (exit 0 or 3;
-    a run of 1.5 s on a fast path can end before the planner is discovered) is not a death: the
+    sim_may_end: a simulator that already ended its run (exit 0 or 3; a run of 1.5 s on a fast
+    path can end before the observer has discovered every node) is not a death: the
     wait goes on for the others, then gives the recorder LATCHED_SETTLE_S to take their latched
     messages before anything is stopped."""
     deadline = t0 + config.graph_timeout_s

@@ -239,8 +239,8 @@ def test_node_that_dies_is_named_and_everything_stops(tmp_path: Path, atlas_file
     last = r.stderr.strip().splitlines()[-1]
     assert 'tripod_gait_node exited with code 2' in last and 'window_s' in last
     record = json.loads((tmp_path / 'out2' / 'run_1' / 'run.json').read_text())
-    assert record['failed_node'] == 'tripod_gait_node' and 'planner_node' not in record['pids']
-    assert_processes_gone(record)
+    assert record['failed_node'] == 'tripod_gait_node'
+    assert_processes_gone(record)  # the others (all four start at once) stopped with it
     assert os.path.isdir(record['run_dir'])
 
 

@@ -123,8 +123,11 @@ def observer(rclpy_context: Any) -> Iterator[Observer]:
 def _run_in_order(order: tuple[str, ...], k: int, observer: Observer, out: Path,
                   extra: list[str]) -> tuple[list[str], dict[str, str], Path]:
     """Start the nodes in `order`, wait for the simulator's end, stop the rest; failures, logs, bag."""
+    # node_command sets hexapod_sim:wait_for_subscriber:=recorder; 60 s of waiting covers any order's
+    # start-up on a loaded machine.
     config = with_params(load_experiment(EXPERIMENT), [f'experiment:duration_s:={DURATION_S}',
-                                                        'hexapod_sim:real_time_factor:=1.0', *extra])
+                                                        'hexapod_sim:real_time_factor:=1.0',
+                                                        'hexapod_sim:wait_for_first_command_s:=60.0', *extra])
     bag = out / 'bag'
     procs: dict[str, subprocess.Popen[bytes]] = {}
     logs = {exe: out / f'{exe}.log' for exe in order}
@@ -193,32 +196,19 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     assert all(m == pytest.approx(float(final['distance_x_m']), abs=0.1) for m in moved), (moved, final)
     for topic in LATCHED_TOPICS:
         assert counts.get(topic, 0) > 0, (topic, counts)
-    # A recorder started after the simulator may find the (2 s) run over. Started before it, it
-    # has the simulator's topics once it subscribed to them 0.5 s before the run ended (DDS discovery
-    # of a participant joining a running graph takes up to one announcement period, ~3 s, so a
-    # recorder may find a 2 s run only when it is over: measured in the logs' wall-clock stamps),
-    # and all of /odom when the simulator waited at t = 0 for the plan (the recorder on the graph
-    # before the planner, as in `tdrslip experiment run`).
-    subscribed = _log_stamp(texts[REC], 'recording /robot_description ')
-    ended = _log_stamp(texts[SIM], 'run ended at')
-    if order.index(REC) < order.index(SIM) and subscribed < ended - 0.5:
-        for topic in ('/robot_description', '/force_plates', '/diagnostics', '/odom', '/tf', '/tf_static'):
-            assert counts.get(topic, 0) > 0, f'{topic} not in the bag: {counts}\n{texts[REC][-3000:]}'
-        if order.index(REC) < order.index(PLAN):
-            assert counts['/odom'] >= 250 * DURATION_S * 0.99, counts
+    # The simulator held t = 0 until the recorder had subscribed to its streamed topics
+    # (wait_for_subscriber): in every order the bag has the whole run, from t = 0.
+    for topic in ('/robot_description', '/force_plates', '/diagnostics', '/odom', '/tf', '/tf_static'):
+        assert counts.get(topic, 0) > 0, f'{topic} not in the bag: {counts}\n{texts[REC][-3000:]}'
+    assert counts['/odom'] >= 250 * DURATION_S, counts
+    assert counts['/joint_states'] >= 500 * DURATION_S, counts
+    if order.index(REC) > order.index(SIM):
+        assert 'waiting for recorder to subscribe' in texts[SIM], texts[SIM][-2000:]
     if k == 0:
         _check_tf(bag)
     # A node that waited said what for.
     if order.index(SIM) > order.index(GAIT):
         assert 'waiting for a plan' in texts[GAIT] or 'no plan yet' in texts[GAIT]
-
-
-def _log_stamp(text: str, marker: str) -> float:
-    """The wall-clock stamp [s] of the first ROS log line of `text` containing `marker`; inf if none."""
-    for line in text.splitlines():
-        if marker in line and line.startswith('[') and '] [' in line:
-            return float(line.split('] [', 2)[1])
-    return math.inf
 
 
 def _compose(chain: list[tuple[Any, Any]]) -> tuple[Any, Any]:
