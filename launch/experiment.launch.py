@@ -74,6 +74,8 @@ def _nodes(context: LaunchContext) -> list[object]:
         overrides = {'use_sim_time': 'true' if exe in SIM_TIME_NODES else 'false'}
         if exe == CLOCK_SOURCE:
             overrides.update(seed=seed, duration_s=duration)
+            if 'recorder_node' in wanted:  # hold t = 0 until the recorder listens: a bag from t = 0
+                overrides['wait_for_subscriber'] = NODE_NAMES['recorder_node']
         if exe == 'recorder_node' and output:
             overrides['output'] = output
         ros_arguments: list[str] = []
