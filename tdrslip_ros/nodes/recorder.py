@@ -434,6 +434,8 @@ def main(args: list[str] | None = None) -> int:
     finally:
         if node is not None:
             node.close()
+        spinning.exit_if_teardown_hangs(status, 'recorder_node')  # the bag is closed: nothing to lose
+        if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
     return status

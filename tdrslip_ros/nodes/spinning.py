@@ -34,6 +34,7 @@ if TYPE_CHECKING:
     from rclpy.node import Node
 
 SPIN_PERIOD_S = 0.1  # longest wait in rcl_wait before a pending stop signal is seen
+TEARDOWN_S = 10.0  # destroy_node + rclpy shutdown normally take well under a second
 
 _stop: list[str] = []  # names of the stop signals received
 
@@ -69,6 +70,25 @@ def init(args: list[str] | None = None, node_name: str | None = None) -> None:
     note_stop_signals()
     params_files.init(node_name or _program(), args, signals=False)
     note_stop_signals()  # again, whatever rclpy.init did to the handlers
+
+
+def exit_if_teardown_hangs(status: int, program: str, seconds: float = TEARDOWN_S) -> None:
+    """Call once the node's own work is safe (the recorder: its bag closed), before destroying the
+    node and shutting rclpy down: if those have not returned within `seconds`, say so on stderr and
+    end the process with `status`. (Once, in a CI run, a recorder stopped while its one matched
+    writer's process was stopping too never returned from that teardown.)"""
+    import os
+    import sys
+    import threading
+
+    def give_up() -> None:
+        print(f'{program}: the DDS teardown did not finish within {seconds:g} s; exiting', file=sys.stderr,
+              flush=True)
+        os._exit(status)
+
+    timer = threading.Timer(seconds, give_up)
+    timer.daemon = True
+    timer.start()
 
 
 def spin(node: Node, period_s: float = SPIN_PERIOD_S, executor: Executor | None = None) -> None:

@@ -108,3 +108,16 @@ def test_start_up_and_waiting_nodes_stop_cleanly_on_sigint_and_sigterm(tmp_path:
 def test_running_simulator_stops_cleanly_on_sigint_and_sigterm(tmp_path: Path) -> None:
     failures = _run(tmp_path, 'running', ['hexapod_sim_standing'])
     assert not failures, '\n'.join(failures)
+
+
+def test_a_hanging_teardown_ends_the_process_with_its_status() -> None:
+    """spinning.exit_if_teardown_hangs: a teardown that never returns (here a sleep) is cut short
+    with the node's exit status and one line saying so; one that returns in time is not."""
+    code = ('import sys, time; from tdrslip_ros.nodes import spinning; '
+            'spinning.exit_if_teardown_hangs(3, "probe", float(sys.argv[1])); time.sleep(float(sys.argv[2]))')
+    hung = subprocess.run([sys.executable, '-c', code, '0.3', '60'], capture_output=True, text=True,
+                          timeout=30)
+    assert hung.returncode == 3 and 'probe: the DDS teardown did not finish within 0.3 s' in hung.stderr
+    quick = subprocess.run([sys.executable, '-c', code, '30', '0'], capture_output=True, text=True,
+                           timeout=30)
+    assert quick.returncode == 0 and quick.stderr == '', quick.stderr
