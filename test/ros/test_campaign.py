@@ -16,6 +16,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -74,6 +75,26 @@ def assert_processes_gone(rec: dict[str, Any]) -> None:
         except FileNotFoundError:
             continue
         assert exe.encode() not in cmdline, f'{exe} (pid {pid}) is still running'
+
+
+def sigint_when(cmd: list[str], ready: Callable[[], bool], *, timeout_s: float,
+                settle_s: float = 0.0) -> tuple[subprocess.Popen[str], str]:
+    """Start `cmd`, SIGINT it settle_s after `ready()` holds (which must within timeout_s, the
+    process still running); the process once it ended, and its stderr."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + timeout_s
+        while not ready():
+            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+            time.sleep(0.2)
+        time.sleep(settle_s)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    return proc, err
 
 
 def test_schedule_and_finished_runs(tmp_path: Path) -> None:
@@ -153,25 +174,14 @@ def test_tiny_campaign_resume_force_interrupt(tmp_path: Path, atlas_file: Path) 
     # Paced at real time: unpaced, the short plan can end (leave the runway) before the run is seen up.
     paced = ('-p', 'hexapod_sim:real_time_factor:=1.0')
     cmd = campaign(out, atlas_file, good, extra=('--force', '--no-analysis', *paced), duration='60')
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 120
-        log = out / 'campaign.log'
-        # Until the forced campaign's own header is in the log, the split holds the first campaign's lines.
-        def forced_run_up() -> bool:
-            text = log.read_text()
-            return '(force=True)' in text and 'all 4 nodes up' in text.split('(force=True)')[-1]
+    log = out / 'campaign.log'
 
-        while not forced_run_up():
-            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
-            time.sleep(0.2)
-        time.sleep(1.0)
-        proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
+    # Until the forced campaign's own header is in the log, the split holds the first campaign's lines.
+    def forced_run_up() -> bool:
+        text = log.read_text()
+        return '(force=True)' in text and 'all 4 nodes up' in text.split('(force=True)')[-1]
+
+    proc, err = sigint_when(cmd, forced_run_up, timeout_s=120, settle_s=1.0)
     assert proc.returncode == 130, err
     assert 'interrupted' in err and 'run the same command again' in err
     interrupted = record(out, EXP)
@@ -224,25 +234,13 @@ def test_two_runs_at_once_interrupted_stop_both(tmp_path: Path, atlas_file: Path
     cmd = [str(BIN / 'tdrslip'), 'campaign', 'run', str(bad), str(good), '--runs', '2', '--jobs', '2',
            '--out', str(out), '--atlas', str(atlas_file), '-p', 'experiment:duration_s:=60', '--no-analysis',
            '-p', 'hexapod_sim:real_time_factor:=1.0']  # paced: both still running when seen up
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     log = out / 'campaign.log'
-    try:
-        deadline = time.monotonic() + 180
 
-        def both_up() -> bool:
-            text = log.read_text() if log.exists() else ''
-            return all(f'{EXP} run {k} (seed {s}): all 4 nodes up' in text
-                       for k, s in ((1, 1), (2, 2)))
+    def both_up() -> bool:
+        text = log.read_text() if log.exists() else ''
+        return all(f'{EXP} run {k} (seed {s}): all 4 nodes up' in text for k, s in ((1, 1), (2, 2)))
 
-        while not both_up():
-            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
-            time.sleep(0.2)
-        proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
+    proc, err = sigint_when(cmd, both_up, timeout_s=180)
     assert proc.returncode == 130, err
     for k in (1, 2):
         rec = json.loads((out / EXP / f'run_{k}' / 'run.json').read_text())
