@@ -100,7 +100,6 @@ import numpy as np
 import rclpy
 import rclpy.duration
 import rclpy.exceptions
-import yaml
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import WrenchStamped
@@ -213,8 +212,8 @@ def _descriptor(name: str, ftype: str, description: str, sign: str) -> Parameter
 def _default_params() -> tuple[dict[str, Any], dict[str, Any]]:
     """Defaults: the `robot:` section of config/robot.yaml and the parameters of config/sim.yaml."""
     directory = config_dir()
-    robot_doc = yaml.safe_load((directory / 'robot.yaml').read_text())
-    sim_doc = yaml.safe_load((directory / 'sim.yaml').read_text())
+    robot_doc = params_files.parse_yaml((directory / 'robot.yaml').read_text())
+    sim_doc = params_files.parse_yaml((directory / 'sim.yaml').read_text())
     return robot_doc['/**']['ros__parameters']['robot'], sim_doc[SIM_NODE]['ros__parameters']
 
 

@@ -44,6 +44,7 @@ import numpy as np
 import yaml
 
 from tdrslip_ros.graph import BASE_FRAME, LEG_NAMES
+from tdrslip_ros.io.params_files import parse_yaml
 from tdrslip_ros.io.share import config_dir
 
 BEAM_THICKNESS = 0.010  # m, beam size along y (not in the paper)
@@ -345,7 +346,7 @@ def write_robot_files(cfg: RobotConfig, directory: Path | None = None) -> Path:
 def read_params_section(path: Path, section: str, node_names: tuple[str, ...] = ('/**',)) -> dict[str, Any]:
     """The `section` dict under `<node>: ros__parameters:` of a ROS 2 params file, flattened."""
     try:
-        doc = yaml.safe_load(Path(path).read_text())
+        doc = parse_yaml(Path(path).read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise ConfigError(f'{path}: cannot read parameter file: {exc}') from exc
     if not isinstance(doc, dict):

@@ -109,10 +109,11 @@ def load_model(path: Path) -> Any:
 
     from tdrslip_core.planning.anchor import AnchorSet
     from tdrslip_ros.cli import CliError
+    from tdrslip_ros.io.params_files import parse_yaml
 
     try:
-        # libyaml's parser when the wheel has it: the identified file is large (every planner loads it).
-        doc = yaml.load(path.read_text(), Loader=getattr(yaml, 'CSafeLoader', yaml.SafeLoader))
+        # libyaml's parser: the identified file is large (every planner loads it).
+        doc = parse_yaml(path.read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise CliError(f'{path}: cannot read the anchor model: {exc}') from None
     return AnchorSet.from_dict(doc, source=str(path))

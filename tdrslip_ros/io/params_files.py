@@ -98,11 +98,21 @@ def _matches(section: str, node: str) -> bool:
     return section in ALL_NODES or section.lstrip('/') == node.lstrip('/')
 
 
+#: libyaml's parser where the PyYAML wheel has it: the same documents as yaml.safe_load, ~10x faster
+#: (every node parses each of its layered params files twice at start-up).
+_YAML_LOADER = getattr(yaml, 'CSafeLoader', yaml.SafeLoader)
+
+
+def parse_yaml(text: str) -> Any:
+    """yaml.safe_load(text), with libyaml's parser where available."""
+    return yaml.load(text, Loader=_YAML_LOADER)
+
+
 def load_yaml(path: Path, error: type[Exception], label: str = '') -> Any:
     """The YAML document of ``path``; ``error`` with one line ``<label><path>: <reason>`` if the
     file cannot be read or is not YAML (shared by the params files and the experiment files)."""
     try:
-        return yaml.safe_load(path.read_text())
+        return parse_yaml(path.read_text())
     except OSError as exc:
         msg = f'{label}{path}: cannot read: {exc.strerror or exc}'
         raise error(msg) from None

@@ -16,7 +16,7 @@ import json
 import math
 import struct
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -139,6 +139,52 @@ def odometry_pose(data: bytes) -> tuple[int, str, str, tuple[float, ...]] | None
     return sec * 1_000_000_000 + nsec, frames[0], frames[1], struct.unpack_from('<7d', data, off)
 
 
+class JointStateReader:
+    """Stamp (ns), names and positions of sensor_msgs/JointState messages in little-endian CDR, read
+    in place (rclpy's deserializer builds every field: ~45 us a message, docs/decisions.md, issue 16).
+    The names are decoded once per distinct name list and returned as the same tuple each time."""
+
+    def __init__(self) -> None:
+        self._names: dict[bytes, tuple[str, ...]] = {}
+
+    def read(self, data: bytes) -> tuple[int, tuple[str, ...], tuple[float, ...]] | None:
+        """None for another encoding."""
+        if data[:2] != b'\x00\x01':
+            return None
+        sec, nsec = struct.unpack_from('<iI', data, 4)
+        (n,) = struct.unpack_from('<I', data, 12)  # frame_id
+        start = off = 16 + n
+        off += -(off - 4) % 4  # CDR aligns relative to the payload after the 4-byte header
+        (count,) = struct.unpack_from('<I', data, off)
+        off += 4
+        for _ in range(count):
+            off += -(off - 4) % 4
+            (n,) = struct.unpack_from('<I', data, off)
+            off += 4 + n
+        key = data[start:off]
+        names = self._names.get(key)
+        if names is None:
+            names = self._names[key] = tuple(_strings(data, start, count))
+        off += -(off - 4) % 4
+        (m,) = struct.unpack_from('<I', data, off)
+        off += 4
+        off += -(off - 4) % 8
+        return sec * 1_000_000_000 + nsec, names, struct.unpack_from(f'<{m}d', data, off)
+
+
+def _strings(data: bytes, off: int, count: int) -> list[str]:
+    """`count` CDR strings from `off` (its u32 count already read)."""
+    off += -(off - 4) % 4
+    off += 4
+    out = []
+    for _ in range(count):
+        off += -(off - 4) % 4
+        (n,) = struct.unpack_from('<I', data, off)
+        out.append(data[off + 4:off + 3 + n].decode())
+        off += 4 + n
+    return out
+
+
 class _Template:
     """A TFMessage of fixed frames as CDR bytes, with the byte offsets of its stamps and numbers:
     filling it costs far less than rosbags' serializer (docs/decisions.md, "/tf and /tf_static").
@@ -188,10 +234,12 @@ class TfWriter:
         self._static_joints: list[Transform] = []
         self._plates: list[Transform] = []
         self._templates: dict[tuple[tuple[str, str], ...], _Template] = {}
+        self._plans: dict[tuple[str, ...], tuple[_Template | None, list[tuple[int, Joint]]]] = {}
 
     def set_urdf(self, urdf: str) -> None:
         joints = urdf_joints(urdf)
         self.moving = {j.name: j for j in joints if j.kind != 'fixed'}
+        self._plans.clear()
         self._static_joints = [joint_transform(j, 0.0) for j in joints if j.kind == 'fixed']
 
     def set_plates(self, text: str) -> None:
@@ -201,15 +249,27 @@ class TfWriter:
         """All static transforms known so far (a /tf_static message replaces the earlier ones)."""
         return self.serialize(stamp_ns, [*self._static_joints, *self._plates])
 
-    def joints(self, stamp_ns: int, names: Sequence[str], positions: Iterable[float]) -> bytes | None:
+    def joints(self, stamp_ns: int, names: Sequence[str], positions: Sequence[float]) -> bytes | None:
         """/tf of the moving joints named in one /joint_states message (None if none is known)."""
-        moving = self.moving
-        transforms = [joint_transform(moving[n], float(q)) for n, q in zip(names, positions, strict=False)
-                      if n in moving]
-        if not transforms:
+        key = tuple(names)
+        plan = self._plans.get(key)
+        if plan is None:
+            plan = self._plans[key] = self._plan(key)
+        template, entries = plan
+        if len(positions) < len(key):  # fewer positions than names: the joints that have one
+            entries = [(i, joint) for i, joint in entries if i < len(positions)]
+            template = self.template([(j.parent, j.child) for _, j in entries]) if entries else None
+        if template is None:
             return None
-        template = self.template([(t[0], t[1]) for t in transforms])
-        return template.fill(stamp_ns, [(t[2], t[3]) for t in transforms])
+        values = [joint_transform(joint, float(positions[i]))[2:] for i, joint in entries]
+        return template.fill(stamp_ns, values)
+
+    def _plan(self, names: tuple[str, ...]) -> tuple[_Template | None, list[tuple[int, Joint]]]:
+        """Per name list: the known moving joints (index in the message, joint) and their template."""
+        entries = [(i, self.moving[n]) for i, n in enumerate(names) if n in self.moving]
+        if not entries:
+            return None, entries
+        return self.template([(j.parent, j.child) for _, j in entries]), entries
 
     def template(self, frames: Sequence[tuple[str, str]]) -> _Template:
         key = tuple(frames)

@@ -29,7 +29,9 @@ Parameters (all read-only; bad values stop the node at start-up with a one-line 
   batch_wait_s        double    after a message, wait this long (wall time) and then drain every
                                 queue; the sensor topics trickle in a message at a time, and one
                                 executor wake-up per message (~0.1-0.3 ms of CPU) cost the recorder
-                                half a core at the experiment's 3x real time; 0 = no wait
+                                half a core at the experiment's 3x real time; 10 ms spans several of the
+                                simulator's bursts (docs/decisions.md, issue 16); log times lag
+                                arrival by up to that; 0 = no wait
   tf                  bool      write /tf and /tf_static into the bag (default true), derived from
                                 /robot_description, /odom, /joint_states and /force_plates, which are
                                 then recorded too (`tdrslip_ros.io.tf_frames`: no tf2_msgs type support
@@ -87,6 +89,7 @@ from tdrslip_ros.graph import (
 from tdrslip_ros.io.bags import COMPRESSIONS, BagError, BagWriter, OfferedQos, TopicSpec, message_definition
 from tdrslip_ros.io.tf_frames import (
     TF_TYPE,
+    JointStateReader,
     TfWriter,
     odometry_pose,
 )
@@ -164,7 +167,7 @@ class RecorderNode(Node):
         self.declare_parameter('queue_depth', 10000, ParameterDescriptor(
             description='subscription queue depth (KEEP_LAST)',
             integer_range=[IntegerRange(from_value=1, to_value=1_000_000)], **ro))
-        self.declare_parameter('batch_wait_s', 0.002, ParameterDescriptor(
+        self.declare_parameter('batch_wait_s', 0.01, ParameterDescriptor(
             description='wait this long after a message before draining every queue [s]; 0 = no wait',
             floating_point_range=[FloatingPointRange(from_value=0.0, to_value=0.1)], **ro))
         self.declare_parameter('tf', True, ParameterDescriptor(
@@ -204,7 +207,7 @@ class RecorderNode(Node):
         self._tf_channels: tuple[int, int] | None = None
         # /joint_states taken before /robot_description (the two are subscribed and matched in
         # either order): (stamp, names, positions), turned into /tf when the URDF arrives
-        self._tf_pending: list[tuple[int, list[str], list[float]]] = []
+        self._tf_pending: list[tuple[int, tuple[str, ...], tuple[float, ...]]] = []
         self._skipped: set[str] = set()
         self._last_wait_log = -WAIT_LOG_PERIOD_S
         # The node clock's rcl handle: its get_now() is Clock.now() without the Time object built
@@ -384,13 +387,19 @@ class RecorderNode(Node):
             template = tf.template([(frame or ODOM_FRAME, child)])
             write(self._tf_channel(False), now, template.fill(stamp, [(v[:3], v[3:])]))
 
+        reader = JointStateReader()
+
         def on_joints(data: bytes, now: int) -> None:
-            msg = deserialize_message(data, msg_class)
+            state = reader.read(data)
+            if state is None:
+                msg = deserialize_message(data, msg_class)
+                state = (stamp_ns(msg), tuple(msg.name), tuple(msg.position))
+            stamp, names, positions = state
             if not tf.moving:  # before the (latched) URDF: its /tf once the URDF is here
                 if len(pending) < TF_PENDING_MAX:
-                    pending.append((stamp_ns(msg), list(msg.name), list(msg.position)))
+                    pending.append(state)
                 return
-            out = tf.joints(stamp_ns(msg), msg.name, msg.position)
+            out = tf.joints(stamp, names, positions)
             if out is not None:
                 write(self._tf_channel(False), now, out)
 

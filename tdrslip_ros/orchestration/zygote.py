@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import ctypes
 import importlib
+import inspect
 import json
 import os
 import select
@@ -96,6 +97,9 @@ def _warm_up() -> None:
     from tdrslip_core.model.stride import simulate_stride
 
     simulate_stride(RobotParams().to_model(), math.radians(88.0), 1.0, math.radians(60.0), samples=11)
+    # rclpy's logger finds its caller with inspect.getframeinfo, whose first call maps the file of
+    # every loaded module (~60 ms of CPU in each node): mapped once here, inherited by every fork.
+    inspect.getframeinfo(sys._getframe())
 
 
 def _child(request: dict[str, Any], proto: tuple[int, int], zygote_pid: int,

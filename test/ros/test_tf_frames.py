@@ -12,6 +12,7 @@ from hexapod_sim_node.robot_model import generate_urdf, load_robot_config
 from tdrslip_ros.graph import HIP_JOINTS, KNEE_JOINTS
 from tdrslip_ros.io.tf_frames import (
     TF_TYPE,
+    JointStateReader,
     TfWriter,
     joint_transform,
     odometry_pose,
@@ -67,3 +68,32 @@ def test_odometry_pose_reads_rclpy_cdr():
     msg.header.frame_id = 'od'  # other string lengths, other padding
     msg.child_frame_id = 'b'
     assert odometry_pose(serialize_message(msg))[1:3] == ('od', 'b')
+
+
+def test_joint_state_reader_reads_rclpy_cdr_and_joints_match_the_message_path():
+    """The recorder's in-place JointState read gives what rclpy's deserializer gives, for other
+    string lengths too, and the /tf bytes it makes equal those made from the message's fields."""
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import JointState
+
+    tf = TfWriter()
+    tf.set_urdf(generate_urdf(load_robot_config(), 'x.obj'))
+    reader = JointStateReader()
+    rng = np.random.default_rng(3)
+    names = [*HIP_JOINTS, *KNEE_JOINTS]
+    for frame_id, extra in (('', []), ('b', ['x']), ('base_link', ['wheel', 'ab'])):
+        msg = JointState(name=names + extra, position=list(rng.normal(size=len(names) + len(extra))),
+                         velocity=[0.5] * (len(names) + len(extra)))
+        msg.header.frame_id, msg.header.stamp.sec, msg.header.stamp.nanosec = frame_id, 7, 11
+        data = serialize_message(msg)
+        stamp, got_names, positions = reader.read(data)
+        back = deserialize_message(data, JointState)
+        assert (stamp, got_names, positions) == (7_000_000_011, tuple(back.name), tuple(back.position))
+        assert reader.read(data)[1] is got_names  # decoded once per name list
+        pairs = zip(back.name, back.position, strict=True)
+        expected = tf.serialize(stamp, [joint_transform(tf.moving[n], q) for n, q in pairs if n in tf.moving])
+        assert tf.joints(stamp, got_names, positions) == expected
+    # fewer positions than names: the joints that have one
+    assert tf.joints(5, tuple(names), (0.1, 0.2)) == tf.serialize(
+        5, [joint_transform(tf.moving[n], q) for n, q in zip(names[:2], (0.1, 0.2), strict=True)])
+    assert tf.joints(5, ('nothing',), (1.0,)) is None
