@@ -109,6 +109,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
@@ -144,9 +145,11 @@ from tdrslip_ros.graph import (
 )
 from tdrslip_ros.io import params_files
 from tdrslip_ros.io.cdr import (
+    TrajectoryArrays,
     clock_template,
     joint_state_template,
     odometry_template,
+    read_joint_trajectory,
     wrench_stamped_template,
 )
 from tdrslip_ros.io.share import config_dir, share_dir
@@ -296,7 +299,7 @@ class HexapodSimNode(Node):
         self._batch_steps = PUBLISH_BATCH_STEPS if s.real_time_factor == 0.0 else 1
         self._outbox: list[tuple[Any, bytes]] = []  # (publisher, CDR) not yet published, in order
         self._command_sub = self.create_subscription(JointTrajectory, COMMAND_TOPIC, self._on_trajectory,
-                                                     COMMAND_QOS)
+                                                     COMMAND_QOS, raw=True)
         self._hip_order = {name: i for i, name in enumerate(HIP_JOINTS)}
 
     def _portable_urdf(self) -> str:
@@ -317,28 +320,27 @@ class HexapodSimNode(Node):
             return SetParametersResult(successful=False, reason='hexapod_sim parameters are read-only')
         return SetParametersResult(successful=True)
 
-    def _on_trajectory(self, msg: JointTrajectory) -> None:
+    def _on_trajectory(self, data: bytes) -> None:
         try:
-            self._insert(msg)
+            window = read_joint_trajectory(data)  # in place: rclpy's deserializer builds every point
+            if window is None:  # not the gait node's layout: the message says what is wrong with it
+                window = self._arrays(deserialize_message(data, JointTrajectory))
+            self._insert(window)
             self.received_commands += 1
         except TrajectoryError as exc:
             self.rejected_commands += 1
             self.rejected_by_reason[exc.reason] = self.rejected_by_reason.get(exc.reason, 0) + 1
             self.get_logger().warning(f'{COMMAND_TOPIC} rejected ({exc.reason}): {exc}')
 
-    def _insert(self, msg: JointTrajectory) -> None:
-        """Check one window and store it (per field one array of all points, not a loop per point)."""
-        names = list(msg.joint_names)
-        if sorted(names) != sorted(HIP_JOINTS):
-            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
-                                  'joint names')
+    @staticmethod
+    def _arrays(msg: JointTrajectory) -> TrajectoryArrays:
+        """A window's arrays (message joint order), or TrajectoryError naming what is malformed."""
         points = msg.points
         if len(points) == 0:
             raise TrajectoryError('the window has no points', 'no points')
         for i, p in enumerate(points):
             if len(p.positions) != 6:
                 raise TrajectoryError(f'point {i} has {len(p.positions)} positions, expected 6', 'malformed')
-        cols = [self._hip_order[name] for name in names]
         arrays = []
         for name in ('velocities', 'effort'):
             rows = [getattr(p, name) for p in points]
@@ -348,20 +350,34 @@ class HexapodSimNode(Node):
                     raise TrajectoryError(f'point {i}: {name} must be empty in all points or 6 in all')
                 if given and len(row) != 6:
                     raise TrajectoryError(f'point {i} has {len(row)} {name}, expected 6 (as point 0)')
-            arrays.append(self._columns(rows, cols) if given else None)
-        t0 = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        t = (t0 + np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
-                            for p in points], dtype=np.int64)) * 1e-9
-        q = self._columns([p.positions for p in points], cols)
-        self.commander.accept(t, q, arrays[0], arrays[1], now=self.world.time,
-                              horizon_s=self.sim_cfg.command_horizon_s,
+            arrays.append(np.array(rows) if given else None)
+        t_rel = np.array([p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec for p in points],
+                         dtype=np.int64)
+        stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        return TrajectoryArrays(stamp, list(msg.joint_names), t_rel, np.array([p.positions for p in points]),
+                                arrays[0], arrays[1])
+
+    def _insert(self, window: TrajectoryArrays) -> None:
+        """Check one window and store it (per field one array of all points, not a loop per point)."""
+        names = window.joint_names
+        if sorted(names) != sorted(HIP_JOINTS):
+            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
+                                  'joint names')
+        if len(window.positions) == 0:
+            raise TrajectoryError('the window has no points', 'no points')
+        cols = [self._hip_order[name] for name in names]
+        t = (window.stamp_ns + window.time_from_start_ns) * 1e-9
+        q = self._columns(window.positions, cols)
+        v = None if window.velocities is None else self._columns(window.velocities, cols)
+        e = None if window.effort is None else self._columns(window.effort, cols)
+        self.commander.accept(t, q, v, e, now=self.world.time, horizon_s=self.sim_cfg.command_horizon_s,
                               speed_limit=self.robot_cfg.hip_speed_limit)
 
     @staticmethod
-    def _columns(rows: list[Any], cols: list[int]) -> np.ndarray:
-        """(n, 6) in HIP_JOINTS order from per-point rows in the message's joint order."""
+    def _columns(rows: np.ndarray, cols: list[int]) -> np.ndarray:
+        """(n, 6) in HIP_JOINTS order from (n, 6) in the message's joint order."""
         out = np.empty((len(rows), 6))
-        out[:, cols] = np.array(rows)
+        out[:, cols] = rows
         return out
 
     # ------------------------------------------------------------------ publishing

@@ -11,13 +11,15 @@ fields through numpy views. test_sim_cdr.py checks every template against rclpy'
 serialize_message.
 
 Reading (the bag reader's fast path): `align`, `skip_string`, `after_header` and `STAMP` walk the
-same layout.
+same layout; `read_joint_trajectory` reads the simulator's /hip_trajectory windows in place (rclpy's
+deserializer builds a Python object of every point).
 """
 
 from __future__ import annotations
 
 import itertools
 import struct
+from typing import NamedTuple
 
 import numpy as np
 
@@ -153,3 +155,82 @@ def joint_trajectory_template(names: list[str], rel_ns: list[int]
         blocks.append(np.ndarray((len(rel_ns), n), dtype='<f8', buffer=t.buf, offset=offsets[0],
                                  strides=(stride, 8)))
     return t, blocks[0], blocks[1], blocks[2]
+
+
+class TrajectoryArrays(NamedTuple):
+    """A trajectory_msgs/JointTrajectory as arrays: header stamp (ns), joint names, per point its
+    time_from_start (ns, shape (n,)) and positions, velocities, effort (n, len(names)); velocities
+    and effort are None when every point leaves them empty."""
+
+    stamp_ns: int
+    joint_names: list[str]
+    time_from_start_ns: np.ndarray
+    positions: np.ndarray
+    velocities: np.ndarray | None
+    effort: np.ndarray | None
+
+
+def read_joint_trajectory(raw: bytes) -> TrajectoryArrays | None:
+    """The arrays of a JointTrajectory in little-endian CDR whose points all have one position per
+    joint, no accelerations and velocities and effort either per joint in every point or empty in
+    every point (the gait node's windows). None for any other message: the caller then deserializes
+    it and says what is wrong with it."""
+    if raw[:2] != _ENCAPSULATION[:2] or len(raw) < HEADER_SIZE + STAMP.size + 4:
+        return None
+    u32 = struct.Struct('<I').unpack_from
+    try:
+        sec, nanosec = STAMP.unpack_from(raw, HEADER_SIZE)
+        off = skip_string(raw, HEADER_SIZE + STAMP.size)  # frame_id
+        off = align(off, 4)
+        (n_names,) = u32(raw, off)
+        off += 4
+        names = []
+        for _ in range(n_names):
+            off = align(off, 4)
+            (n,) = u32(raw, off)
+            names.append(raw[off + 4:off + 3 + n].decode())
+            off += 4 + n
+        off = align(off, 4)
+        (n_points,) = u32(raw, off)
+        off += 4
+        m = n_names
+        if n_points == 0 or m == 0:
+            return None
+        starts = np.empty((3, n_points), dtype=np.int64)  # byte offsets of positions, velocities, effort
+        counts = [0, 0, 0]
+        t_ns = np.empty(n_points, dtype=np.int64)
+        for i in range(n_points):
+            for field in (0, 1, None, 2):  # positions, velocities, accelerations, effort
+                off = align(off, 4)
+                (n,) = u32(raw, off)
+                off += 4
+                if field is None:
+                    if n:
+                        return None
+                    continue
+                if n not in (0, m) or (field == 0 and n != m) or (i and n != counts[field]):
+                    return None
+                counts[field] = n
+                if n:
+                    off = align(off, 8)
+                    starts[field, i] = off
+                    off += 8 * n
+            off = align(off, 4)
+            t_sec, t_nsec = STAMP.unpack_from(raw, off)
+            t_ns[i] = t_sec * 1_000_000_000 + t_nsec
+            off += STAMP.size
+    except (struct.error, UnicodeDecodeError):
+        return None
+    doubles = np.frombuffer(raw, dtype='<f8', offset=HEADER_SIZE, count=(len(raw) - HEADER_SIZE) // 8)
+    cols = np.arange(m)
+
+    def gather(field: int) -> np.ndarray | None:
+        if not counts[field]:
+            return None
+        index = (starts[field] - HEADER_SIZE)[:, None] // 8 + cols  # doubles sit 8-aligned in the payload
+        out: np.ndarray = doubles[index].astype(np.float64)
+        return out
+
+    positions = gather(0)
+    assert positions is not None
+    return TrajectoryArrays(sec * 1_000_000_000 + nanosec, names, t_ns, positions, gather(1), gather(2))

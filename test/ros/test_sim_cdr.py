@@ -90,3 +90,47 @@ def test_joint_trajectory():
     # rclpy's serialize_message pads its buffer beyond the message here, so decode both and compare.
     assert deserialize_message(t.data(), JointTrajectory) == m
     assert deserialize_message(serialize_message(m), JointTrajectory) == m
+
+
+def test_read_joint_trajectory_equals_the_message_path():
+    """The simulator's in-place read of a window gives the arrays of the deserialized message, bit
+    for bit, for the gait node's template and for rclpy-serialized windows (another joint order,
+    velocities and effort empty, odd string lengths); any other layout is left to the message path."""
+    from builtin_interfaces.msg import Duration
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    from hexapod_sim_node.node import HexapodSimNode
+    from tdrslip_ros.io.cdr import joint_trajectory_template, read_joint_trajectory
+
+    def same(data):
+        got = read_joint_trajectory(data)
+        ref = HexapodSimNode._arrays(deserialize_message(data, JointTrajectory))
+        assert got is not None
+        assert (got.stamp_ns, got.joint_names) == (ref.stamp_ns, ref.joint_names)
+        for a, b in zip(got[2:], ref[2:], strict=True):
+            assert (a is None and b is None) or (a.dtype == b.dtype and np.array_equal(a, b))
+
+    rng = np.random.default_rng(2)
+    rel = [j * 2_000_000 for j in range(126)] + [1_500_000_000]
+    t, q, v, e = joint_trajectory_template(list(HIP_JOINTS), rel)
+    t.set_stamp(NS)
+    q[:], v[:], e[:] = rng.normal(size=(3, len(rel), 6))
+    same(t.data())
+
+    def window(names, n_pos=6, vel=True, eff=True, acc=0, frame='', vel_from=0):
+        m = JointTrajectory(joint_names=names)
+        m.header.frame_id, m.header.stamp.sec, m.header.stamp.nanosec = frame, 3, 7
+        for j in range(5):
+            m.points.append(JointTrajectoryPoint(
+                positions=rng.normal(size=n_pos).tolist(),
+                velocities=rng.normal(size=6).tolist() if vel and j >= vel_from else [],
+                accelerations=[0.0] * acc, effort=rng.normal(size=6).tolist() if eff else [],
+                time_from_start=Duration(sec=j, nanosec=10 * j)))
+        return serialize_message(m)
+
+    same(window(list(reversed(HIP_JOINTS))))
+    same(window(list(HIP_JOINTS), vel=False, eff=False, frame='odom'))
+    same(window(list(HIP_JOINTS), eff=False, frame='ab'))
+    for bad in (window(list(HIP_JOINTS), n_pos=5), window(list(HIP_JOINTS), acc=6),
+                window(list(HIP_JOINTS), vel_from=2), b'\x00\x00\x00\x00' + b'\x00' * 40):
+        assert read_joint_trajectory(bad) is None
