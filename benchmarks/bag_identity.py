@@ -18,6 +18,10 @@ are: the graph is several processes, so what differs between runs of the same co
 - the order of the topics in metadata.yaml (the recorder's discovery order);
 - /plan/trajectory's header.stamp: the planner stamps a plan with the wall time it was made;
 - /diagnostics' real_time_factor and process_cpu_s: the simulator's measurements of the machine;
+- /diagnostics' commands_received: how many /hip_trajectory windows the simulator had taken by that
+  status; the gait node sends each window ahead of its time (its first ones at once), so the count
+  follows their delivery (the windows themselves are compared on /hip_trajectory, and a window that
+  came too late shows in command_waits and uncovered_s, which are compared);
 - /plan/summary's atlas: where the atlas file is on the machine that ran the planner (a campaign's
   run on a Dask worker reads its copy of the campaign's atlas from the worker's own folder); what the
   atlas holds shows in every other key of the plan.
@@ -89,6 +93,7 @@ def _mcap_contents(path: Path) -> dict[str, Any]:
 
 #: Fields that carry wall-clock or machine measurements (see the module docstring).
 WALL_CLOCK_KEYS = frozenset({'real_time_factor', 'process_cpu_s'})
+DELIVERY_KEYS = frozenset({'commands_received'})  # /diagnostics: follows message delivery
 LOCATION_KEYS = frozenset({'atlas'})  # /plan/summary: a file path on the machine that ran
 UNORDERED_TOPICS = frozenset({'/tf'})
 
@@ -114,7 +119,7 @@ def _normalised(topic: str, msgtype: str, data: list[bytes]) -> list[Any]:
                         [(kv.key, kv.value) for kv in msg.values if kv.key not in LOCATION_KEYS]))
         else:
             out.append([(s.name, s.level, s.message, [(kv.key, kv.value) for kv in s.values
-                                                      if kv.key not in WALL_CLOCK_KEYS])
+                                                      if kv.key not in WALL_CLOCK_KEYS | DELIVERY_KEYS])
                         for s in msg.status])
     return out
 
@@ -139,7 +144,7 @@ def compare_mcap(a: Path, b: Path) -> tuple[str, list[str]]:
             continue
         msgtype = ca['channels'][topic][1] if topic in ca['channels'] else ''
         if _normalised(topic, msgtype, da) == _normalised(topic, msgtype, db):
-            tolerated.append(f'{topic}: equal but for order, wall-clock or file-location fields')
+            tolerated.append(f'{topic}: equal but for order, wall-clock, delivery or file-location fields')
         else:
             bad = [k for k, (x, y) in enumerate(zip(da, db, strict=True)) if x != y]
             diffs.append(f'{topic}: data differs in {len(bad)} of {len(da)} messages (first #{bad[0]})')

@@ -87,8 +87,10 @@ PREDICTION_LABEL = 'channel:' + ','.join(PREDICTION_CHANNELS)
 #: node published its first windows (any start order) still gets them. The depth covers the
 #: windows in flight: at a plan's arrival the gait node sends every window through the gait start
 #: (3 with the defaults), then one a window_s; older ones are stale and the simulator drops them.
-#: LATCHED_QOS (transient local, depth 1): the plan topics, /gait/status, /robot_description,
-#: /force_plates: the last message reaches every subscriber, whenever it joins.
+#: LATCHED_QOS (transient local, depth 1): the plan topics, /robot_description, /force_plates: the
+#: last message reaches every subscriber, whenever it joins.
+#: STATUS_QOS (transient local, depth 10): /gait/status, whose first statuses (waiting, standing)
+#: come within milliseconds: a recorder that joins a little late still records each of them.
 #: DIAGNOSTICS_QOS (transient local, depth 10): /diagnostics, room for the periodic statuses
 #: before the final one.
 #: FEEDBACK_ODOM_QOS (volatile, depth 250): a controller's /odom subscription (the gait node's
@@ -97,6 +99,7 @@ PREDICTION_LABEL = 'channel:' + ','.join(PREDICTION_CHANNELS)
 _QOS: dict[str, tuple[int, bool]] = {  # name: (depth, transient local)
     'COMMAND_QOS': (10, True),
     'LATCHED_QOS': (1, True),
+    'STATUS_QOS': (10, True),
     'DIAGNOSTICS_QOS': (10, True),
     'FEEDBACK_ODOM_QOS': (250, False),
 }
@@ -106,6 +109,7 @@ if TYPE_CHECKING:
 
     COMMAND_QOS: QoSProfile
     LATCHED_QOS: QoSProfile
+    STATUS_QOS: QoSProfile
     DIAGNOSTICS_QOS: QoSProfile
     FEEDBACK_ODOM_QOS: QoSProfile
 

@@ -100,6 +100,9 @@ TF_SOURCES = (DESCRIPTION_TOPIC, ODOM_TOPIC, JOINT_STATES_TOPIC, PLATES_TOPIC)  
 DRAIN_MAX = 256  # messages taken from one topic per drain round before the next topic's turn
 FINAL_DRAIN_S = 5.0  # at most this long writing what is still queued when the recorder stops
 TF_PENDING_MAX = 10_000  # /joint_states kept for /tf while no URDF has come (20 s at 500 Hz)
+#: The header stamp of the /tf_static it writes: static transforms hold at every time (tf2 ignores
+#: their stamps), and a fixed stamp keeps a bag independent of when the URDF reached the recorder.
+STATIC_STAMP_NS = 0
 DRAIN_ROUNDS = 8  # rounds over all topics per callback before the executor (and /clock) gets a turn
 
 
@@ -365,7 +368,7 @@ class RecorderNode(Node):
 
         def on_description(data: bytes, now: int) -> None:
             tf.set_urdf(deserialize_message(data, msg_class).data)
-            write(self._tf_channel(True), now, tf.static(now))
+            write(self._tf_channel(True), now, tf.static(STATIC_STAMP_NS))
             for stamp, names, positions in pending:
                 out = tf.joints(stamp, names, positions)
                 if out is not None:
@@ -374,7 +377,7 @@ class RecorderNode(Node):
 
         def on_plates(data: bytes, now: int) -> None:
             tf.set_plates(deserialize_message(data, msg_class).data)
-            write(self._tf_channel(True), now, tf.static(now))
+            write(self._tf_channel(True), now, tf.static(STATIC_STAMP_NS))
 
         def on_odom(data: bytes, now: int) -> None:
             pose = odometry_pose(data)

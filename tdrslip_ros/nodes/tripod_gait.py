@@ -28,7 +28,7 @@ Publishes
   When the first plan arrives the node at once publishes every window from the one holding
   the current time through the one holding the gait start (the simulator waits at t = 0
   for a window covering it), at most 9 (the /hip_trajectory history depth - 1) per timer call.
-- ``/gait/status`` diagnostic_msgs/DiagnosticStatus (RELIABLE + TRANSIENT_LOCAL, depth 1),
+- ``/gait/status`` diagnostic_msgs/DiagnosticStatus (RELIABLE + TRANSIENT_LOCAL, depth 10),
   name 'tripod_gait': plan_id in use, phase (waiting for plan / standing / ramp / running),
   gait start, ramp end, switch times, published horizon, recirculation speed range; sent when
   any of them changes.
@@ -105,6 +105,7 @@ from tdrslip_ros.graph import (
     HIP_JOINTS,
     LATCHED_QOS,
     ODOM_TOPIC,
+    STATUS_QOS,
     SUMMARY_TOPIC,
     TRAJECTORY_TOPIC,
 )
@@ -200,7 +201,7 @@ class TripodGaitNode(Node):
         self._window_cdr = joint_trajectory_template(
             list(HIP_JOINTS), [j * self._dt_ns for j in range(self._steps + 1)])
         self._pub = self.create_publisher(JointTrajectory, COMMAND_TOPIC, COMMAND_QOS)
-        self._pub_status = self.create_publisher(DiagnosticStatus, GAIT_STATUS_TOPIC, LATCHED_QOS)
+        self._pub_status = self.create_publisher(DiagnosticStatus, GAIT_STATUS_TOPIC, STATUS_QOS)
         self.create_subscription(JointTrajectory, TRAJECTORY_TOPIC, self._on_trajectory, LATCHED_QOS)
         self.create_subscription(DiagnosticStatus, SUMMARY_TOPIC, self._on_summary, LATCHED_QOS)
         period = min(p['lead_s'], p['window_s']) / 2.0
