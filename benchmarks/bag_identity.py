@@ -18,10 +18,11 @@ are: the graph is several processes, so what differs between runs of the same co
 - the order of the topics in metadata.yaml (the recorder's discovery order);
 - /plan/trajectory's header.stamp: the planner stamps a plan with the wall time it was made;
 - /diagnostics' real_time_factor and process_cpu_s: the simulator's measurements of the machine;
-- /diagnostics' commands_received: how many /hip_trajectory windows the simulator had taken by that
-  status; the gait node sends each window ahead of its time (its first ones at once), so the count
-  follows their delivery (the windows themselves are compared on /hip_trajectory, and a window that
-  came too late shows in command_waits and uncovered_s, which are compared);
+- /diagnostics' commands_received, command_waits and command_wait_wall_s: how many /hip_trajectory
+  windows the simulator had taken by that status, and how often (and how long, in wall time) it held
+  its clock for a window that was late. The gait node sends each window ahead of its time, so these
+  follow delivery; the simulator holds sim time while it waits, so the run is the same (the windows
+  are compared on /hip_trajectory, sim time without a command in uncovered_s);
 - /plan/summary's atlas: where the atlas file is on the machine that ran the planner (a campaign's
   run on a Dask worker reads its copy of the campaign's atlas from the worker's own folder); what the
   atlas holds shows in every other key of the plan.
@@ -92,8 +93,8 @@ def _mcap_contents(path: Path) -> dict[str, Any]:
 
 
 #: Fields that carry wall-clock or machine measurements (see the module docstring).
-WALL_CLOCK_KEYS = frozenset({'real_time_factor', 'process_cpu_s'})
-DELIVERY_KEYS = frozenset({'commands_received'})  # /diagnostics: follows message delivery
+WALL_CLOCK_KEYS = frozenset({'real_time_factor', 'process_cpu_s', 'command_wait_wall_s'})
+DELIVERY_KEYS = frozenset({'commands_received', 'command_waits'})  # /diagnostics: follow message delivery
 LOCATION_KEYS = frozenset({'atlas'})  # /plan/summary: a file path on the machine that ran
 UNORDERED_TOPICS = frozenset({'/tf'})
 

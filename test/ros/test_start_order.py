@@ -188,6 +188,9 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
         # connections=[] would mean every topic to rosbags: only read /odom when the bag has it.
         bag_x = [reader.deserialize(raw, c.msgtype).pose.pose.position.x
                  for c, _, raw in reader.messages(connections=odom)] if odom else []
+        status = [c for c in reader.connections if c.topic == GAIT_STATUS_TOPIC]
+        statuses = [reader.deserialize(raw, c.msgtype).message
+                    for c, _, raw in reader.messages(connections=status)] if status else []
     # The robot ran forward: by the simulator's final status (latched, so seen however late the
     # observer matched), and by /odom where the observer or the bag saw the whole run.
     assert float(final['distance_x_m']) > 0.2, ('the robot did not move forward', final)
@@ -196,6 +199,9 @@ def test_any_start_order_runs_the_robot(k: int, observer: Observer, planner_para
     assert all(m == pytest.approx(float(final['distance_x_m']), abs=0.1) for m in moved), (moved, final)
     for topic in LATCHED_TOPICS:
         assert counts.get(topic, 0) > 0, (topic, counts)
+    # /gait/status keeps its start-up statuses for a recorder that joins later (STATUS_QOS): every
+    # order's bag begins with the gait node's first one.
+    assert statuses[:1] == ['waiting for a plan'], statuses
     # The simulator held t = 0 until the recorder had subscribed to its streamed topics
     # (wait_for_subscriber): in every order the bag has the whole run, from t = 0.
     for topic in ('/robot_description', '/force_plates', '/diagnostics', '/odom', '/tf', '/tf_static'):
