@@ -9,9 +9,10 @@ Arguments
 - ``seed`` (default: the first of ``experiment.seeds``) and ``duration_s`` (default
   ``experiment.duration_s``): the simulator's, for this run.
 - ``output``: the recorder's bag directory, must not exist ('' = results/bags/<timestamp>).
-- ``planner_delay_s`` (default 5.0): wall seconds between starting the other nodes and the
-  planner. Any start order runs (/hip_trajectory and /plan/* are latched, test_start_order.py);
-  the delay only lets the recorder subscribe before the run starts, so the bag holds all of it.
+- ``planner_delay_s`` (default 0): wall seconds between starting the other nodes and the
+  planner. Any start order runs (/hip_trajectory and /plan/* are latched, test_start_order.py),
+  and the simulator holds t = 0 until the recorder has subscribed (wait_for_subscriber, set here),
+  so the bag holds the whole run without a delay; a delay only staggers the start-up's CPU.
 
 Every node loads config/robot.yaml, config/sim.yaml and the experiment file, in that order, plus
 node-scoped overrides (``-p hexapod_sim:seed:=S``; an unscoped ``-p`` would lose against
@@ -88,8 +89,10 @@ def _nodes(context: LaunchContext) -> list[object]:
             actions.append(RegisterEventHandler(OnProcessExit(
                 target_action=node,
                 on_exit=[EmitEvent(event=Shutdown(reason='the simulator ended the run'))])))
-    if later:
+    if later and delay > 0.0:
         actions.append(TimerAction(period=delay, actions=later))
+    else:
+        actions += later
     return actions
 
 
@@ -103,7 +106,7 @@ def generate_launch_description() -> LaunchDescription:
                               description="sim seconds of the run ('' = experiment.duration_s)"),
         DeclareLaunchArgument('output', default_value='',
                               description="recorder bag dir, must not exist ('' = results/bags/<time>)"),
-        DeclareLaunchArgument('planner_delay_s', default_value='5.0',
-                              description='wall seconds before the planner starts'),
+        DeclareLaunchArgument('planner_delay_s', default_value='0.0',
+                              description='wall seconds before the planner starts (0: with the others)'),
         OpaqueFunction(function=_nodes),
     ])

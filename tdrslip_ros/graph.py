@@ -37,9 +37,9 @@ CLOCK_SOURCE = 'hexapod_sim_node'  # publishes /clock; a run ends when it exits
 #: Nodes that follow /clock (use_sim_time:=true). Not the planner: nothing it does depends on
 #: time, and following /clock through its MultiThreadedExecutor costs it CPU every tick.
 SIM_TIME_NODES: tuple[str, ...] = ('tripod_gait_node', 'recorder_node')
-#: The launch file starts these planner_delay_s after the others. (The simulator's
-#: wait_for_subscriber, which the launch file and `tdrslip experiment run` set to the recorder, is
-#: what keeps t = 0 until the recorder has subscribed; the orchestrator starts every node at once.)
+#: The launch file starts these planner_delay_s after the others (default 0: at once). The
+#: simulator's wait_for_subscriber, which the launch file and `tdrslip experiment run` set to the
+#: recorder, is what keeps t = 0 until the recorder has subscribed.
 START_LAST: tuple[str, ...] = ('planner_node',)
 
 # --------------------------------------------------------------------------- topics
