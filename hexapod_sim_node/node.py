@@ -333,8 +333,16 @@ class HexapodSimNode(Node):
             self.get_logger().warning(f'{COMMAND_TOPIC} rejected ({exc.reason}): {exc}')
 
     @staticmethod
+    def _check_names(names: list[str]) -> None:
+        if sorted(names) != sorted(HIP_JOINTS):
+            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
+                                  'joint names')
+
+    @staticmethod
     def _arrays(msg: JointTrajectory) -> TrajectoryArrays:
-        """A window's arrays (message joint order), or TrajectoryError naming what is malformed."""
+        """A window's arrays (message joint order), or TrajectoryError naming what is malformed
+        (the joint names first, then the points)."""
+        HexapodSimNode._check_names(list(msg.joint_names))
         points = msg.points
         if len(points) == 0:
             raise TrajectoryError('the window has no points', 'no points')
@@ -360,11 +368,7 @@ class HexapodSimNode(Node):
     def _insert(self, window: TrajectoryArrays) -> None:
         """Check one window and store it (per field one array of all points, not a loop per point)."""
         names = window.joint_names
-        if sorted(names) != sorted(HIP_JOINTS):
-            raise TrajectoryError(f'joint_names must be the six hips {list(HIP_JOINTS)}, got {names}',
-                                  'joint names')
-        if len(window.positions) == 0:
-            raise TrajectoryError('the window has no points', 'no points')
+        self._check_names(names)
         cols = [self._hip_order[name] for name in names]
         t = (window.stamp_ns + window.time_from_start_ns) * 1e-9
         q = self._columns(window.positions, cols)
