@@ -41,6 +41,30 @@ def skip_string(raw: bytes, offset: int) -> int:
     return offset + 4 + int(n)
 
 
+def skip_strings(raw: bytes, offset: int) -> tuple[int, int]:
+    """(count, offset after) of the sequence<string> (u32 count, then the strings) at `offset`."""
+    offset = align(offset, 4)
+    (count,) = struct.unpack_from('<I', raw, offset)
+    offset += 4
+    for _ in range(count):
+        offset = skip_string(raw, offset)
+    return int(count), offset
+
+
+def read_strings(raw: bytes, offset: int) -> list[str]:
+    """The strings of the sequence<string> at `offset`."""
+    offset = align(offset, 4)
+    (count,) = struct.unpack_from('<I', raw, offset)
+    offset += 4
+    out = []
+    for _ in range(count):
+        offset = align(offset, 4)
+        (n,) = struct.unpack_from('<I', raw, offset)
+        out.append(raw[offset + 4:offset + 3 + n].decode())
+        offset += 4 + n
+    return out
+
+
 def after_header(raw: bytes) -> int:
     """The offset after a std_msgs/Header (stamp, frame_id) at the start of the payload."""
     return skip_string(raw, HEADER_SIZE + STAMP.size)
@@ -180,16 +204,9 @@ def read_joint_trajectory(raw: bytes) -> TrajectoryArrays | None:
     u32 = struct.Struct('<I').unpack_from
     try:
         sec, nanosec = STAMP.unpack_from(raw, HEADER_SIZE)
-        off = skip_string(raw, HEADER_SIZE + STAMP.size)  # frame_id
-        off = align(off, 4)
-        (n_names,) = u32(raw, off)
-        off += 4
-        names = []
-        for _ in range(n_names):
-            off = align(off, 4)
-            (n,) = u32(raw, off)
-            names.append(raw[off + 4:off + 3 + n].decode())
-            off += 4 + n
+        start = after_header(raw)
+        n_names, off = skip_strings(raw, start)
+        names = read_strings(raw, start)
         off = align(off, 4)
         (n_points,) = u32(raw, off)
         off += 4

@@ -23,6 +23,16 @@ from typing import Any
 import numpy as np
 
 from tdrslip_ros.graph import ODOM_FRAME
+from tdrslip_ros.io.cdr import (
+    HEADER_SIZE,
+    STAMP,
+    after_header,
+    align,
+    read_stamp,
+    read_strings,
+    skip_string,
+    skip_strings,
+)
 
 TF_TYPE = 'tf2_msgs/msg/TFMessage'
 
@@ -128,15 +138,15 @@ def odometry_pose(data: bytes) -> tuple[int, str, str, tuple[float, ...]] | None
     on the covariance arrays (docs/decisions.md, "/tf and /tf_static"). None for another encoding."""
     if data[:2] != b'\x00\x01':
         return None
-    sec, nsec = struct.unpack_from('<iI', data, 4)
-    off = 12
+    sec, nsec = read_stamp(data)
     frames = []
-    for align in (4, 8):  # frame_id, then child_frame_id followed by the pose's doubles
-        (n,) = struct.unpack_from('<I', data, off)
-        frames.append(data[off + 4:off + 3 + n].decode())
-        off += 4 + n
-        off += -(off - 4) % align  # CDR aligns relative to the payload after the 4-byte header
-    return sec * 1_000_000_000 + nsec, frames[0], frames[1], struct.unpack_from('<7d', data, off)
+    off = HEADER_SIZE + STAMP.size
+    for _ in range(2):  # frame_id, child_frame_id
+        off = align(off, 4)
+        end = skip_string(data, off)
+        frames.append(data[off + 4:end - 1].decode())
+        off = end
+    return sec * 1_000_000_000 + nsec, frames[0], frames[1], struct.unpack_from('<7d', data, align(off, 8))
 
 
 class JointStateReader:
@@ -151,38 +161,16 @@ class JointStateReader:
         """None for another encoding."""
         if data[:2] != b'\x00\x01':
             return None
-        sec, nsec = struct.unpack_from('<iI', data, 4)
-        (n,) = struct.unpack_from('<I', data, 12)  # frame_id
-        start = off = 16 + n
-        off += -(off - 4) % 4  # CDR aligns relative to the payload after the 4-byte header
-        (count,) = struct.unpack_from('<I', data, off)
-        off += 4
-        for _ in range(count):
-            off += -(off - 4) % 4
-            (n,) = struct.unpack_from('<I', data, off)
-            off += 4 + n
+        sec, nsec = read_stamp(data)
+        start = after_header(data)
+        _, off = skip_strings(data, start)
         key = data[start:off]
         names = self._names.get(key)
         if names is None:
-            names = self._names[key] = tuple(_strings(data, start, count))
-        off += -(off - 4) % 4
+            names = self._names[key] = tuple(read_strings(data, start))
+        off = align(off, 4)
         (m,) = struct.unpack_from('<I', data, off)
-        off += 4
-        off += -(off - 4) % 8
-        return sec * 1_000_000_000 + nsec, names, struct.unpack_from(f'<{m}d', data, off)
-
-
-def _strings(data: bytes, off: int, count: int) -> list[str]:
-    """`count` CDR strings from `off` (its u32 count already read)."""
-    off += -(off - 4) % 4
-    off += 4
-    out = []
-    for _ in range(count):
-        off += -(off - 4) % 4
-        (n,) = struct.unpack_from('<I', data, off)
-        out.append(data[off + 4:off + 3 + n].decode())
-        off += 4 + n
-    return out
+        return sec * 1_000_000_000 + nsec, names, struct.unpack_from(f'<{m}d', data, align(off + 4, 8))
 
 
 class _Template:
